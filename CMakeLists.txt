@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+project(tensegrone VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TENSEGRONE_TESTS "Build the tests" ON)
+option(TENSEGRONE_BENCH "Build the benchmarks" ON)
+option(TENSEGRONE_PEERS "Build the OMPL peer benchmarks when OMPL is found" ON)
+option(TENSEGRONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TENSEGRONE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)  # Debian reports 1.4.2 for 1.4.3: ask for no version
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
+
+# Determinism (shared/design/architecture.md): no fused multiply-add, no fast-math, no -march=native.
+set(TENSEGRONE_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+add_compile_options(-ffp-contract=off)
+if(TENSEGRONE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/modules.cmake)
+
+# The pipeline, module by module; each may use only the modules to its left (architecture.md).
+tensegrone_module(core PUBLIC_DEPS Eigen3::Eigen)
+tensegrone_module(world DEPS core)
+tensegrone_module(tensegrity DEPS core)
+tensegrone_module(roadmap DEPS core world PRIVATE_DEPS $<BUILD_INTERFACE:nanoflann::nanoflann>)
+tensegrone_module(aerial DEPS core world PRIVATE_INCLUDES ${LBFGSPP_INCLUDE_DIR})
+tensegrone_module(rolling DEPS core world tensegrity PRIVATE_DEPS $<BUILD_INTERFACE:nanoflann::nanoflann>)
+tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
+tensegrone_module(verify DEPS core world tensegrity)
+tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+tensegrone_module(viz DEPS core world tensegrity io)
+
+add_library(tensegrone INTERFACE)
+target_link_libraries(tensegrone INTERFACE ${TENSEGRONE_MODULES})
+add_library(tensegrone::tensegrone ALIAS tensegrone)
+
+file(GLOB TENSEGRONE_APP_SOURCES CONFIGURE_DEPENDS apps/tensegrone/*.cpp)
+add_executable(tensegrone_cli ${TENSEGRONE_APP_SOURCES})
+set_target_properties(tensegrone_cli PROPERTIES OUTPUT_NAME tensegrone)
+target_compile_options(tensegrone_cli PRIVATE ${TENSEGRONE_WARNINGS})
+target_compile_definitions(tensegrone_cli PRIVATE TENSEGRONE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tensegrone_cli PRIVATE tensegrone CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(TENSEGRONE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TENSEGRONE_BENCH)
+  add_subdirectory(bench)
+endif()
+if(TENSEGRONE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+include(cmake/install.cmake)

@@ -1,0 +1,50 @@
+#pragma once
+// What the roadmap hands the planner: guide paths as legs with a mode each (paper Sec. 3).
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/scenario.hpp"
+
+namespace tensegrone {
+
+enum class Mode { kRoll, kFly };
+const char* toString(Mode m);
+
+/// One leg: a polyline travelled in one mode. A roll leg lies on `surface`; a fly leg has kAir and
+/// runs from the takeoff point (on a surface) to the landing point (or the hover goal).
+/// Switch points are where consecutive legs meet.
+struct GuideLeg {
+  Mode mode = Mode::kRoll;
+  SurfaceId surface = kGround;
+  std::vector<Vec3> polyline;
+  double cost = 0.0;
+};
+
+struct GuidePath {
+  std::string graph;  ///< "joint", "ground" or "air": the mode graph it was found in
+  std::vector<GuideLeg> legs;
+  double cost = 0.0;  ///< energy by the robot's model (Sec. 3 edge costs)
+};
+
+/// The roadmap as plain data, for output and the viewer (Alg. 2-5).
+enum class NodeKind { kGuard, kBridge };
+struct RoadmapNode {
+  Vec3 position = Vec3::Zero();
+  SurfaceId label = kAir;
+  NodeKind kind = NodeKind::kGuard;
+};
+struct RoadmapEdge {
+  int a = 0;
+  int b = 0;
+  double cost = 0.0;
+};
+struct Roadmap {
+  std::vector<RoadmapNode> nodes;  ///< node 0 is the start, node 1 the goal
+  std::vector<RoadmapEdge> edges;
+  std::vector<GuidePath> guide_paths;  ///< all graphs' paths, cheapest first
+  int samples = 0;
+  double build_ms = 0.0;
+};
+
+}  // namespace tensegrone

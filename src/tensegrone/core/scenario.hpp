@@ -1,0 +1,112 @@
+#pragma once
+// The scenario as plain data (shared/spec/scenario.md): world, robot, start, goal, planner settings.
+// io reads and writes it; every later stage only reads it.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/settings.hpp"
+
+namespace tensegrone {
+
+/// A surface: the ground, a component of rollable tops (named by its smallest obstacle index), or air.
+using SurfaceId = int;
+inline constexpr SurfaceId kGround = -1;
+inline constexpr SurfaceId kAir = -2;
+
+enum class ShapeType { kBox, kCylinder, kPrism, kSphere };
+const char* toString(ShapeType t);
+
+/// One obstacle as the file states it; fields not used by its type keep their defaults.
+struct Obstacle {
+  ShapeType type = ShapeType::kBox;
+  Vec3 center = Vec3::Zero();  ///< box, sphere: 3-D centre; cylinder: (x, y) used, z unused
+  Vec3 size = Vec3::Zero();    ///< box: full extents along its own axes
+  double yaw_deg = 0.0;        ///< box only
+  double radius = 0.0;         ///< cylinder, sphere
+  double z_min = 0.0;          ///< cylinder, prism
+  double z_max = 0.0;          ///< cylinder, prism
+  std::vector<Vec2> polygon;   ///< prism: simple polygon, either orientation
+  bool top_rollable = false;   ///< box, cylinder, prism
+};
+
+struct WorldSpec {
+  Aabb bounds;
+  bool ground_rollable = true;
+  std::vector<Obstacle> obstacles;
+};
+
+struct TensegritySpec {
+  double rod_length = 0.8;
+  double open_face_apex_deg = 45.0;
+  std::vector<FaceNodes> takeoff_faces{{0, 9, 10}, {7, 9, 11}};
+  std::optional<Vec3> thrust_axis;  ///< with max_takeoff_tilt_deg, instead of takeoff_faces
+  double max_takeoff_tilt_deg = 0.0;
+  std::string primitives = "geometric";  ///< or a calibration file path, relative to the scenario
+  double roll_s = 1.0;
+  double clearance = 0.05;
+};
+
+struct AerialLimits {
+  double max_vel = 2.0;
+  double max_acc = 2.0;
+  double clearance = 0.2;
+  double max_flight_s = 180.0;
+};
+
+/// Relative energy units (docs/energy.md gives the derivation of the defaults).
+struct EnergyModel {
+  double roll_per_m = 1.0;
+  double fly_per_m = 3.0;
+  double climb_per_m = 2.0;
+  double takeoff = 10.0;
+  double landing = 5.0;
+};
+
+struct RobotSpec {
+  TensegritySpec tensegrity;
+  AerialLimits aerial;
+  EnergyModel energy;
+  bool can_roll = true;
+  bool can_fly = true;
+};
+
+enum class FaceRequirement { kAny, kTakeoff, kFace };
+
+struct StartSpec {
+  Vec2 position = Vec2::Zero();
+  SurfaceId on = kGround;
+  FaceNodes face{0, 4, 8};
+  double yaw_deg = 0.0;
+};
+
+struct GoalSpec {
+  Vec3 position = Vec3::Zero();  ///< z used only for a hover goal (on == kAir)
+  SurfaceId on = kGround;
+  double tolerance = 0.5;
+  FaceRequirement face_requirement = FaceRequirement::kAny;
+  FaceNodes face{0, 0, 0};  ///< when face_requirement == kFace
+};
+
+/// Where each field came from in its file (path like "world.obstacles[3].size[1]" -> 1-based line, column).
+struct SourceMap {
+  std::string file;
+  std::map<std::string, std::pair<int, int>> marks;
+  std::pair<int, int> find(const std::string& path) const;
+};
+
+struct Scenario {
+  std::string name;
+  WorldSpec world;
+  RobotSpec robot;
+  StartSpec start;
+  GoalSpec goal;
+  PlannerSettings planner;
+  std::string sha256;   ///< of the file's bytes, empty when built in code
+  std::string base_dir; ///< folder of the file, for relative paths (primitives)
+  SourceMap source;
+};
+
+}  // namespace tensegrone

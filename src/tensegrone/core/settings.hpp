@@ -1,0 +1,105 @@
+#pragma once
+// Planner settings with names and documented defaults (docs/scenario.md lists them).
+// Each struct's visit() names its fields, so io reads and writes them without knowing each one.
+#include <cstdint>
+#include <string>
+
+namespace tensegrone {
+
+/// Roadmap (paper Sec. 3, Alg. 1-5).
+struct RoadmapSettings {
+  int max_samples = 1500;          ///< N_max: samples drawn at most
+  double max_time_s = 0.5;         ///< t_max: safety net on top of the sample budget
+  double visibility_radius = 12.0; ///< delta: guards farther than this are not seen
+  double theta_local = 1.0;        ///< a sample this close to a rollable top is projected onto it
+  double uvd_delta_t = 0.1;        ///< UVD: step along the normalized paths
+  double uvd_delta_c = 0.1;        ///< UVD: step along each check line
+  int k_paths = 4;                 ///< guide paths kept per mode graph
+  template <class F>
+  void visit(F&& f) {
+    f("max_samples", max_samples);
+    f("max_time_s", max_time_s);
+    f("visibility_radius", visibility_radius);
+    f("theta_local", theta_local);
+    f("uvd_delta_t", uvd_delta_t);
+    f("uvd_delta_c", uvd_delta_c);
+    f("k_paths", k_paths);
+  }
+};
+
+/// Rolling legs (paper Sec. 4.2, Alg. 7-10).
+struct RollingSettings {
+  std::string planner = "sst";   ///< sst (the paper's two stages) | reference (exact best-first search)
+  int sst_iterations = 4000;     ///< N of Alg. 9
+  int lead_t = 3000;             ///< Alg. 7: iterations guided by the guide path
+  double guide_radius = 1.5;     ///< Alg. 7: r
+  double delta_bn = 0.6;         ///< best-near radius
+  double delta_s = 0.25;         ///< witness radius
+  double delta_e = 0.2;          ///< Alg. 8: propagation stop distance
+  double step_prop = 2.0;        ///< Alg. 8: Step_prop, the propagation target length
+  int max_steps = 6;             ///< Alg. 8: tLengthMax
+  int stage2_iterations = 3000;  ///< N of Alg. 10
+  double stage2_radius = 1.5;    ///< stage 2 starts within this of the target
+  double reference_resolution_m = 0.01;
+  double reference_resolution_deg = 1.0;
+  int reference_max_expansions = 400000;
+  template <class F>
+  void visit(F&& f) {
+    f("planner", planner);
+    f("sst_iterations", sst_iterations);
+    f("lead_t", lead_t);
+    f("guide_radius", guide_radius);
+    f("delta_bn", delta_bn);
+    f("delta_s", delta_s);
+    f("delta_e", delta_e);
+    f("step_prop", step_prop);
+    f("max_steps", max_steps);
+    f("stage2_iterations", stage2_iterations);
+    f("stage2_radius", stage2_radius);
+    f("reference_resolution_m", reference_resolution_m);
+    f("reference_resolution_deg", reference_resolution_deg);
+    f("reference_max_expansions", reference_max_expansions);
+  }
+};
+
+/// Aerial legs (paper Sec. 4.1, eq. 1-13, Alg. 6).
+struct AerialSettings {
+  double resolution = 0.2;       ///< voxel size of the leg's grid and ESDF
+  double esdf_margin = 2.0;      ///< the leg's ESDF box grows by this around its guide and ends
+  double epsilon1 = 1.5;         ///< eq. 4: weight of h1, distance to goal
+  double epsilon2 = 1.0;         ///< eq. 4: weight of h2, distance to the guide path
+  int astar_max_expansions = 200000;
+  double lambda_s = 1.0;         ///< eq. 11: smoothness
+  double lambda_c = 10.0;        ///< eq. 11: collision
+  double lambda_d = 1.0;         ///< eq. 11: feasibility
+  double d_min = 0.3;            ///< eq. 11: wanted ESDF margin beyond the inflated radius
+  std::string collision = "esdf";  ///< esdf | guided (no ESDF: pushes away along the A* path, Fig. 10b)
+  int optimizer_iterations = 200;
+  int time_reallocations = 8;
+  template <class F>
+  void visit(F&& f) {
+    f("resolution", resolution);
+    f("esdf_margin", esdf_margin);
+    f("epsilon1", epsilon1);
+    f("epsilon2", epsilon2);
+    f("astar_max_expansions", astar_max_expansions);
+    f("lambda_s", lambda_s);
+    f("lambda_c", lambda_c);
+    f("lambda_d", lambda_d);
+    f("d_min", d_min);
+    f("collision", collision);
+    f("optimizer_iterations", optimizer_iterations);
+    f("time_reallocations", time_reallocations);
+  }
+};
+
+/// The scenario's `planner` section.
+struct PlannerSettings {
+  std::uint64_t seed = 1;
+  double time_limit_s = 1.0;
+  RoadmapSettings roadmap;
+  RollingSettings rolling;
+  AerialSettings aerial;
+};
+
+}  // namespace tensegrone

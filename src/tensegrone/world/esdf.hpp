@@ -1,0 +1,52 @@
+#pragma once
+// Voxel occupancy rasterized from the exact shapes, and an exact Euclidean signed distance field by
+// the separable linear-time transform of Felzenszwalb and Huttenlocher.
+#include <cstdint>
+#include <vector>
+
+#include "tensegrone/core/math.hpp"
+
+namespace tensegrone::world {
+
+class World;
+
+/// A flat voxel buffer over a box: voxel (i, j, k) has its centre at origin + (i+0.5, j+0.5, k+0.5) res.
+class Esdf {
+ public:
+  Esdf() = default;
+  /// Rasterizes obstacles (a voxel is occupied when its centre lies inside an obstacle) over `region`
+  /// at `resolution`, then computes the signed distance of every voxel centre (metres; negative inside).
+  /// Ground and bounds are not obstacles here. @pre resolution > 0
+  Esdf(const World& world, const Aabb& region, double resolution);
+  /// From an occupancy buffer (x fastest, then y, then z), for tests and other sources.
+  static Esdf fromOccupancy(const Vec3& origin, double resolution, const Eigen::Vector3i& dims,
+                            const std::vector<std::uint8_t>& occupied);
+
+  const Eigen::Vector3i& dims() const { return dims_; }
+  const Vec3& origin() const { return origin_; }
+  double resolution() const { return res_; }
+  std::size_t voxelCount() const { return dist_.size(); }
+  std::size_t index(int i, int j, int k) const {
+    return (static_cast<std::size_t>(k) * dims_.y() + j) * dims_.x() + i;
+  }
+  bool inside(const Eigen::Vector3i& v) const {
+    return (v.array() >= 0).all() && (v.array() < dims_.array()).all();
+  }
+  Eigen::Vector3i voxelOf(const Vec3& p) const;
+  Vec3 centerOf(const Eigen::Vector3i& v) const;
+  bool occupied(const Eigen::Vector3i& v) const { return occ_[index(v.x(), v.y(), v.z())] != 0; }
+  /// Signed distance at a voxel centre.
+  double voxelDistance(const Eigen::Vector3i& v) const { return dist_[index(v.x(), v.y(), v.z())]; }
+  /// Trilinear interpolation of the distance (clamped to the grid) and its gradient.
+  double distance(const Vec3& p, Vec3* gradient = nullptr) const;
+
+ private:
+  void computeDistances();
+  Vec3 origin_ = Vec3::Zero();
+  double res_ = 1.0;
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint8_t> occ_;
+  std::vector<float> dist_;
+};
+
+}  // namespace tensegrone::world

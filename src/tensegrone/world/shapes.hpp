@@ -1,0 +1,30 @@
+#pragma once
+// Exact geometry of one obstacle: signed distance, closest point, bounds, top footprint.
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/scenario.hpp"
+
+namespace tensegrone::world {
+
+/// Signed distance (negative inside) from p to the obstacle's boundary, and the closest boundary point.
+struct DistanceResult {
+  double distance = 0.0;
+  Vec3 closest = Vec3::Zero();
+};
+
+/// @pre o is valid (positive sizes, simple polygon of >= 3 vertices, z_min < z_max).
+DistanceResult signedDistance(const Obstacle& o, const Vec3& p);
+
+/// Tight axis-aligned bounding box.
+Aabb boundingBox(const Obstacle& o);
+
+/// Height of the obstacle's flat top (box: centre.z + size.z/2; cylinder, prism: z_max; sphere: none, NaN).
+double topHeight(const Obstacle& o);
+
+/// Signed distance in the plane from xy to the top's footprint outline (negative inside the footprint).
+/// A sphere has no flat top: +infinity.
+double footprintSignedDistance(const Obstacle& o, const Vec2& xy);
+
+/// Area of the top's footprint (0 for a sphere).
+double footprintArea(const Obstacle& o);
+
+}  // namespace tensegrone::world

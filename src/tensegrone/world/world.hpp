@@ -1,0 +1,63 @@
+#pragma once
+// The world: obstacles with a spatial index, exact distance and segment queries, rollable surfaces.
+#include <memory>
+#include <vector>
+
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/scenario.hpp"
+
+namespace tensegrone::world {
+
+/// A rollable surface: the ground, or a component of rollable tops at one height whose footprints touch
+/// or overlap (labeled by the smallest obstacle index, shared/spec/scenario.md).
+struct Surface {
+  SurfaceId id = kGround;
+  double height = 0.0;
+  std::vector<int> obstacles;  ///< the tops it is made of (empty for the ground)
+  double area = 0.0;           ///< m^2 of footprint (ground: bounds minus what stands on it)
+  Aabb box;                    ///< xy extent (z = height)
+};
+
+class World {
+ public:
+  /// Builds the spatial index and labels the surface components.  @pre spec is valid.
+  explicit World(WorldSpec spec);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  const WorldSpec& spec() const;
+  const Aabb& bounds() const;
+  double groundHeight() const { return bounds().min.z(); }
+  const std::vector<Obstacle>& obstacles() const { return spec().obstacles; }
+
+  /// Exact signed distance to the nearest obstacle (ground and bounds not included); +inf without
+  /// obstacles. Obstacles of `ignore` (a surface component) are skipped. `nearest` receives its index.
+  double signedDistance(const Vec3& p, SurfaceId ignore = kAir, int* nearest = nullptr) const;
+  /// Like signedDistance but may stop early: the result is exact when < max_dist, else >= max_dist.
+  double signedDistanceUpTo(const Vec3& p, double max_dist, SurfaceId ignore = kAir) const;
+  /// True when every point of segment ab keeps `clearance` from every obstacle (not `ignore`'s).
+  bool segmentClear(const Vec3& a, const Vec3& b, double clearance, SurfaceId ignore = kAir) const;
+  /// Obstacle indices whose bounding boxes meet `box` (ascending), from the spatial index.
+  std::vector<int> obstaclesInBox(const Aabb& box) const;
+
+  /// The ground first (when rollable), then components in order of their smallest obstacle index.
+  const std::vector<Surface>& surfaces() const;
+  /// nullptr when `id` names no rollable surface.
+  const Surface* surface(SurfaceId id) const;
+  /// The component holding obstacle k's top, or kAir when that top is not rollable.
+  SurfaceId surfaceOfObstacle(int k) const;
+  /// True when xy lies in the surface's footprint (ground: inside the bounds).
+  bool onSurface(SurfaceId id, const Vec2& xy) const;
+  /// True when the whole disk of radius r at xy lies on the surface.
+  bool diskOnSurface(SurfaceId id, const Vec2& xy, double r) const;
+  /// The surface a point rests on: within `tol` of its height and in its footprint; kAir otherwise.
+  /// Tops win over the ground.
+  SurfaceId surfaceAt(const Vec3& p, double tol = 1e-6) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tensegrone::world

@@ -1,0 +1,27 @@
+#include "tensegrone/core/math.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tensegrone/core/scenario.hpp"
+
+namespace tensegrone {
+namespace {
+
+TEST(Math, WrapAngle) {
+  EXPECT_NEAR(wrapAngle(3 * kPi), kPi, 1e-12);
+  EXPECT_NEAR(wrapAngle(-kPi), kPi, 1e-12);
+  EXPECT_NEAR(wrapAngle(0.5), 0.5, 1e-15);
+  EXPECT_NEAR(wrapAngle(-2 * kPi - 0.25), -0.25, 1e-12);
+}
+
+TEST(SourceMap, FindsNearestAncestor) {
+  SourceMap m;
+  m.marks["world.obstacles[3]"] = {14, 7};
+  m.marks["world"] = {2, 1};
+  EXPECT_EQ(m.find("world.obstacles[3].size[1]"), std::make_pair(14, 7));
+  EXPECT_EQ(m.find("world.bounds"), std::make_pair(2, 1));
+  EXPECT_EQ(m.find("goal"), std::make_pair(0, 0));
+}
+
+}  // namespace
+}  // namespace tensegrone
