@@ -44,6 +44,8 @@ tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
 tensegrone_module(verify DEPS core world tensegrity)
 tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 tensegrone_module(viz DEPS core world tensegrity io)
+# Scenario suites of shared/design/targets.md (tensegrone generate): checked with verify's scenario rules.
+tensegrone_module(generate DEPS core world tensegrity verify)
 
 add_library(tensegrone INTERFACE)
 target_link_libraries(tensegrone INTERFACE ${TENSEGRONE_MODULES})
