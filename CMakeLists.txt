@@ -58,6 +58,9 @@ target_compile_options(tensegrone_cli PRIVATE ${TENSEGRONE_WARNINGS})
 target_compile_definitions(tensegrone_cli PRIVATE TENSEGRONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tensegrone_cli PRIVATE tensegrone CLI11::CLI11 nlohmann_json::nlohmann_json)
 
+# The viewer's JavaScript bundle (three.js from npm) is made at build time; viewer/viewer.cmake owns that.
+include(viewer/viewer.cmake OPTIONAL)
+
 if(TENSEGRONE_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages tensegrone builds, tests and benchmarks with.
 # Idempotent and non-interactive; run as root (or with sudo available).
 #   scripts/install-deps.sh            build + test dependencies
-#   scripts/install-deps.sh --viewer   also Chromium (viewer end-to-end test) and Node/npm if missing
+#   scripts/install-deps.sh --viewer   also Chromium (viewer end-to-end test)
+# Node.js and npm (to bundle the viewer's three.js at build time) come from Debian only when npm is missing.
 #   scripts/install-deps.sh --peers    also OMPL (peer benchmarks)
 set -euo pipefail
 
@@ -16,7 +17,7 @@ for arg in "$@"; do
     *) echo "install-deps.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done
-if [[ " $* " == *" --viewer "* ]] && ! command -v npm >/dev/null 2>&1; then
+if ! command -v npm >/dev/null 2>&1; then
   packages+=(nodejs npm)
 fi
 
