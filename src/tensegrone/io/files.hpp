@@ -1,0 +1,15 @@
+#pragma once
+// Reading and writing whole files safely (shared by every reader and writer in io and the CLI).
+#include <cstddef>
+#include <string>
+
+namespace tensegrone::io {
+
+/// Writes `text` to `path` atomically: a temporary file beside it, flushed, then renamed over it, so
+/// an existing file is never left half written. @throws InputError when it cannot be written.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+/// Reads a whole file. @throws InputError when it cannot be read or exceeds `max_bytes`.
+std::string readFile(const std::string& path, std::size_t max_bytes = std::size_t{64} << 20);
+
+}  // namespace tensegrone::io
