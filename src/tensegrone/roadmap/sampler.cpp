@@ -1,0 +1,49 @@
+#include "tensegrone/roadmap/sampler.hpp"
+
+#include <cmath>
+
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::roadmap {
+namespace {
+
+// A uniform point of the disk of radius r, by rejection from its square (no trigonometry, so the
+// stream of draws is the same on every build).
+Vec2 uniformInDisk(Rng& rng, double r) {
+  for (;;) {
+    const Vec2 d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    if (d.squaredNorm() <= 1.0) return r * d;
+  }
+}
+
+bool nearBox(const Aabb& box, const Vec2& xy, double margin) {
+  return xy.x() >= box.min.x() - margin && xy.x() <= box.max.x() + margin &&
+         xy.y() >= box.min.y() - margin && xy.y() <= box.max.y() + margin;
+}
+
+}  // namespace
+
+LabeledSampler::LabeledSampler(const ModeVisibility& visibility, double theta_local)
+    : visibility_(visibility), theta_local_(theta_local) {}
+
+// Alg. 1, lines 3-16.
+void LabeledSampler::draw(Rng& rng, std::vector<LabeledSample>& out) const {
+  const world::World& world = visibility_.world();
+  const Aabb& b = world.bounds();
+  const Vec3 p(rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
+               rng.uniform(b.min.z(), b.max.z()));
+  const RoadmapQuery& query = visibility_.query();
+  if (query.can_roll) {
+    for (const world::Surface& s : world.surfaces()) {
+      const double above = p.z() - s.height;
+      if (above < 0.0 || above >= theta_local_) continue;
+      if (!nearBox(s.box, p.head<2>(), theta_local_)) continue;        // no offset could reach it
+      const Vec2 xy = p.head<2>() + uniformInDisk(rng, theta_local_);  // planeProj, line 7
+      const Vec3 q(xy.x(), xy.y(), s.height + query.centre_height);
+      if (visibility_.surfaceFree(s.id, q)) out.push_back({q, s.id});  // lines 8-10
+    }
+  }
+  if (query.can_fly && visibility_.airFree(p)) out.push_back({p, kAir});  // lines 13-15
+}
+
+}  // namespace tensegrone::roadmap

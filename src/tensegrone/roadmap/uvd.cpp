@@ -1,0 +1,44 @@
+#include "tensegrone/roadmap/uvd.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tensegrone::roadmap {
+namespace {
+
+// Number of steps of size `delta` that cover [0, 1] (at least one).
+int stepsOf(double delta) { return std::max(1, static_cast<int>(std::ceil(1.0 / delta - 1e-9))); }
+
+}  // namespace
+
+Vec3 pointAtFraction(const Polyline& polyline, double s) {
+  const double total = polylineLength(polyline);
+  if (total <= 0.0 || polyline.size() == 1) return polyline.front();
+  double remaining = std::clamp(s, 0.0, 1.0) * total;
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    const double piece = (polyline[i] - polyline[i - 1]).norm();
+    if (remaining <= piece && piece > 0.0) {
+      return polyline[i - 1] + (polyline[i] - polyline[i - 1]) * (remaining / piece);
+    }
+    remaining -= piece;
+  }
+  return polyline.back();
+}
+
+// Alg. 4 (UVD Able), lines 6-13.
+bool uvdDeformable(const Polyline& path1, const Polyline& path2,
+                   const std::function<bool(const Vec3&)>& free, double delta_t, double delta_c) {
+  const int nt = stepsOf(delta_t);
+  const int nc = stepsOf(delta_c);
+  for (int i = 0; i <= nt; ++i) {
+    const double t = static_cast<double>(i) / nt;
+    const Vec3 a = pointAtFraction(path1, t);
+    const Vec3 b = pointAtFraction(path2, t);
+    for (int j = 0; j <= nc; ++j) {
+      if (!free(a + (b - a) * (static_cast<double>(j) / nc))) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace tensegrone::roadmap

@@ -1,0 +1,65 @@
+#pragma once
+// Visibility per mode (paper Sec. 3): which straight links the robot can travel between two labeled
+// configurations, and what they cost by the energy model.
+#include <optional>
+#include <vector>
+
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/roadmap/roadmap.hpp"
+
+namespace tensegrone::roadmap {
+
+using Polyline = std::vector<Vec3>;
+
+/// A roll link stays on one surface; a fly link joins two air configurations; a takeoff link
+/// climbs vertically from a surface and flies on to an air configuration; a landing link reverses
+/// it.
+enum class LinkKind { kRoll, kFly, kTakeoff, kLanding };
+
+struct Link {
+  LinkKind kind = LinkKind::kRoll;
+  Polyline polyline;  ///< from the first configuration to the second
+};
+
+/// Energy of travelling `polyline` in order as `kind` (Sec. 3 edge costs): rolling and flying per
+/// metre, climbing per metre of rise in flight, one takeoff or landing per switch.
+double travelCost(LinkKind kind, const Polyline& polyline, const EnergyModel& energy);
+/// The same link travelled backwards (a takeoff becomes a landing).
+Link reversed(const Link& link);
+double polylineLength(const Polyline& polyline);
+
+class ModeVisibility {
+ public:
+  /// Keeps references: `world` and `query` must outlive this object.
+  ModeVisibility(const world::World& world, const RoadmapQuery& query);
+
+  /// Body-centre height of a configuration resting on `surface`.
+  double restingZ(SurfaceId surface) const;
+  /// The body sphere plus aerial clearance is clear of obstacles, the ground and the bounds.
+  bool airFree(const Vec3& p) const;
+  /// Resting on `surface` at p: footprint disk supported, body clear (its support ignored), in
+  /// bounds.
+  bool surfaceFree(SurfaceId surface, const Vec3& p) const;
+  bool free(const Vec3& p, SurfaceId label) const;
+  /// The link from (a, la) to (b, lb) when the robot can travel it, else nothing.
+  std::optional<Link> link(const Vec3& a, SurfaceId la, const Vec3& b, SurfaceId lb) const;
+  /// The looser point test of the UVD check lines (Alg. 4): the body sphere clear of obstacles,
+  /// ignoring a surface right below (within the climb corridor), and supported when resting.
+  bool deformationFree(const Vec3& p) const;
+
+  double airRadius() const { return query_.body_radius + query_.aerial_clearance; }
+  const RoadmapQuery& query() const { return query_; }
+  const world::World& world() const { return world_; }
+
+ private:
+  bool horizontallyInBounds(const Vec3& p) const;
+  bool rollVisible(SurfaceId surface, const Vec3& a, const Vec3& b) const;
+  bool airSegmentClear(const Vec3& a, const Vec3& b) const;
+  std::optional<Link> takeoff(const Vec3& s, SurfaceId support, const Vec3& air) const;
+
+  const world::World& world_;
+  const RoadmapQuery& query_;
+};
+
+}  // namespace tensegrone::roadmap

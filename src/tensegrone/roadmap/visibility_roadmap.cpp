@@ -1,0 +1,254 @@
+#include "tensegrone/roadmap/visibility_roadmap.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <nanoflann.hpp>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "tensegrone/roadmap/sampler.hpp"
+#include "tensegrone/roadmap/uvd.hpp"
+
+namespace tensegrone::roadmap {
+namespace {
+
+/// Guard positions as a nanoflann dataset (1.4 API).
+struct GuardCloud {
+  std::vector<Vec3> points;
+  std::size_t kdtree_get_point_count() const { return points.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][dim]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, GuardCloud>,
+                                                   GuardCloud, 3, std::uint32_t>;
+
+/// Radius queries over a growing set of guards: a nanoflann tree over the first guards, rebuilt
+/// when the guards added since outnumber half of it, plus a scan of those recent guards.
+class GuardIndex {
+ public:
+  void add(const Vec3& p) {
+    cloud_.points.push_back(p);
+    const std::size_t recent = cloud_.points.size() - indexed_;
+    if (recent > std::max<std::size_t>(16, indexed_ / 2)) rebuild();
+  }
+  /// (guard, squared distance) within radius r, nearest first, ties by guard number.
+  std::vector<std::pair<std::uint32_t, double>> within(const Vec3& q, double r) const {
+    std::vector<std::pair<std::uint32_t, double>> found;
+    if (tree_) {
+      nanoflann::RadiusResultSet<double, std::uint32_t> result(r * r, found);
+      tree_->findNeighbors(result, q.data(), nanoflann::SearchParams());
+    }
+    for (std::size_t i = indexed_; i < cloud_.points.size(); ++i) {
+      const double d2 = (cloud_.points[i] - q).squaredNorm();
+      if (d2 <= r * r) found.emplace_back(static_cast<std::uint32_t>(i), d2);
+    }
+    std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
+      return x.second != y.second ? x.second < y.second : x.first < y.first;
+    });
+    return found;
+  }
+
+ private:
+  void rebuild() {
+    indexed_ = cloud_.points.size();
+    tree_ = std::make_unique<KdTree>(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree_->buildIndex();
+  }
+  GuardCloud cloud_;
+  std::unique_ptr<KdTree> tree_;
+  std::size_t indexed_ = 0;
+};
+
+/// A guard the sample sees, with the link from the sample to it.
+struct VisibleGuard {
+  int node = 0;
+  double distance = 0.0;
+  Link link;
+};
+
+/// One bridge between two guards a < b through `node`, with its local path a -> node -> b.
+struct BridgeRecord {
+  int node = 0;
+  int a = 0;
+  int b = 0;
+  Link to_node;    ///< a -> node
+  Link from_node;  ///< node -> b
+  Polyline path;
+  double length = 0.0;
+};
+
+Polyline joined(const Polyline& first, const Polyline& second) {
+  Polyline path = first;
+  path.insert(path.end(), second.begin() + 1, second.end());
+  return path;
+}
+
+class RoadmapBuilder {
+ public:
+  RoadmapBuilder(const ModeVisibility& visibility, const RoadmapSettings& settings)
+      : visibility_(visibility), settings_(settings) {}
+
+  void addGuard(const Vec3& position, SurfaceId label) {
+    guards_.push_back(addNode(position, label, NodeKind::kGuard));
+    index_.add(position);
+  }
+
+  // Alg. 2 (visual node determination) for one sample, then Alg. 3 for a bridge candidate.
+  void process(const LabeledSample& q) {
+    const std::vector<VisibleGuard> visible = visibleGuards(q);
+    const auto same = std::find_if(visible.begin(), visible.end(), [&](const VisibleGuard& g) {
+      return nodes_[g.node].label == q.label;
+    });
+    if (same == visible.end()) {
+      addGuard(q.position, q.label);
+      return;
+    }
+    if (visible.size() < 2) return;
+    int q_node = -1;
+    for (const VisibleGuard& other : visible) {
+      if (other.node != same->node) updateBridge(q, *same, other, q_node);
+    }
+  }
+
+  Roadmap finish() const;
+
+ private:
+  int addNode(const Vec3& position, SurfaceId label, NodeKind kind) {
+    nodes_.push_back({position, label, kind});
+    return static_cast<int>(nodes_.size() - 1);
+  }
+
+  // Guards within the visibility radius that the sample can travel to, nearest first.
+  std::vector<VisibleGuard> visibleGuards(const LabeledSample& q) const {
+    std::vector<VisibleGuard> visible;
+    for (const auto& [i, d2] : index_.within(q.position, settings_.visibility_radius)) {
+      const int node = guards_[i];
+      auto link = visibility_.link(q.position, q.label, nodes_[node].position, nodes_[node].label);
+      if (link) visible.push_back({node, std::sqrt(d2), std::move(*link)});
+    }
+    return visible;
+  }
+
+  // Alg. 3 (bridge node update) for the pair (nearest same-space guard, other guard).
+  void updateBridge(const LabeledSample& q, const VisibleGuard& same, const VisibleGuard& other,
+                    int& q_node) {
+    BridgeRecord candidate;
+    candidate.a = std::min(same.node, other.node);
+    candidate.b = std::max(same.node, other.node);
+    const VisibleGuard& to_a = same.node == candidate.a ? same : other;
+    const VisibleGuard& to_b = same.node == candidate.a ? other : same;
+    candidate.to_node = reversed(to_a.link);
+    candidate.from_node = to_b.link;
+    candidate.path = joined(candidate.to_node.polyline, candidate.from_node.polyline);
+    candidate.length = polylineLength(candidate.path);
+    std::vector<int>& shared = bridges_by_pair_[{candidate.a, candidate.b}];
+    for (int r : shared) {
+      BridgeRecord& existing = records_[r];
+      if (nodes_[existing.node].label != q.label) continue;  // Alg. 4, line 2: not the same type
+      if (!deformable(candidate.path, existing.path)) continue;
+      if (candidate.length < existing.length) {  // Alg. 3, lines 10-11: keep the shorter bridge
+        candidate.node = nodeOf(q, q_node);
+        existing = candidate;
+      }
+      return;
+    }
+    candidate.node = nodeOf(q, q_node);
+    shared.push_back(static_cast<int>(records_.size()));
+    records_.push_back(std::move(candidate));
+  }
+
+  bool deformable(const Polyline& p1, const Polyline& p2) const {
+    const auto free = [this](const Vec3& p) { return visibility_.deformationFree(p); };
+    return uvdDeformable(p1, p2, free, settings_.uvd_delta_t, settings_.uvd_delta_c);
+  }
+
+  int nodeOf(const LabeledSample& q, int& q_node) {
+    if (q_node < 0) q_node = addNode(q.position, q.label, NodeKind::kBridge);
+    return q_node;
+  }
+
+  const ModeVisibility& visibility_;
+  const RoadmapSettings& settings_;
+  GuardIndex index_;
+  std::vector<RoadmapNode> nodes_;
+  std::vector<int> guards_;  ///< node index of each point of cloud_
+  std::vector<BridgeRecord> records_;
+  std::map<std::pair<int, int>, std::vector<int>> bridges_by_pair_;
+};
+
+RoadmapEdge makeEdge(int a, int b, const Link& link, const EnergyModel& energy) {
+  RoadmapEdge e;
+  e.a = a;
+  e.b = b;
+  e.mode = link.kind == LinkKind::kRoll ? Mode::kRoll : Mode::kFly;
+  e.polyline = link.polyline;
+  e.cost = travelCost(link.kind, link.polyline, energy);
+  const Link back = reversed(link);
+  e.reverse_cost = travelCost(back.kind, back.polyline, energy);
+  return e;
+}
+
+// Keeps the guards and the bridges that still connect a pair, renumbered in creation order.
+Roadmap RoadmapBuilder::finish() const {
+  std::vector<int> renumber(nodes_.size(), -1);
+  for (int g : guards_) renumber[g] = 0;
+  for (const BridgeRecord& r : records_) renumber[r.node] = 0;
+  Roadmap out;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (renumber[i] < 0) continue;
+    renumber[i] = static_cast<int>(out.nodes.size());
+    out.nodes.push_back(nodes_[i]);
+  }
+  const EnergyModel& energy = visibility_.query().energy;
+  std::set<std::pair<int, int>> seen;
+  const auto add = [&](int a, int b, const Link& link) {
+    if (!seen.insert({std::min(a, b), std::max(a, b)}).second) return;
+    out.edges.push_back(makeEdge(renumber[a], renumber[b], link, energy));
+  };
+  for (const BridgeRecord& r : records_) {
+    add(r.a, r.node, r.to_node);
+    add(r.node, r.b, r.from_node);
+  }
+  return out;
+}
+
+const char* stoppedBy(StopReason reason) {
+  return reason == StopReason::kStopRequested ? "stop" : "deadline";
+}
+
+}  // namespace
+
+// Alg. 5 (probabilistic roadmap), sampling by Alg. 1.
+Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSettings& settings,
+                               Rng& rng, const Termination& termination) {
+  const RoadmapQuery& query = visibility.query();
+  RoadmapBuilder builder(visibility, settings);
+  builder.addGuard(query.start, query.start_surface);
+  builder.addGuard(query.goal, query.goal_surface);
+  const Termination t_max = Termination::afterSeconds(settings.max_time_s);
+  const LabeledSampler sampler(visibility, settings.theta_local);
+  std::vector<LabeledSample> samples;
+  int draws = 0;
+  std::string stopped_by = "budget";
+  for (; draws < settings.max_samples; ++draws) {
+    if (termination.expired() || t_max.expired()) {
+      stopped_by = stoppedBy(termination.expired() ? termination.reason() : t_max.reason());
+      break;
+    }
+    samples.clear();
+    sampler.draw(rng, samples);
+    for (const LabeledSample& q : samples) builder.process(q);
+  }
+  Roadmap roadmap = builder.finish();
+  roadmap.samples = draws;
+  roadmap.stopped_by = stopped_by;
+  return roadmap;
+}
+
+}  // namespace tensegrone::roadmap

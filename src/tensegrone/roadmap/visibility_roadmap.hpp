@@ -1,0 +1,23 @@
+#pragma once
+// The visibility roadmap of guards and bridges (paper Alg. 2, 3 and 5).
+#include "tensegrone/core/guide_path.hpp"
+#include "tensegrone/core/random.hpp"
+#include "tensegrone/core/settings.hpp"
+#include "tensegrone/core/termination.hpp"
+#include "tensegrone/roadmap/visibility.hpp"
+
+namespace tensegrone::roadmap {
+
+/// Alg. 5: the start and goal become guards; then, for at most settings.max_samples draws of the
+/// labeled sampler (Alg. 1) and while neither `termination` nor settings.max_time_s expires, each
+/// sample that sees no guard of its own space within settings.visibility_radius becomes a guard
+/// (Alg. 2), and one that sees two or more guards is offered as a bridge between its nearest
+/// same-space guard and each other one (Alg. 3): it is kept unless an existing bridge of the same
+/// label between the same two guards is in its deformation class (Alg. 4), in which case the
+/// shorter of the two stays. Edges join each bridge to the guards it connects.
+/// Returns nodes (0 start, 1 goal), edges with their links and costs in both directions, the draws
+/// made (samples) and why sampling stopped; no guide paths.
+Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSettings& settings,
+                               Rng& rng, const Termination& termination);
+
+}  // namespace tensegrone::roadmap
