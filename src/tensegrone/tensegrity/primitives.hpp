@@ -1,0 +1,99 @@
+#pragma once
+// The motion-primitive library U = {u_DL, u_LD, u_LL, u_DLD} (paper Sec. 4.2.1, eq. 14; Sec. 6):
+// each primitive is a sequence of roll kinds; from a given face it has concrete instances (which
+// neighbour to roll to), each with its outcome in the contact face's frame. Outcomes are derived
+// from the geometry by default or loaded from a calibration file (docs/primitives.md).
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/pose.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+
+namespace tensegrone {
+
+/// A resting state on a plane: the centre's projection, the pose's yaw (scenario.md) and the face.
+struct PlanarState {
+  Vec2 xy = Vec2::Zero();
+  double yaw = 0.0;
+  int face = 0;
+};
+
+/// One directed roll's outcome in the from-face's frame (origin at the centre's projection, x along
+/// the yaw direction, y to its left seen from above).
+struct RollOutcome {
+  int from = -1;
+  int to = -1;
+  Vec2 displacement = Vec2::Zero();
+  double heading_change = 0.0;  ///< rad: yaw after minus yaw before, wrapped
+  double duration_s = 1.0;
+  double energy = 0.0;  ///< relative units; geometric default: the centre's ground travel in m
+};
+
+/// A primitive: a named sequence of roll kinds, e.g. "DLD" = closed -> open -> closed.
+struct Primitive {
+  std::string name;
+  std::vector<RollKind> kinds;
+};
+
+/// One primitive applied from one face through specific neighbours: its composed outcome.
+struct Control {
+  int primitive = 0;                 ///< index into PrimitiveLibrary::primitives()
+  std::vector<int> faces;            ///< the faces rolled onto, in order (the last is the end face)
+  Vec2 displacement = Vec2::Zero();  ///< in the start face's frame
+  double heading_change = 0.0;
+  double duration_s = 0.0;
+  double energy = 0.0;
+  double travel = 0.0;  ///< sum of the centre's ground travel over the rolls
+};
+
+class PrimitiveLibrary {
+ public:
+  /// The paper's four primitives with outcomes of the exact rolls of `t`; each roll lasts roll_s.
+  static PrimitiveLibrary geometric(const Tensegrity& t, double roll_s = 1.0);
+  /// Parses a calibration document (JSON, docs/primitives.md); `source` names it in errors.
+  /// @throws InputError on any fault.
+  static PrimitiveLibrary fromJson(const Tensegrity& t, const std::string& text, double roll_s,
+                                   const std::string& source = "primitives");
+  /// Reads a calibration file. @throws InputError when unreadable or faulty.
+  static PrimitiveLibrary fromFile(const Tensegrity& t, const std::string& path, double roll_s);
+  /// "geometric" gives geometric(); anything else is a calibration file path (relative paths are
+  /// taken relative to base_dir).
+  static PrimitiveLibrary fromSpec(const Tensegrity& t, const TensegritySpec& spec,
+                                   const std::string& base_dir = "");
+  /// A calibration document holding every roll's outcome (fromJson reads it back).
+  std::string toJson() const;
+
+  bool calibrated() const { return calibrated_; }
+  const std::vector<Primitive>& primitives() const { return primitives_; }
+  /// The outcome of the roll from -> to. @pre the faces are adjacent.
+  const RollOutcome& outcome(int from, int to) const;
+  /// Every instance of every primitive applicable from `face`, in a fixed order.
+  const std::vector<Control>& controls(int face) const { return controls_[face]; }
+
+  /// The state after one roll (the library's outcome composed in the state's frame).
+  PlanarState apply(const PlanarState& s, int to_face) const;
+  /// The state after a whole control.
+  PlanarState apply(const PlanarState& s, const Control& c) const;
+  /// Largest centre travel of any single roll (for bounds and heuristics).
+  double maxRollTravel() const;
+
+ private:
+  PrimitiveLibrary() = default;
+  void buildControls(const Tensegrity& t);
+  int slot(int from, int to) const;
+
+  bool calibrated_ = false;
+  std::vector<Primitive> primitives_;
+  std::vector<RollOutcome> outcomes_;  ///< 60, ordered like Tensegrity::rolls()
+  std::vector<std::array<int, 3>> neighbour_faces_;
+  std::vector<std::vector<Control>> controls_;
+  std::vector<FaceNodes> faces_;
+};
+
+/// A state's resting pose (the inverse of planarState).
+Pose poseOf(const Tensegrity& t, const PlanarState& s, SurfaceId surface, double height);
+/// The planar state of a resting pose.
+PlanarState planarState(const Tensegrity& t, const Pose& p);
+
+}  // namespace tensegrone
