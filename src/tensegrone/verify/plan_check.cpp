@@ -307,7 +307,8 @@ class Checker {
   bool bodyClear(const Nodes& w, SurfaceId support, std::string* why) const {
     const Aabb& bounds = world_.bounds();
     for (const auto& p : w) {
-      if (!bounds.contains(p)) {
+      if ((p.array() < bounds.min.array() - opt_.tol_m).any() ||
+          (p.array() > bounds.max.array() + opt_.tol_m).any()) {
         *why = "the body leaves the bounds";
         return false;
       }

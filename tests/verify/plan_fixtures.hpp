@@ -1,0 +1,91 @@
+#pragma once
+// Small hand-built plans for the verifier's tests, made from exact rolls and explicit B-splines.
+#include <vector>
+
+#include "tensegrone/core/plan.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/verify/plan_check.hpp"
+
+namespace tensegrone::testing {
+
+/// A 20 x 20 x 6 m world, ground rollable, one box of 2 x 2 x 2 m at (10, 10) with a rollable top.
+///
+///   y 20 +--------------------+
+///        |                    |
+///        |        [B]         |   B: box 0, top at z = 2
+///        |                    |
+///      0 +S-------------------+ x 20   S: start (2, 2) on face (0, 9, 10)
+inline Scenario smallScenario() {
+  Scenario sc;
+  sc.name = "verify-fixture";
+  sc.world.bounds = Aabb{Vec3(0, 0, 0), Vec3(20, 20, 6)};
+  Obstacle box;
+  box.type = ShapeType::kBox;
+  box.center = Vec3(10, 10, 1);
+  box.size = Vec3(2, 2, 2);
+  box.top_rollable = true;
+  sc.world.obstacles.push_back(box);
+  sc.start.position = Vec2(2, 2);
+  sc.start.face = {0, 9, 10};
+  sc.goal.position = Vec3(12, 2, 0);
+  sc.goal.tolerance = 30.0;
+  return sc;
+}
+
+inline Quat canonical(Quat q) {
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  return q;
+}
+
+inline RobotSummary robotOf(const Scenario& sc, const Tensegrity& g) {
+  RobotSummary r;
+  r.rod_length = sc.robot.tensegrity.rod_length;
+  r.open_face_apex_deg = sc.robot.tensegrity.open_face_apex_deg;
+  r.nodes_body.assign(g.nodesBody().begin(), g.nodesBody().end());
+  r.takeoff_faces = g.takeoffFaces(sc.robot.tensegrity);
+  r.bounding_radius = g.boundingRadius();
+  return r;
+}
+
+/// Rolls `n` times from `pose`, each time onto the neighbour whose roll heads most along +x.
+inline RollSegment rollEast(const Tensegrity& g, Pose pose, int n, double t0, double roll_s) {
+  RollSegment seg;
+  seg.on = pose.surface;
+  seg.steps.push_back({t0, "start", pose.face, pose.center, canonical(pose.rotation)});
+  for (int k = 0; k < n; ++k) {
+    const int from = g.faceIndex(pose.face);
+    Pose best;
+    double best_x = -1e9;
+    for (const auto& nb : g.neighbours(from)) {
+      const Pose p = g.roll(pose, nb.face);
+      if (p.center.x() > best_x) {
+        best_x = p.center.x();
+        best = p;
+      }
+    }
+    pose = best;
+    seg.steps.push_back({t0 + k * roll_s, "u", pose.face, pose.center, canonical(pose.rotation)});
+  }
+  return seg;
+}
+
+/// A flight straight up, across and down: resting ends, vertical climb and descent.
+inline FlySegment hop(const Vec3& from, const Vec3& to, double top_z, double dt) {
+  FlySegment f;
+  f.knot_interval_s = dt;
+  const Vec3 up(from.x(), from.y(), top_z), down(to.x(), to.y(), top_z);
+  f.control_points = {from, from, from, (from + up) / 2, up, down, (to + down) / 2, to, to, to};
+  const double T = verify::flightDuration(f);
+  for (int i = 0; i <= static_cast<int>(std::ceil(T / 0.05)); ++i) {
+    const double t = std::min(T, i * 0.05);
+    f.samples.push_back({t, verify::evalUniformBspline(f.control_points, 3, dt, t, 0),
+                         verify::evalUniformBspline(f.control_points, 3, dt, t, 1),
+                         verify::evalUniformBspline(f.control_points, 3, dt, t, 2)});
+    if (t == T) break;
+  }
+  return f;
+}
+
+}  // namespace tensegrone::testing
