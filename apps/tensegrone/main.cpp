@@ -23,7 +23,8 @@ bool registerCommand(Command c) {
 
 int main(int argc, char** argv) {
   using namespace tensegrone;
-  CLI::App app{"tensegrone: joint terrestrial-aerial planning for a rolling, flying tensegrity robot"};
+  CLI::App app{
+      "tensegrone: joint terrestrial-aerial planning for a rolling, flying tensegrity robot"};
   app.set_version_flag("--version", std::string("tensegrone ") + TENSEGRONE_VERSION);
   app.require_subcommand(1);
   auto& cmds = cli::commands();

@@ -9,7 +9,8 @@ namespace tensegrone {
 /// The CLI's exit codes (README, shared/spec/plan.md).
 enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2, kExitNoPlan = 3 };
 
-/// One fault in an input file: `FILE:LINE:COLUMN: PATH: message` (line and column 1-based, 0 = unknown).
+/// One fault in an input file: `FILE:LINE:COLUMN: PATH: message` (line and column 1-based, 0 =
+/// unknown).
 struct Fault {
   std::string file;
   int line = 0;

@@ -24,7 +24,7 @@ struct GuideLeg {
 struct GuidePath {
   std::string graph;  ///< "joint", "ground" or "air": the mode graph it was found in
   std::vector<GuideLeg> legs;
-  double cost = 0.0;  ///< energy by the robot's model (Sec. 3 edge costs)
+  double cost = 0.0;       ///< energy by the robot's model (Sec. 3 edge costs)
   std::vector<int> nodes;  ///< roadmap node indices along the path (start first)
 };
 
@@ -38,9 +38,9 @@ struct RoadmapNode {
 struct RoadmapEdge {
   int a = 0;
   int b = 0;
-  double cost = 0.0;           ///< energy from a to b
-  double reverse_cost = 0.0;   ///< energy from b to a (takeoff, landing and climb are not symmetric)
-  Mode mode = Mode::kRoll;     ///< kFly for air-air, takeoff and landing links
+  double cost = 0.0;          ///< energy from a to b
+  double reverse_cost = 0.0;  ///< energy from b to a (takeoff, landing and climb are not symmetric)
+  Mode mode = Mode::kRoll;    ///< kFly for air-air, takeoff and landing links
   std::vector<Vec3> polyline;  ///< from a to b (a takeoff link climbs vertically first)
 };
 struct Roadmap {
@@ -49,8 +49,8 @@ struct Roadmap {
   std::vector<GuidePath> guide_paths;  ///< all graphs' paths, cheapest first
   int samples = 0;
   double build_ms = 0.0;
-  double search_ms = 0.0;              ///< guide-path search part of build_ms
-  std::string stopped_by = "budget";   ///< budget | deadline | stop (why sampling ended)
+  double search_ms = 0.0;             ///< guide-path search part of build_ms
+  std::string stopped_by = "budget";  ///< budget | deadline | stop (why sampling ended)
 };
 
 }  // namespace tensegrone

@@ -1,6 +1,6 @@
 #pragma once
-// The scenario as plain data (shared/spec/scenario.md): world, robot, start, goal, planner settings.
-// io reads and writes it; every later stage only reads it.
+// The scenario as plain data (shared/spec/scenario.md): world, robot, start, goal, planner
+// settings. io reads and writes it; every later stage only reads it.
 #include <map>
 #include <optional>
 #include <string>
@@ -11,7 +11,8 @@
 
 namespace tensegrone {
 
-/// A surface: the ground, a component of rollable tops (named by its smallest obstacle index), or air.
+/// A surface: the ground, a component of rollable tops (named by its smallest obstacle index), or
+/// air.
 using SurfaceId = int;
 inline constexpr SurfaceId kGround = -1;
 inline constexpr SurfaceId kAir = -2;
@@ -90,7 +91,8 @@ struct GoalSpec {
   FaceNodes face{0, 0, 0};  ///< when face_requirement == kFace
 };
 
-/// Where each field came from in its file (path like "world.obstacles[3].size[1]" -> 1-based line, column).
+/// Where each field came from in its file (path like "world.obstacles[3].size[1]" -> 1-based line,
+/// column).
 struct SourceMap {
   std::string file;
   std::map<std::string, std::pair<int, int>> marks;
@@ -104,8 +106,8 @@ struct Scenario {
   StartSpec start;
   GoalSpec goal;
   PlannerSettings planner;
-  std::string sha256;   ///< of the file's bytes, empty when built in code
-  std::string base_dir; ///< folder of the file, for relative paths (primitives)
+  std::string sha256;    ///< of the file's bytes, empty when built in code
+  std::string base_dir;  ///< folder of the file, for relative paths (primitives)
   SourceMap source;
 };
 

@@ -8,13 +8,13 @@ namespace tensegrone {
 
 /// Roadmap (paper Sec. 3, Alg. 1-5).
 struct RoadmapSettings {
-  int max_samples = 1500;          ///< N_max: samples drawn at most
-  double max_time_s = 0.5;         ///< t_max: safety net on top of the sample budget
-  double visibility_radius = 12.0; ///< delta: guards farther than this are not seen
-  double theta_local = 1.0;        ///< a sample this close to a rollable top is projected onto it
-  double uvd_delta_t = 0.1;        ///< UVD: step along the normalized paths
-  double uvd_delta_c = 0.1;        ///< UVD: step along each check line
-  int k_paths = 4;                 ///< guide paths kept per mode graph
+  int max_samples = 1500;           ///< N_max: samples drawn at most
+  double max_time_s = 0.5;          ///< t_max: safety net on top of the sample budget
+  double visibility_radius = 12.0;  ///< delta: guards farther than this are not seen
+  double theta_local = 1.0;         ///< a sample this close to a rollable top is projected onto it
+  double uvd_delta_t = 0.1;         ///< UVD: step along the normalized paths
+  double uvd_delta_c = 0.1;         ///< UVD: step along each check line
+  int k_paths = 4;                  ///< guide paths kept per mode graph
   template <class F>
   void visit(F&& f) {
     f("max_samples", max_samples);
@@ -29,7 +29,8 @@ struct RoadmapSettings {
 
 /// Rolling legs (paper Sec. 4.2, Alg. 7-10).
 struct RollingSettings {
-  std::string planner = "sst";   ///< sst (the paper's two stages) | reference (exact best-first search)
+  std::string planner =
+      "sst";  ///< sst (the paper's two stages) | reference (exact best-first search)
   int sst_iterations = 4000;     ///< N of Alg. 9
   int lead_t = 3000;             ///< Alg. 7: iterations guided by the guide path
   double guide_radius = 1.5;     ///< Alg. 7: r
@@ -64,18 +65,22 @@ struct RollingSettings {
 
 /// Aerial legs (paper Sec. 4.1, eq. 1-13, Alg. 6).
 struct AerialSettings {
-  double resolution = 0.2;       ///< voxel size of the leg's grid and ESDF
-  double esdf_margin = 2.0;      ///< the leg's ESDF box grows by this around its guide and ends
-  double epsilon1 = 1.5;         ///< eq. 4: weight of h1, distance to goal
-  double epsilon2 = 1.0;         ///< eq. 4: weight of h2, distance to the guide path
+  double resolution = 0.2;   ///< voxel size of the leg's grid and ESDF
+  double esdf_margin = 2.0;  ///< the leg's ESDF box grows by this around its guide and ends
+  double epsilon1 = 1.5;     ///< eq. 4: weight of h1, distance to goal
+  double epsilon2 = 1.0;     ///< eq. 4: weight of h2, distance to the guide path
   int astar_max_expansions = 200000;
-  double lambda_s = 1.0;         ///< eq. 11: smoothness
-  double lambda_c = 10.0;        ///< eq. 11: collision
-  double lambda_d = 1.0;         ///< eq. 11: feasibility
-  double d_min = 0.3;            ///< eq. 11: wanted ESDF margin beyond the inflated radius
-  std::string collision = "esdf";  ///< esdf | guided (no ESDF: pushes away along the A* path, Fig. 10b)
+  double lambda_s = 1.0;   ///< eq. 11: smoothness
+  double lambda_c = 10.0;  ///< eq. 11: collision
+  double lambda_d = 1.0;   ///< eq. 11: feasibility
+  double d_min = 0.3;      ///< eq. 11: wanted ESDF margin beyond the inflated radius
+  std::string collision =
+      "esdf";  ///< esdf | guided (no ESDF: pushes away along the A* path, Fig. 10b)
   int optimizer_iterations = 200;
   int time_reallocations = 8;
+  double control_point_spacing =
+      0.5;                ///< initial B-spline control points lie about this far apart (m)
+  int guided_rounds = 3;  ///< collision "guided": collision checks that add anchors
   template <class F>
   void visit(F&& f) {
     f("resolution", resolution);
@@ -90,6 +95,8 @@ struct AerialSettings {
     f("collision", collision);
     f("optimizer_iterations", optimizer_iterations);
     f("time_reallocations", time_reallocations);
+    f("control_point_spacing", control_point_spacing);
+    f("guided_rounds", guided_rounds);
   }
 };
 

@@ -23,7 +23,8 @@ Termination::Termination(Clock::time_point deadline, std::function<Clock::time_p
 
 Termination Termination::afterSeconds(double seconds) {
   if (!(seconds > 0.0) || seconds > 1e9) return Termination();
-  const auto d = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  const auto d =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   return Termination(Clock::now() + d, [] { return Clock::now(); });
 }
 

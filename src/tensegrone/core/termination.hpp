@@ -1,7 +1,7 @@
 #pragma once
-// Termination conditions in the spirit of OMPL's PlannerTerminationCondition: algorithms are bounded
-// by their own work budgets (samples, iterations, expansions); this object is the safety net on top:
-// a deadline on a clock that the caller hands in, and a stop flag.
+// Termination conditions in the spirit of OMPL's PlannerTerminationCondition: algorithms are
+// bounded by their own work budgets (samples, iterations, expansions); this object is the safety
+// net on top: a deadline on a clock that the caller hands in, and a stop flag.
 #include <atomic>
 #include <chrono>
 #include <functional>

@@ -5,8 +5,8 @@
 
 namespace tensegrone::io {
 
-/// Writes `text` to `path` atomically: a temporary file beside it, flushed, then renamed over it, so
-/// an existing file is never left half written. @throws InputError when it cannot be written.
+/// Writes `text` to `path` atomically: a temporary file beside it, flushed, then renamed over it,
+/// so an existing file is never left half written. @throws InputError when it cannot be written.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
 /// Reads a whole file. @throws InputError when it cannot be read or exceeds `max_bytes`.

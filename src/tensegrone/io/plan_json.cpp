@@ -20,9 +20,12 @@ Json robotJson(const RobotSummary& r) {
   for (const auto& n : r.nodes_body) nodes.push_back(vec(n));
   Json faces = Json::array();
   for (const auto& f : r.takeoff_faces) faces.push_back(face(f));
-  Json j = {{"rod_length", r.rod_length},           {"open_face_apex_deg", r.open_face_apex_deg},
-            {"nodes_body", nodes},                  {"takeoff_faces", faces},
-            {"bounding_radius", r.bounding_radius}, {"primitives", r.primitives}};
+  Json j = {{"rod_length", r.rod_length},
+            {"open_face_apex_deg", r.open_face_apex_deg},
+            {"nodes_body", nodes},
+            {"takeoff_faces", faces},
+            {"bounding_radius", r.bounding_radius},
+            {"primitives", r.primitives}};
   if (!r.primitives_sha256.empty()) j["primitives_sha256"] = r.primitives_sha256;
   return j;
 }
@@ -174,12 +177,14 @@ void readRobot(Reader& r, const Json& j, RobotSummary& robot) {
   if (const Json* nodes = r.array(j, "nodes_body", p)) {
     if (nodes->size() != 12) r.fault(p + ".nodes_body", "must hold 12 nodes");
     for (std::size_t i = 0; i < nodes->size(); ++i) {
-      robot.nodes_body.push_back(r.numbers((*nodes)[i], 3, p + ".nodes_body[" + std::to_string(i) + "]"));
+      robot.nodes_body.push_back(
+          r.numbers((*nodes)[i], 3, p + ".nodes_body[" + std::to_string(i) + "]"));
     }
   }
   if (const Json* faces = r.array(j, "takeoff_faces", p)) {
     for (std::size_t i = 0; i < faces->size(); ++i) {
-      robot.takeoff_faces.push_back(r.faceOf((*faces)[i], p + ".takeoff_faces[" + std::to_string(i) + "]"));
+      robot.takeoff_faces.push_back(
+          r.faceOf((*faces)[i], p + ".takeoff_faces[" + std::to_string(i) + "]"));
     }
   }
 }
@@ -224,7 +229,8 @@ void readFly(Reader& r, const Json& j, const std::string& p, FlySegment& seg) {
     for (std::size_t i = 0; i < samples->size(); ++i) {
       const std::string sp = p + ".samples[" + std::to_string(i) + "]";
       const Json& s = (*samples)[i];
-      seg.samples.push_back({r.number(s, "t", sp), r.vec3(s, "p", sp), r.vec3(s, "v", sp), r.vec3(s, "a", sp)});
+      seg.samples.push_back(
+          {r.number(s, "t", sp), r.vec3(s, "p", sp), r.vec3(s, "v", sp), r.vec3(s, "a", sp)});
     }
   }
 }
@@ -255,7 +261,8 @@ std::pair<int, int> lineColumn(const std::string& text, std::size_t offset) {
 
 std::string writePlanJson(const Plan& plan) {
   Json segments = Json::array();
-  for (const auto& s : plan.segments) segments.push_back(s.mode == Mode::kRoll ? rollJson(s.roll) : flyJson(s.fly));
+  for (const auto& s : plan.segments)
+    segments.push_back(s.mode == Mode::kRoll ? rollJson(s.roll) : flyJson(s.fly));
   Json attempts = Json::array();
   for (const auto& a : plan.attempts) attempts.push_back(a);
   Json j = {{"format", kPlanFormat},
@@ -292,7 +299,8 @@ Plan parsePlanJson(const std::string& text, const std::string& file_label) {
     const auto [line, col] = lineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
     std::string what = e.what();
     const auto cut = what.find("syntax error");
-    throw InputError({Fault{file_label, line, col, "", cut == std::string::npos ? what : what.substr(cut)}});
+    throw InputError(
+        {Fault{file_label, line, col, "", cut == std::string::npos ? what : what.substr(cut)}});
   }
   Reader r(file_label);
   Plan plan;

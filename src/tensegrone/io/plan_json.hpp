@@ -11,8 +11,8 @@ inline constexpr const char* kPlanFormat = "tensegrone-plan/1";
 /// The plan as JSON text (2-space indent, keys in the spec's order, a trailing newline).
 std::string writePlanJson(const Plan& plan);
 
-/// Reads a plan. @throws InputError naming `file_label`, the line and column of a syntax error, or the
-/// path of a missing or ill-typed field (every such fault, not just the first).
+/// Reads a plan. @throws InputError naming `file_label`, the line and column of a syntax error, or
+/// the path of a missing or ill-typed field (every such fault, not just the first).
 Plan parsePlanJson(const std::string& text, const std::string& file_label);
 Plan readPlanFile(const std::string& path);
 
