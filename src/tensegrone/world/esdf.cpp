@@ -1,0 +1,240 @@
+// Occupancy rasterized from the exact shapes, then the exact Euclidean distance transform of
+// Felzenszwalb & Huttenlocher ("Distance Transforms of Sampled Functions", 2012): the lower
+// envelope of parabolas along each axis in turn, over squared distances in voxel units.
+#include "tensegrone/world/esdf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tensegrone/world/footprint.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::world {
+namespace {
+
+constexpr float kFar = std::numeric_limits<float>::infinity();
+
+/// Scratch buffers of one 1-D transform.
+struct Envelope {
+  std::vector<int> v;     ///< parabola apexes of the lower envelope
+  std::vector<float> z;   ///< boundaries between them
+  std::vector<float> in;  ///< the line's input
+  void resize(int n) {
+    v.resize(n);
+    z.resize(n + 1);
+    in.resize(n);
+  }
+};
+
+/// The 1-D lower envelope of parabolas (q - p)^2 + f(p) over the finite f(p), in place on `line`
+/// (stride apart). Infinite entries are no parabola at all.
+void transform1d(float* line, int n, std::ptrdiff_t stride, Envelope& e) {
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    const float fq = line[q * stride];
+    e.in[q] = fq;
+    if (fq == kFar) continue;
+    const float hq = fq + static_cast<float>(q) * q;
+    float s = -kFar;
+    while (k >= 0) {
+      const int p = e.v[k];
+      s = (hq - (e.in[p] + static_cast<float>(p) * p)) / (2.0f * static_cast<float>(q - p));
+      if (s > e.z[k]) break;
+      --k;
+    }
+    ++k;
+    e.v[k] = q;
+    e.z[k] = k == 0 ? -kFar : s;
+  }
+  if (k < 0) return;  // no site on this line: stays infinite
+  e.z[k + 1] = kFar;
+  int j = 0;
+  for (int q = 0; q < n; ++q) {
+    while (e.z[j + 1] < static_cast<float>(q)) ++j;
+    const float d = static_cast<float>(q - e.v[j]);
+    line[q * stride] = d * d + e.in[e.v[j]];
+  }
+}
+
+/// Squared distance along x to the nearest site of the row (the first axis needs no envelope).
+void rowDistance(float* row, int n) {
+  float last = -kFar;
+  for (int i = 0; i < n; ++i) {
+    if (row[i] == 0.0f) last = static_cast<float>(i);
+    row[i] = static_cast<float>(i) - last;
+  }
+  last = kFar;
+  for (int i = n - 1; i >= 0; --i) {
+    if (row[i] == 0.0f) last = static_cast<float>(i);
+    row[i] = std::min(row[i], last - static_cast<float>(i));
+    row[i] = row[i] * row[i];
+  }
+}
+
+/// Squared voxel distance from every voxel of the box [lo, hi) to the nearest site, in place:
+/// `f` holds 0 at sites and infinity elsewhere.
+void squaredTransform(std::vector<float>& f, const Eigen::Vector3i& dims, const Eigen::Vector3i& lo,
+                      const Eigen::Vector3i& hi) {
+  const std::ptrdiff_t sy = dims.x(), sz = static_cast<std::ptrdiff_t>(dims.x()) * dims.y();
+  const Eigen::Vector3i n = hi - lo;
+  Envelope e;
+  e.resize(n.maxCoeff());
+  auto at = [&](int i, int j, int k) { return f.data() + k * sz + j * sy + i; };
+  for (int k = lo.z(); k < hi.z(); ++k)
+    for (int j = lo.y(); j < hi.y(); ++j) rowDistance(at(lo.x(), j, k), n.x());
+  for (int k = lo.z(); k < hi.z(); ++k)
+    for (int i = lo.x(); i < hi.x(); ++i) transform1d(at(i, lo.y(), k), n.y(), sy, e);
+  // Along z a whole row of x at a time is gathered into a small buffer, so lines are cache-local.
+  std::vector<float> slab(static_cast<std::size_t>(n.x()) * n.z());
+  for (int j = lo.y(); j < hi.y(); ++j) {
+    for (int k = 0; k < n.z(); ++k) std::copy_n(at(lo.x(), j, lo.z() + k), n.x(), &slab[k * n.x()]);
+    for (int i = 0; i < n.x(); ++i) transform1d(&slab[i], n.z(), n.x(), e);
+    for (int k = 0; k < n.z(); ++k) std::copy_n(&slab[k * n.x()], n.x(), at(lo.x(), j, lo.z() + k));
+  }
+}
+
+/// Marks the voxels whose centres lie inside obstacle o (an extrusion: column by column).
+void rasterize(const Obstacle& o, const Vec3& origin, double res, const Eigen::Vector3i& dims,
+               std::vector<std::uint8_t>& occ) {
+  const Aabb b = boundingBox(o);
+  auto first = [&](double x, int a) {  // first centre index >= x
+    return std::clamp(static_cast<int>(std::ceil((x - origin[a]) / res - 0.5)), 0, dims[a]);
+  };
+  const Eigen::Vector3i lo(first(b.min.x(), 0), first(b.min.y(), 1), first(b.min.z(), 2));
+  const Eigen::Vector3i hi(first(b.max.x(), 0), first(b.max.y(), 1), first(b.max.z(), 2));
+  const detail::Rotation2 rot = detail::Rotation2::of(o);
+  const double z0 = detail::zBottom(o), z1 = detail::zTop(o);
+  for (int j = lo.y(); j <= std::min(hi.y(), dims.y() - 1); ++j) {
+    for (int i = lo.x(); i <= std::min(hi.x(), dims.x() - 1); ++i) {
+      const Vec2 xy = origin.head<2>() + Vec2(i + 0.5, j + 0.5) * res;
+      if (o.type != ShapeType::kSphere && detail::footprintDistance(o, rot, xy).distance >= 0.0) {
+        continue;
+      }
+      for (int k = lo.z(); k <= std::min(hi.z(), dims.z() - 1); ++k) {
+        const Vec3 c(xy.x(), xy.y(), origin.z() + (k + 0.5) * res);
+        const bool in = o.type == ShapeType::kSphere ? (c - o.center).norm() < o.radius
+                                                     : (c.z() > z0 && c.z() < z1);
+        if (in) occ[(static_cast<std::size_t>(k) * dims.y() + j) * dims.x() + i] = 1;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Esdf::Esdf(const World& world, const Aabb& region, double resolution)
+    : origin_(region.min), res_(resolution) {
+  const Vec3 n = (region.max - region.min) / resolution;
+  for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil(n[a] - 1e-9)));
+  occ_.assign(static_cast<std::size_t>(dims_.prod()), 0);
+  Aabb covered;
+  covered.min = origin_;
+  covered.max = origin_ + dims_.cast<double>() * res_;
+  for (int k : world.obstaclesInBox(covered)) {
+    rasterize(world.obstacles()[k], origin_, res_, dims_, occ_);
+  }
+  computeDistances();
+}
+
+Esdf Esdf::fromOccupancy(const Vec3& origin, double resolution, const Eigen::Vector3i& dims,
+                         const std::vector<std::uint8_t>& occupied) {
+  Esdf e;
+  e.origin_ = origin;
+  e.res_ = resolution;
+  e.dims_ = dims;
+  e.occ_ = occupied;
+  e.computeDistances();
+  return e;
+}
+
+void Esdf::computeDistances() {
+  const std::size_t n = occ_.size();
+  dist_.resize(n);
+  Eigen::Vector3i lo = dims_, hi = Eigen::Vector3i::Zero();
+  for (int k = 0; k < dims_.z(); ++k) {
+    for (int j = 0; j < dims_.y(); ++j) {
+      for (int i = 0; i < dims_.x(); ++i) {
+        const bool occ = occ_[index(i, j, k)] != 0;
+        dist_[index(i, j, k)] = occ ? 0.0f : kFar;
+        if (occ) {
+          lo = lo.cwiseMin(Eigen::Vector3i(i, j, k));
+          hi = hi.cwiseMax(Eigen::Vector3i(i + 1, j + 1, k + 1));
+        }
+      }
+    }
+  }
+  squaredTransform(dist_, dims_, Eigen::Vector3i::Zero(), dims_);
+  const float r = static_cast<float>(res_);
+  for (std::size_t v = 0; v < n; ++v) dist_[v] = std::sqrt(dist_[v]) * r;
+  if ((hi.array() <= lo.array()).any()) return;  // nothing occupied
+  // Inside: distance to the nearest free centre. That lies within the occupied voxels' box grown by
+  // one voxel (clamping a farther free centre onto that box's shell brings it nearer), so the
+  // second transform runs over that box only.
+  lo = (lo.array() - 1).max(0);
+  hi = (hi.array() + 1).min(dims_.array());
+  std::vector<float> inner(n, 0.0f);
+  for (int k = lo.z(); k < hi.z(); ++k)
+    for (int j = lo.y(); j < hi.y(); ++j)
+      for (int i = lo.x(); i < hi.x(); ++i)
+        inner[index(i, j, k)] = occ_[index(i, j, k)] ? kFar : 0.0f;
+  squaredTransform(inner, dims_, lo, hi);
+  for (int k = lo.z(); k < hi.z(); ++k)
+    for (int j = lo.y(); j < hi.y(); ++j)
+      for (int i = lo.x(); i < hi.x(); ++i) {
+        const std::size_t v = index(i, j, k);
+        if (occ_[v]) dist_[v] = -std::sqrt(inner[v]) * r;
+      }
+}
+
+Eigen::Vector3i Esdf::voxelOf(const Vec3& p) const {
+  const Vec3 u = ((p - origin_) / res_).array().floor();
+  return u.cast<int>();
+}
+
+Vec3 Esdf::centerOf(const Eigen::Vector3i& v) const {
+  return origin_ + (v.cast<double>().array() + 0.5).matrix() * res_;
+}
+
+double Esdf::distance(const Vec3& p, Vec3* gradient) const {
+  // Trilinear interpolation between the 8 surrounding centres, clamped to the grid.
+  Eigen::Vector3i i0;
+  Vec3 t, dt;  // weights along each axis and d(weight)/dp
+  for (int a = 0; a < 3; ++a) {
+    const double u = (p[a] - origin_[a]) / res_ - 0.5;
+    const double uc = std::clamp(u, 0.0, dims_[a] - 1.0);
+    i0[a] = std::min(static_cast<int>(std::floor(uc)), std::max(dims_[a] - 2, 0));
+    t[a] = dims_[a] > 1 ? uc - i0[a] : 0.0;
+    dt[a] = (u == uc && dims_[a] > 1) ? 1.0 / res_ : 0.0;
+  }
+  double c[2][2][2];
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const Eigen::Vector3i v =
+            (i0 + Eigen::Vector3i(dx, dy, dz)).cwiseMin(dims_ - Eigen::Vector3i::Ones());
+        c[dz][dy][dx] = dist_[index(v.x(), v.y(), v.z())];
+        if (std::isinf(c[dz][dy][dx])) {  // no site in the region: no finite field to interpolate
+          if (gradient) gradient->setZero();
+          return c[dz][dy][dx];
+        }
+      }
+  auto lerp = [](double a, double b, double w) { return a + (b - a) * w; };
+  double cy[2][2], cz[2];
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy) cy[dz][dy] = lerp(c[dz][dy][0], c[dz][dy][1], t.x());
+  for (int dz = 0; dz < 2; ++dz) cz[dz] = lerp(cy[dz][0], cy[dz][1], t.y());
+  const double d = lerp(cz[0], cz[1], t.z());
+  if (gradient) {
+    double gx[2], gy[2];
+    for (int dz = 0; dz < 2; ++dz) {
+      gx[dz] = lerp(c[dz][0][1] - c[dz][0][0], c[dz][1][1] - c[dz][1][0], t.y());
+      gy[dz] = cy[dz][1] - cy[dz][0];
+    }
+    *gradient = Vec3(lerp(gx[0], gx[1], t.z()) * dt.x(), lerp(gy[0], gy[1], t.z()) * dt.y(),
+                     (cz[1] - cz[0]) * dt.z());
+  }
+  return d;
+}
+
+}  // namespace tensegrone::world
