@@ -1,0 +1,71 @@
+#include "tensegrone/roadmap/uvd.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tensegrone/roadmap/visibility.hpp"
+#include "worlds.hpp"
+
+namespace tensegrone::roadmap {
+namespace {
+
+using testing::makeQuery;
+using testing::makeWorld;
+using testing::pillar;
+
+TEST(PointAtFraction, FollowsArcLength) {
+  const Polyline p{{0, 0, 0}, {1, 0, 0}, {1, 3, 0}};  // length 4
+  EXPECT_TRUE(pointAtFraction(p, 0.0).isApprox(Vec3(0, 0, 0)));
+  EXPECT_TRUE(pointAtFraction(p, 0.125).isApprox(Vec3(0.5, 0, 0)));
+  EXPECT_TRUE(pointAtFraction(p, 0.5).isApprox(Vec3(1, 1, 0)));
+  EXPECT_TRUE(pointAtFraction(p, 1.0).isApprox(Vec3(1, 3, 0)));
+  EXPECT_TRUE(pointAtFraction({{2, 2, 2}}, 0.7).isApprox(Vec3(2, 2, 2)));
+}
+
+// Top view, a pillar of radius 1 at (10, 10); paths go from A (4, 10) to B (16, 10):
+//
+//        y=14   . . . . u2. . . .        u1, u2 pass above the pillar (one class);
+//        y=13   . . . . u1. . . .        d passes below it (another class).
+//        y=10   A . . . ( ) . . . B
+//        y= 6   . . . . d . . . .
+class UvdPillar : public ::testing::Test {
+ protected:
+  world::World world = makeWorld(Vec3(20, 20, 6), {pillar(10, 10, 1.0, 6.0)});
+  RoadmapQuery query = makeQuery(Vec2(4, 10), Vec2(16, 10));
+  ModeVisibility vis{world, query};
+  double z = query.centre_height;
+  Polyline via(double y) const { return {{4, 10, z}, {10, y, z}, {16, 10, z}}; }
+  bool deformable(const Polyline& a, const Polyline& b) const {
+    return uvdDeformable(a, b, [this](const Vec3& p) { return vis.deformationFree(p); }, 0.1, 0.1);
+  }
+};
+
+TEST_F(UvdPillar, SameSideIsOneClass) {
+  EXPECT_TRUE(deformable(via(13), via(14)));
+  EXPECT_TRUE(deformable(via(14), via(13)));
+}
+
+TEST_F(UvdPillar, OppositeSidesAreTwoClasses) {
+  EXPECT_FALSE(deformable(via(13), via(6)));
+  EXPECT_FALSE(deformable(via(6), via(14)));
+}
+
+TEST_F(UvdPillar, WithoutThePillarOppositeSidesAreOneClass) {
+  const world::World empty = makeWorld(Vec3(20, 20, 6), {});
+  const ModeVisibility open(empty, query);
+  EXPECT_TRUE(uvdDeformable(
+      via(13), via(6), [&](const Vec3& p) { return open.deformationFree(p); }, 0.1, 0.1));
+}
+
+TEST_F(UvdPillar, ChecksEveryCorrespondingLine) {
+  // The free test sees every point the check lines pass through: count them, (1/dt+1)(1/dc+1).
+  int calls = 0;
+  const auto count = [&](const Vec3&) {
+    ++calls;
+    return true;
+  };
+  EXPECT_TRUE(uvdDeformable(via(13), via(6), count, 0.25, 0.5));
+  EXPECT_EQ(calls, 5 * 3);
+}
+
+}  // namespace
+}  // namespace tensegrone::roadmap
