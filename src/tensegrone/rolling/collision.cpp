@@ -1,0 +1,169 @@
+#include "tensegrone/rolling/collision.hpp"
+
+#include <algorithm>
+
+#include "tensegrone/world/shapes.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::rolling {
+namespace {
+
+/// Face subdivision depth: a leaf triangle's radius is 1/16 of the face's (about 2 cm at L = 0.8
+/// m).
+constexpr int kMaxTriangleDepth = 4;
+/// A swept interval is split until no body point moves more than this from its mid pose (m).
+constexpr double kSweepResolution = 0.002;
+
+double distanceToLine(const Vec3& p, const Vec3& a, const Vec3& b) {
+  return (b - a).cross(p - a).norm() / (b - a).norm();
+}
+
+bool insideHull(const std::array<Vec3, 12>& w, const Vec3& centre, const Tensegrity& t,
+                const Vec3& p) {
+  for (const FaceNodes& f : t.faces()) {
+    Vec3 n = (w[f[1]] - w[f[0]]).cross(w[f[2]] - w[f[0]]);
+    if (n.dot(centre - w[f[0]]) > 0.0) n = -n;
+    if (n.dot(p - w[f[0]]) > 0.0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+RollingCollision::RollingCollision(const world::World& world, const Tensegrity& tensegrity,
+                                   SurfaceId surface, double clearance)
+    : world_(world), t_(tensegrity), surface_(surface), clearance_(clearance) {
+  const world::Surface* s = world.surface(surface);
+  height_ = s != nullptr ? s->height : world.groundHeight();
+  for (const auto& f : t_.faces())
+    for (int k = 0; k < 3; ++k) {
+      const Edge e{std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3])};
+      if (std::find(hull_edges_.begin(), hull_edges_.end(), e) == hull_edges_.end())
+        hull_edges_.push_back(e);
+    }
+}
+
+bool RollingCollision::supported(const Pose& pose) const {
+  const Mat3 r = pose.rotation.toRotationMatrix();
+  for (int n : pose.face) {
+    const Vec3 w = r * t_.nodesBody()[n] + pose.center;
+    if (!world_.onSurface(surface_, w.head<2>())) return false;
+  }
+  return true;
+}
+
+// Lipschitz subdivision: the distance field changes by at most the distance moved, so a triangle
+// whose centroid is farther than need + its radius is clear, and a centroid closer than the
+// clearance is a body point in violation.
+RollingCollision::Verdict RollingCollision::triangle(const Vec3& a, const Vec3& b, const Vec3& c,
+                                                     double need, int depth) const {
+  const Vec3 g = (a + b + c) / 3.0;
+  const double r = std::max({(a - g).norm(), (b - g).norm(), (c - g).norm()});
+  const double d = world_.signedDistanceUpTo(g, need + r + 1e-9, surface_);
+  if (d >= need + r) return Verdict::kClear;
+  if (d < clearance_) return Verdict::kBlocked;
+  if (depth >= kMaxTriangleDepth) return Verdict::kUnknown;
+  const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+  Verdict out = Verdict::kClear;
+  for (const Verdict v :
+       {triangle(a, ab, ca, need, depth + 1), triangle(ab, b, bc, need, depth + 1),
+        triangle(ca, bc, c, need, depth + 1), triangle(ab, bc, ca, need, depth + 1)}) {
+    if (v == Verdict::kBlocked) return v;
+    if (v == Verdict::kUnknown) out = v;
+  }
+  return out;
+}
+
+RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w, const Vec3& centre,
+                                                  double extra) const {
+  ++checks_;
+  const Aabb& bounds = world_.bounds();
+  bool unknown = false;
+  const Aabb loose{bounds.min - Vec3(0, 0, 1e-9), bounds.max};  // contact nodes sit on the floor
+  for (const Vec3& p : w) {
+    if (!loose.contains(p)) return Verdict::kBlocked;
+    // No node goes below the support mid-roll, so the floor of the bounds needs no margin.
+    const bool margin = (p.head<2>().array() - extra >= bounds.min.head<2>().array()).all() &&
+                        (p.array() + extra <= bounds.max.array()).all();
+    unknown = unknown || !margin;
+  }
+  const double need = clearance_ + extra;
+  const double reach = t_.boundingRadius();
+  const double dc = world_.signedDistanceUpTo(centre, reach + need + 1e-9, surface_);
+  if (dc >= reach + need) return unknown ? Verdict::kUnknown : Verdict::kClear;
+  if (dc < clearance_) return Verdict::kBlocked;
+  for (const Edge& e : hull_edges_) {
+    if (world_.segmentClear(w[e[0]], w[e[1]], need, surface_)) continue;
+    if (extra == 0.0 || !world_.segmentClear(w[e[0]], w[e[1]], clearance_, surface_))
+      return Verdict::kBlocked;
+    unknown = true;
+  }
+  for (const FaceNodes& f : t_.faces()) {
+    const Verdict v = triangle(w[f[0]], w[f[1]], w[f[2]], need, 0);
+    if (v == Verdict::kBlocked) return v;
+    unknown = unknown || v == Verdict::kUnknown;
+  }
+  // An obstacle wholly inside the hull touches no face: its point nearest the centre is inside.
+  Aabb box{w[0], w[0]};
+  for (const Vec3& p : w) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
+  }
+  for (int k : world_.obstaclesInBox(box)) {
+    if (surface_ != kGround && world_.surfaceOfObstacle(k) == surface_) continue;
+    const world::DistanceResult d = world::signedDistance(world_.obstacles()[k], centre);
+    if (d.distance < 0.0 || insideHull(w, centre, t_, d.closest)) return Verdict::kBlocked;
+  }
+  return unknown ? Verdict::kUnknown : Verdict::kClear;
+}
+
+bool RollingCollision::bodyClear(const Pose& pose) const {
+  return check(t_.worldNodes(pose), pose.center, 0.0) == Verdict::kClear;
+}
+
+bool RollingCollision::poseValid(const Pose& pose) const {
+  return supported(pose) && bodyClear(pose);
+}
+
+// A body point at distance rho from the edge moves at most rho * angle when the body turns by
+// `angle` about it, so every pose of the interval [f0, f1] lies within reach * angle * (f1 - f0) /
+// 2 of the interval's mid pose: checking the mid pose with that much extra clearance covers the
+// whole interval. Unknown intervals are halved until that bound falls below kSweepResolution.
+bool RollingCollision::sweepClear(const Pose& pose, int to_face, double f0, double f1, double reach,
+                                  double angle) const {
+  const double fm = 0.5 * (f0 + f1);
+  const Pose mid = t_.partialRoll(pose, to_face, fm);
+  const double extra = reach * angle * (f1 - f0) / 2.0;
+  const Verdict v = check(t_.worldNodes(mid), mid.center, extra);
+  if (v != Verdict::kUnknown) return v == Verdict::kClear;
+  if (extra <= kSweepResolution) return false;
+  return sweepClear(pose, to_face, f0, fm, reach, angle) &&
+         sweepClear(pose, to_face, fm, f1, reach, angle);
+}
+
+bool RollingCollision::rollValid(const Pose& pose, int to_face) const {
+  const int from = t_.faceIndex(pose.face);
+  const Roll* r = t_.findRoll(from, to_face);
+  if (r == nullptr) return false;
+  if (!supported(t_.roll(pose, to_face))) return false;
+  const Vec3& a = t_.nodesBody()[r->edge[0]];
+  const Vec3& b = t_.nodesBody()[r->edge[1]];
+  double reach = 0.0;
+  for (const Vec3& p : t_.nodesBody()) reach = std::max(reach, distanceToLine(p, a, b));
+  // Fast path: the centre moves on an arc of radius rho_c; every body point stays within the node
+  // sphere of the current centre, so one distance query clears the whole roll when far from all.
+  const Pose mid = t_.partialRoll(pose, to_face, 0.5);
+  const double centre_move = distanceToLine(Vec3::Zero(), a, b) * r->tip_angle / 2.0;
+  const double need = t_.boundingRadius() + clearance_ + centre_move;
+  const Aabb& bounds = world_.bounds();
+  const bool in_bounds =
+      (mid.center.head<2>().array() - need >= bounds.min.head<2>().array()).all() &&
+      (mid.center.array() + need <= bounds.max.array()).all();
+  if (in_bounds) {
+    ++checks_;
+    if (world_.signedDistanceUpTo(mid.center, need + 1e-9, surface_) >= need) return true;
+  }
+  return sweepClear(pose, to_face, 0.0, 1.0, reach, r->tip_angle);
+}
+
+}  // namespace tensegrone::rolling

@@ -1,0 +1,54 @@
+#pragma once
+// The collision and support model for rolling (issue 3, item 4): the body is the hull of the 12
+// nodes; it keeps `clearance` from every obstacle except its support, stays inside the bounds, and
+// on a top its contact face's nodes stay in the top's footprint. Rolls are checked through their
+// whole swept rotation, not only at the end poses.
+#include "tensegrone/core/pose.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+
+namespace tensegrone::world {
+class World;
+}
+
+namespace tensegrone::rolling {
+
+class RollingCollision {
+ public:
+  /// @pre `surface` is a rollable surface of `world`; both objects outlive this one.
+  RollingCollision(const world::World& world, const Tensegrity& tensegrity, SurfaceId surface,
+                   double clearance);
+
+  SurfaceId surface() const { return surface_; }
+  double height() const { return height_; }
+
+  /// The contact face's three nodes lie in the surface's footprint.
+  bool supported(const Pose& pose) const;
+  /// The resting body keeps the clearance and stays in the bounds.
+  bool bodyClear(const Pose& pose) const;
+  /// supported && bodyClear.
+  bool poseValid(const Pose& pose) const;
+  /// The exact roll from `pose` onto `to_face`: every intermediate rotation is clear, and the end
+  /// pose is supported.
+  bool rollValid(const Pose& pose, int to_face) const;
+  /// How many body checks ran (for benchmarks).
+  long checks() const { return checks_; }
+
+ private:
+  enum class Verdict { kClear, kBlocked, kUnknown };
+  /// Clear when every body point keeps clearance + extra; blocked when some body point (of this
+  /// exact pose) is closer than the clearance; unknown in between.
+  Verdict check(const std::array<Vec3, 12>& w, const Vec3& centre, double extra) const;
+  Verdict triangle(const Vec3& a, const Vec3& b, const Vec3& c, double need, int depth) const;
+  bool sweepClear(const Pose& pose, int to_face, double f0, double f1, double reach,
+                  double angle) const;
+
+  const world::World& world_;
+  const Tensegrity& t_;
+  SurfaceId surface_;
+  double height_ = 0.0;
+  double clearance_ = 0.05;
+  std::vector<Edge> hull_edges_;
+  mutable long checks_ = 0;
+};
+
+}  // namespace tensegrone::rolling
