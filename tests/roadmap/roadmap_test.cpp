@@ -90,7 +90,8 @@ TEST_F(Fig9Like, JointGraphHoldsRollingRollFlyRollAndTopRollingPaths) {
   EXPECT_TRUE(walkExists(roadmap, is_roll, any));
   // 1-3-7-2: roll, fly, roll without touching the top.
   const auto off_top = [&](const RoadmapEdge& e) { return labelOf(e.a) != 0 && labelOf(e.b) != 0; };
-  EXPECT_TRUE(walkExists(roadmap, off_top, [](const RoadmapEdge& e) { return e.mode == Mode::kFly; }));
+  EXPECT_TRUE(
+      walkExists(roadmap, off_top, [](const RoadmapEdge& e) { return e.mode == Mode::kFly; }));
   // 1-3-8-5-4-2: rolls on the obstacle's top on the way.
   EXPECT_TRUE(walkExists(roadmap, any, [&](const RoadmapEdge& e) {
     return e.mode == Mode::kRoll && labelOf(e.a) == 0;
@@ -113,12 +114,13 @@ TEST_F(Fig9Like, EachGraphGivesGuidePathsOfItsModes) {
     ASSERT_EQ(p->legs.size(), 1u);
     EXPECT_EQ(p->legs[0].mode, Mode::kFly);
   }
-  // Rolling is the cheapest here (1/m against 3/m and 15 per flight): the joint graph's best path is
-  // the optimum of every edge, found independently.
+  // Rolling is the cheapest here (1/m against 3/m and 15 per flight): the joint graph's best path
+  // is the optimum of every edge, found independently.
   EXPECT_NEAR(joint.front()->cost, cheapestByBellmanFord(roadmap), 1e-9);
   EXPECT_LE(joint.front()->cost, ground.front()->cost + 1e-9);
-  EXPECT_TRUE(std::is_sorted(roadmap.guide_paths.begin(), roadmap.guide_paths.end(),
-                             [](const GuidePath& a, const GuidePath& b) { return a.cost < b.cost; }));
+  EXPECT_TRUE(
+      std::is_sorted(roadmap.guide_paths.begin(), roadmap.guide_paths.end(),
+                     [](const GuidePath& a, const GuidePath& b) { return a.cost < b.cost; }));
 }
 
 // Legs meet at the switch points; costs follow the energy model leg by leg; a fly leg starts at its
@@ -142,7 +144,8 @@ TEST_F(Fig9Like, GuidePathLegsAreConsistent) {
         for (const Vec3& q : leg.polyline) EXPECT_NEAR(q.z(), z, 1e-12);
         expected = e.roll_per_m * polylineLength(leg.polyline);
       } else {
-        const SurfaceId from = w().surfaceAt(leg.polyline.front() - Vec3(0, 0, query.centre_height));
+        const SurfaceId from =
+            w().surfaceAt(leg.polyline.front() - Vec3(0, 0, query.centre_height));
         const SurfaceId to = w().surfaceAt(leg.polyline.back() - Vec3(0, 0, query.centre_height));
         EXPECT_NE(from, kAir);  // takes off from a resting node
         EXPECT_NE(to, kAir);    // lands on one (the goal is on the ground here)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tensegrone/roadmap/visibility.hpp"
 #include "worlds.hpp"
 
@@ -35,7 +37,8 @@ class UvdPillar : public ::testing::Test {
   double z = query.centre_height;
   Polyline via(double y) const { return {{4, 10, z}, {10, y, z}, {16, 10, z}}; }
   bool deformable(const Polyline& a, const Polyline& b) const {
-    return uvdDeformable(a, b, [this](const Vec3& p) { return vis.deformationFree(p); }, 0.1, 0.1);
+    return uvdDeformable(
+        a, b, [this](const Vec3& p) { return vis.deformationMargin(p); }, 0.1, 0.1);
   }
 };
 
@@ -53,18 +56,37 @@ TEST_F(UvdPillar, WithoutThePillarOppositeSidesAreOneClass) {
   const world::World empty = makeWorld(Vec3(20, 20, 6), {});
   const ModeVisibility open(empty, query);
   EXPECT_TRUE(uvdDeformable(
-      via(13), via(6), [&](const Vec3& p) { return open.deformationFree(p); }, 0.1, 0.1));
+      via(13), via(6), [&](const Vec3& p) { return open.deformationMargin(p); }, 0.1, 0.1));
 }
 
 TEST_F(UvdPillar, ChecksEveryCorrespondingLine) {
-  // The free test sees every point the check lines pass through: count them, (1/dt+1)(1/dc+1).
+  // The free test sees every point of the check lines, (1/dc + 1) per line, except on the lines at
+  // t = 0 and t = 1, where both paths meet and the line is a single point.
   int calls = 0;
   const auto count = [&](const Vec3&) {
     ++calls;
-    return true;
+    return 0.0;  // free, nothing known beyond the point
   };
   EXPECT_TRUE(uvdDeformable(via(13), via(6), count, 0.25, 0.5));
-  EXPECT_EQ(calls, 5 * 3);
+  EXPECT_EQ(calls, 1 + 3 * 3 + 1);
+}
+
+TEST_F(UvdPillar, MarginsSkipOnlyPointsKnownFree) {
+  // With a margin the answer is the same as testing every point; a blocked point far along a line
+  // is still found when the margins near it are small.
+  const Polyline a{{0, 0, 0}, {1, 0, 0}};
+  const Polyline b{{0, 10, 0}, {1, 10, 0}};
+  const auto blocked_at_9 = [](const Vec3& p) {
+    return std::abs(p.y() - 9.0) < 1e-9 ? -1.0 : std::abs(p.y() - 9.0) - 0.5;
+  };
+  EXPECT_FALSE(uvdDeformable(a, b, blocked_at_9, 0.5, 0.1));
+  int calls = 0;
+  const auto roomy = [&](const Vec3&) {
+    ++calls;
+    return 100.0;
+  };
+  EXPECT_TRUE(uvdDeformable(a, b, roomy, 0.5, 0.1));
+  EXPECT_EQ(calls, 3);  // one query per check line
 }
 
 }  // namespace

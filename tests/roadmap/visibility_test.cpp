@@ -21,8 +21,9 @@ using testing::pillar;
 //   y=0  +--------------------------------+
 class VisibilityWorld : public ::testing::Test {
  protected:
-  world::World world = makeWorld(
-      Vec3(20, 10, 6), {box(5, 5, 4, 4, 1.0, true), box(12, 5, 4, 4, 1.0, true), pillar(17, 5, 0.5, 6)});
+  world::World world =
+      makeWorld(Vec3(20, 10, 6),
+                {box(5, 5, 4, 4, 1.0, true), box(12, 5, 4, 4, 1.0, true), pillar(17, 5, 0.5, 6)});
   RoadmapQuery query = makeQuery(Vec2(1, 1), Vec2(19, 9));
   ModeVisibility vis{world, query};
   double top_z = 1.0 + query.centre_height;
@@ -38,7 +39,8 @@ TEST_F(VisibilityWorld, RollStaysOnOneSupportedSurface) {
   // Across the gap between the tops: different surfaces, and never a roll.
   EXPECT_FALSE(vis.link({6, 5, top_z}, 0, {11, 5, top_z}, 1));
   // A roll from one edge of T1 over its far edge leaves the footprint: not supported.
-  EXPECT_FALSE(vis.link({4, 5, top_z}, 0, {6.9, 5, top_z}, 0) && !vis.surfaceFree(0, {6.9, 5, top_z}));
+  EXPECT_FALSE(vis.link({4, 5, top_z}, 0, {6.9, 5, top_z}, 0) &&
+               !vis.surfaceFree(0, {6.9, 5, top_z}));
   EXPECT_FALSE(vis.surfaceFree(0, {6.9, 5, top_z}));
 }
 

@@ -141,15 +141,14 @@ GuidePath toGuidePath(const Roadmap& roadmap, const Route& route, GraphKind grap
   return path;
 }
 
-bool sameClass(const GuidePath& p1, const GuidePath& p2,
-               const std::function<bool(const Vec3&)>& free, double delta_t, double delta_c) {
+bool sameClass(const GuidePath& p1, const GuidePath& p2, const FreeMargin& free, double delta_t,
+               double delta_c) {
   if (!sameLegTypes(p1, p2)) return false;
   return uvdDeformable(wholePolyline(p1), wholePolyline(p2), free, delta_t, delta_c);
 }
 
 std::vector<GuidePath> distinctGuidePaths(const Roadmap& roadmap, GraphKind graph, int k,
-                                          const std::function<bool(const Vec3&)>& free,
-                                          double delta_t, double delta_c) {
+                                          const FreeMargin& free, double delta_t, double delta_c) {
   std::vector<GuidePath> kept;
   std::vector<double> weight(roadmap.edges.size(), 1.0);
   for (int search = 0; search < 4 * k + 4 && static_cast<int>(kept.size()) < k; ++search) {

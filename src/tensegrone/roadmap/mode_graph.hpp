@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tensegrone/core/guide_path.hpp"
+#include "tensegrone/roadmap/uvd.hpp"
 #include "tensegrone/roadmap/visibility.hpp"
 
 namespace tensegrone::roadmap {
@@ -35,14 +36,13 @@ GuidePath toGuidePath(const Roadmap& roadmap, const Route& route, GraphKind grap
 
 /// Two guide paths are one class when their legs have the same modes and surfaces in order and
 /// their whole polylines pass the UVD test (Alg. 4) with `free`.
-bool sameClass(const GuidePath& p1, const GuidePath& p2,
-               const std::function<bool(const Vec3&)>& free, double delta_t, double delta_c);
+bool sameClass(const GuidePath& p1, const GuidePath& p2, const FreeMargin& free, double delta_t,
+               double delta_c);
 
 /// Up to k cheapest topologically distinct guide paths of `graph`, cheapest first: Dijkstra is
 /// rerun with the edges of each path found weighted up (x2 per use), and a path is kept only when
 /// it is in no kept path's class. At most 4k + 4 searches.
 std::vector<GuidePath> distinctGuidePaths(const Roadmap& roadmap, GraphKind graph, int k,
-                                          const std::function<bool(const Vec3&)>& free,
-                                          double delta_t, double delta_c);
+                                          const FreeMargin& free, double delta_t, double delta_c);
 
 }  // namespace tensegrone::roadmap

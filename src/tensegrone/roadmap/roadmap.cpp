@@ -31,7 +31,7 @@ Roadmap buildRoadmap(const world::World& world, const RoadmapQuery& query,
   const ModeVisibility visibility(world, query);
   Roadmap roadmap = buildVisibilityRoadmap(visibility, settings, rng, termination);
   const auto t1 = std::chrono::steady_clock::now();
-  const auto free = [&visibility](const Vec3& p) { return visibility.deformationFree(p); };
+  const auto free = [&visibility](const Vec3& p) { return visibility.deformationMargin(p); };
   for (GraphKind graph : graphsOf(query)) {
     auto paths = distinctGuidePaths(roadmap, graph, settings.k_paths, free, settings.uvd_delta_t,
                                     settings.uvd_delta_c);

@@ -26,16 +26,20 @@ Vec3 pointAtFraction(const Polyline& polyline, double s) {
 }
 
 // Alg. 4 (UVD Able), lines 6-13.
-bool uvdDeformable(const Polyline& path1, const Polyline& path2,
-                   const std::function<bool(const Vec3&)>& free, double delta_t, double delta_c) {
+bool uvdDeformable(const Polyline& path1, const Polyline& path2, const FreeMargin& free,
+                   double delta_t, double delta_c) {
   const int nt = stepsOf(delta_t);
   const int nc = stepsOf(delta_c);
   for (int i = 0; i <= nt; ++i) {
     const double t = static_cast<double>(i) / nt;
     const Vec3 a = pointAtFraction(path1, t);
     const Vec3 b = pointAtFraction(path2, t);
-    for (int j = 0; j <= nc; ++j) {
-      if (!free(a + (b - a) * (static_cast<double>(j) / nc))) return false;
+    const double step = (b - a).norm() / nc;  // distance between consecutive points of the line
+    for (int j = 0; j <= nc;) {
+      const double margin = free(a + (b - a) * (static_cast<double>(j) / nc));
+      if (margin < 0.0) return false;
+      if (step <= 0.0) break;  // the check line is a single point
+      j += 1 + static_cast<int>(std::min(margin / step, static_cast<double>(nc)));
     }
   }
   return true;

@@ -12,11 +12,17 @@ namespace tensegrone::roadmap {
 /// of zero length). @pre !polyline.empty()
 Vec3 pointAtFraction(const Polyline& polyline, double s);
 
+/// The free-space test of the check lines: a negative value when p is not free; otherwise a margin
+/// m >= 0 such that every point within m of p is free (0 when nothing is known beyond p itself).
+using FreeMargin = std::function<double(const Vec3&)>;
+
 /// Alg. 4, lines 6-13: both paths normalized to [0, 1]; for t = 0, delta_t, ..., 1 the check line
-/// from path1(t) to path2(t) is tested at t_c = 0, delta_c, ..., 1 with `free`. True when every
-/// point is free. The same-type check (Alg. 4, line 2) is the caller's: it knows the labels.
+/// from path1(t) to path2(t) is tested at t_c = 0, delta_c, ..., 1. True when every such point is
+/// free. Points within the margin of a tested point are known free and not tested again, so the
+/// answer is that of testing every point, with fewer queries.
+/// The same-type check (Alg. 4, line 2) is the caller's: it knows the labels.
 /// @pre delta_t > 0, delta_c > 0, neither path empty
-bool uvdDeformable(const Polyline& path1, const Polyline& path2,
-                   const std::function<bool(const Vec3&)>& free, double delta_t, double delta_c);
+bool uvdDeformable(const Polyline& path1, const Polyline& path2, const FreeMargin& free,
+                   double delta_t, double delta_c);
 
 }  // namespace tensegrone::roadmap

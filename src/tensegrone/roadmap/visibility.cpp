@@ -9,6 +9,8 @@ namespace tensegrone::roadmap {
 namespace {
 
 constexpr double kSameHeight = 1e-9;
+/// How far beyond the body radius a UVD margin looks (a longer look costs more per query).
+constexpr double kMarginReach = 2.0;
 
 double rises(const Polyline& polyline) {
   double rise = 0.0;
@@ -137,11 +139,19 @@ std::optional<Link> ModeVisibility::link(const Vec3& a, SurfaceId la, const Vec3
   return reversed(*up);
 }
 
-bool ModeVisibility::deformationFree(const Vec3& p) const {
-  if (!world_.bounds().contains(p)) return false;
-  const double r = airRadius();
-  const SurfaceId below = world_.surfaceAt(Vec3(p.x(), p.y(), p.z() - 0.5 * r), 0.5 * r);
-  return world_.signedDistanceUpTo(p, query_.body_radius, below) >= query_.body_radius;
+double ModeVisibility::deformationMargin(const Vec3& p) const {
+  const Aabb& b = world_.bounds();
+  const double to_bounds = std::min((p - b.min).minCoeff(), (b.max - p).minCoeff());
+  if (to_bounds < 0.0) return -1.0;
+  const double r = query_.body_radius;
+  const double look = r + kMarginReach;
+  const SurfaceId below =
+      world_.surfaceAt(Vec3(p.x(), p.y(), p.z() - 0.5 * airRadius()), 0.5 * airRadius());
+  const double margin = world_.signedDistanceUpTo(p, look, below) - r;
+  if (margin < 0.0) return -1.0;
+  // Beyond p the support ignored may change (only the ground's, which ignores nothing, may not).
+  if (below != kAir && below != kGround) return 0.0;
+  return std::min({margin, to_bounds, kMarginReach});
 }
 
 }  // namespace tensegrone::roadmap

@@ -44,9 +44,10 @@ class ModeVisibility {
   bool free(const Vec3& p, SurfaceId label) const;
   /// The link from (a, la) to (b, lb) when the robot can travel it, else nothing.
   std::optional<Link> link(const Vec3& a, SurfaceId la, const Vec3& b, SurfaceId lb) const;
-  /// The looser point test of the UVD check lines (Alg. 4): the body sphere clear of obstacles,
-  /// ignoring a surface right below (within the climb corridor), and supported when resting.
-  bool deformationFree(const Vec3& p) const;
+  /// The point test of the UVD check lines (Alg. 4), looser than a link: the body sphere inside the
+  /// bounds and clear of obstacles, ignoring a surface right below it (within the climb corridor).
+  /// A free-space margin as uvdDeformable wants it (negative when not free).
+  double deformationMargin(const Vec3& p) const;
 
   double airRadius() const { return query_.body_radius + query_.aerial_clearance; }
   const RoadmapQuery& query() const { return query_; }

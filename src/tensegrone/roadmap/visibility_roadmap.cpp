@@ -164,7 +164,7 @@ class RoadmapBuilder {
   }
 
   bool deformable(const Polyline& p1, const Polyline& p2) const {
-    const auto free = [this](const Vec3& p) { return visibility_.deformationFree(p); };
+    const auto free = [this](const Vec3& p) { return visibility_.deformationMargin(p); };
     return uvdDeformable(p1, p2, free, settings_.uvd_delta_t, settings_.uvd_delta_c);
   }
 
