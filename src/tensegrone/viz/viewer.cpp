@@ -1,0 +1,182 @@
+#include "tensegrone/viz/viewer.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "tensegrone/io/plan_json.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/viz/bundle.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::viz {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json vec2(const Vec2& v) { return Json::array({v.x(), v.y()}); }
+Json surfaceId(SurfaceId id) {
+  return id == kGround ? Json("ground") : id == kAir ? Json("air") : Json(id);
+}
+
+Json obstacleJson(const Obstacle& o, const world::World& world, int index) {
+  Json j = {{"type", toString(o.type)}};
+  switch (o.type) {
+    case ShapeType::kBox:
+      j["center"] = vec(o.center);
+      j["size"] = vec(o.size);
+      j["yaw_deg"] = o.yaw_deg;
+      break;
+    case ShapeType::kCylinder:
+      j["center"] = vec2(o.center.head<2>());
+      j["radius"] = o.radius;
+      j["z"] = {o.z_min, o.z_max};
+      break;
+    case ShapeType::kPrism: {
+      Json poly = Json::array();
+      for (const auto& p : o.polygon) poly.push_back(vec2(p));
+      j["polygon"] = poly;
+      j["z"] = {o.z_min, o.z_max};
+      break;
+    }
+    case ShapeType::kSphere:
+      j["center"] = vec(o.center);
+      j["radius"] = o.radius;
+      break;
+  }
+  const SurfaceId s = world.surfaceOfObstacle(index);
+  j["surface"] = s == kAir ? Json(nullptr) : Json(s);
+  return j;
+}
+
+Json robotJson(const RobotDrawing& r) {
+  Json nodes = Json::array(), rods = Json::array(), cables = Json::array(), faces = Json::array();
+  for (const auto& n : r.nodes_body) nodes.push_back(vec(n));
+  for (const auto& e : r.rods) rods.push_back({e[0], e[1]});
+  for (const auto& e : r.cables) cables.push_back({e[0], e[1]});
+  for (const auto& f : r.takeoff_faces) faces.push_back({f[0], f[1], f[2]});
+  return {{"nodes_body", nodes},
+          {"rods", rods},
+          {"cables", cables},
+          {"takeoff_faces", faces},
+          {"roll_s", r.roll_s}};
+}
+
+Json esdfJson(const EsdfSlice& s) {
+  Json d = Json::array();
+  // Centimetres are plenty for a picture and keep the page small.
+  for (float v : s.distance) d.push_back(std::round(static_cast<double>(v) * 100.0) / 100.0);
+  return {{"z", s.z},
+          {"origin", vec2(s.origin)},
+          {"resolution", s.resolution},
+          {"nx", s.nx},
+          {"ny", s.ny},
+          {"distance", d}};
+}
+
+/// The start and goal; the start also as its resting pose, where the robot stands without a plan.
+Json endsJson(const Scenario& sc, const world::World& world) {
+  const auto& st = sc.start;
+  const auto& g = sc.goal;
+  Json start = {{"position", vec2(st.position)},
+                {"on", surfaceId(st.on)},
+                {"face", {st.face[0], st.face[1], st.face[2]}},
+                {"yaw_deg", st.yaw_deg}};
+  const world::Surface* support = world.surface(st.on);
+  const double height = support != nullptr ? support->height : world.groundHeight();
+  const Pose pose = Tensegrity(sc.robot.tensegrity)
+                        .restingPose(st.on, height, st.face, st.position, deg2rad(st.yaw_deg));
+  const Quat& q = pose.rotation;
+  start["pose"] = {{"center", vec(pose.center)}, {"rotation", {q.w(), q.x(), q.y(), q.z()}}};
+  Json goal = {{"position", vec(g.position)}, {"on", surfaceId(g.on)}, {"tolerance", g.tolerance}};
+  return {{"start", start}, {"goal", goal}};
+}
+
+const char* const kPageHead = R"(<!doctype html>
+<html lang="en"><head><meta charset="utf-8">
+<meta http-equiv="Content-Security-Policy" content="default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data: blob:">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta name="generator" content="tensegrone view">
+<script>window.__tgErrors=[];addEventListener('error',function(e){__tgErrors.push('error: '+e.message)});addEventListener('unhandledrejection',function(e){__tgErrors.push('rejection: '+e.reason)});document.addEventListener('securitypolicyviolation',function(e){__tgErrors.push('blocked: '+e.blockedURI)});(function(){var f=console.error;console.error=function(){__tgErrors.push('console: '+Array.prototype.join.call(arguments,' '));f.apply(console,arguments)}})();</script>
+)";
+
+std::string escapeHtml(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string dataScript(const char* id, const std::string& json) {
+  return std::string("<script type=\"application/json\" id=\"") + id + "\">" +
+         scriptSafeJson(json) + "</script>\n";
+}
+
+}  // namespace
+
+std::string scriptSafeJson(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (char c : json) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string sceneJson(const Scenario& scenario, const world::World& world,
+                      const RobotDrawing& robot, double esdf_z, int esdf_cells) {
+  Json obstacles = Json::array();
+  for (int i = 0; i < static_cast<int>(world.obstacles().size()); ++i)
+    obstacles.push_back(obstacleJson(world.obstacles()[i], world, i));
+  Json surfaces = Json::array();
+  for (const auto& s : world.surfaces())
+    surfaces.push_back({{"id", surfaceId(s.id)},
+                        {"height", s.height},
+                        {"obstacles", s.obstacles},
+                        {"area", s.area}});
+  const Aabb& b = world.bounds();
+  Json scene = {{"format", "tensegrone-view/1"},
+                {"name", scenario.name},
+                {"three", viewerThreeVersion()},
+                {"bounds", {{"min", vec(b.min)}, {"max", vec(b.max)}}},
+                {"ground_rollable", world.spec().ground_rollable},
+                {"obstacles", obstacles},
+                {"surfaces", surfaces},
+                {"robot", robotJson(robot)},
+                {"esdf", esdfJson(esdfSlice(world, esdf_z, esdf_cells))}};
+  scene.update(endsJson(scenario, world));
+  return scene.dump();
+}
+
+std::string viewerHtml(const Scenario& scenario, const world::World& world,
+                       const RobotDrawing& robot, const std::string& plan_json,
+                       const std::string& roadmap_json, const ViewOptions& options) {
+  const std::string bundle = viewerBundle();
+  if (bundle.empty()) throw std::runtime_error("this build has no viewer bundle (npm was missing)");
+  std::optional<Plan> plan;
+  if (!plan_json.empty()) plan = io::parsePlanJson(plan_json, "plan");  // refuse a malformed plan
+  parseRoadmapDrawing(roadmap_json, "roadmap");                         // likewise the roadmap
+  const double z = options.esdf_z ? *options.esdf_z
+                                  : defaultSliceHeight(plan ? &*plan : nullptr, world.bounds());
+  std::string html = kPageHead;
+  html += "<title>tensegrone view: " + escapeHtml(scenario.name) + "</title>\n</head><body>\n";
+  html += dataScript("tg-scene", sceneJson(scenario, world, robot, z, options.esdf_cells));
+  html += dataScript("tg-plan", plan_json.empty() ? "null" : plan_json);
+  html += dataScript("tg-roadmap", roadmap_json.empty() ? "null" : roadmap_json);
+  html += "<script>" + bundle + "</script>\n</body></html>\n";
+  return html;
+}
+
+}  // namespace tensegrone::viz

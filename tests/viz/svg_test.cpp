@@ -1,0 +1,73 @@
+// The top-down SVG holds one element per thing drawn, counted against the input files.
+#include "tensegrone/viz/svg.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "fixture.hpp"
+#include "tensegrone/io/plan_json.hpp"
+
+namespace tensegrone::viz {
+namespace {
+
+using test::Fixture;
+
+int count(const std::string& text, const std::string& pattern) {
+  const std::regex re(pattern);
+  return static_cast<int>(
+      std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator()));
+}
+int kind(const std::string& svg, const std::string& k) {
+  return count(svg, "data-kind=\"" + k + "\"");
+}
+
+TEST(Svg, CountsMatchTheScenarioPlanAndRoadmap) {
+  const Fixture f;
+  const Plan plan = io::parsePlanJson(f.plan_text, "plan.json");
+  const RoadmapDrawing roadmap = parseRoadmapDrawing(f.roadmap_text, "roadmap.json");
+  const std::string svg = svgTopDown(f.scenario, f.world, f.robot, &plan, &roadmap);
+  EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  EXPECT_EQ(count(svg, "</svg>"), 1);
+  EXPECT_EQ(kind(svg, "obstacle"), static_cast<int>(f.scenario.world.obstacles.size()));
+  int rollable = 0;
+  for (const auto& o : f.scenario.world.obstacles) rollable += o.top_rollable ? 1 : 0;
+  EXPECT_EQ(kind(svg, "top"), rollable);
+  EXPECT_EQ(kind(svg, "guard"), f.nodesOfKind("guard"));
+  EXPECT_EQ(kind(svg, "bridge"), f.nodesOfKind("bridge"));
+  EXPECT_EQ(kind(svg, "roadmap-edge"), static_cast<int>(f.roadmap["edges"].size()));
+  EXPECT_EQ(kind(svg, "footprint"), f.rollSteps());
+  EXPECT_EQ(count(svg, "data-kind=\"footprint\" class=\"takeoff\""), f.takeoffSteps());
+  EXPECT_EQ(kind(svg, "flight"), 1);
+  EXPECT_EQ(kind(svg, "control-point"), f.controlPoints());
+  EXPECT_EQ(kind(svg, "start"), 1);
+  EXPECT_EQ(kind(svg, "goal"), 1);
+  // Every <g> is closed, and the file has no reference to anything outside it.
+  EXPECT_EQ(count(svg, "<g[ >]"), count(svg, "</g>"));
+  EXPECT_EQ(count(svg, "href"), 0);
+}
+
+TEST(Svg, WithoutPlanOrRoadmapDrawsTheWorldOnly) {
+  const Fixture f;
+  const std::string svg = svgTopDown(f.scenario, f.world, f.robot, nullptr, nullptr);
+  EXPECT_EQ(kind(svg, "obstacle"), static_cast<int>(f.scenario.world.obstacles.size()));
+  EXPECT_EQ(kind(svg, "footprint"), 0);
+  EXPECT_EQ(kind(svg, "guard"), 0);
+  EXPECT_EQ(kind(svg, "flight"), 0);
+}
+
+TEST(Svg, PutsWorldPointsWhereTheScaleSays) {
+  // The start (6.5, 7) in a 24 x 14 world drawn 900 px wide with 20 px margins:
+  // x = 20 + 6.5 * 860 / 24, y = 20 + (14 - 7) * 860 / 24 (y up).
+  const Fixture f;
+  const std::string svg = svgTopDown(f.scenario, f.world, f.robot, nullptr, nullptr);
+  const double s = 860.0 / 24.0;
+  char expected[96];
+  std::snprintf(expected, sizeof expected,
+                "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"6.00\" data-kind=\"start\"", 20 + 6.5 * s,
+                20 + 7 * s);
+  EXPECT_NE(svg.find(expected), std::string::npos) << expected;
+}
+
+}  // namespace
+}  // namespace tensegrone::viz

@@ -1,0 +1,340 @@
+// Builders of the scene's layers: each returns a three.js Group and the number of things it drew.
+import * as THREE from 'three';
+import { COLOURS, esdfColour, labelColour, labelId } from './colours.js';
+import { bsplinePoint } from './timeline.js';
+
+const v3 = (p) => new THREE.Vector3(p[0], p[1], p[2]);
+
+function material(colour, extra = {}) {
+  return new THREE.MeshStandardMaterial({ color: colour, roughness: 0.8, metalness: 0.0, ...extra });
+}
+
+function withEdges(mesh, colour = 0x555555) {
+  const lines = new THREE.LineSegments(
+    new THREE.EdgesGeometry(mesh.geometry, 20),
+    new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: 0.6 }),
+  );
+  mesh.add(lines);
+  return mesh;
+}
+
+function prismShape(polygon) {
+  const shape = new THREE.Shape();
+  polygon.forEach((p, i) => (i ? shape.lineTo(p[0], p[1]) : shape.moveTo(p[0], p[1])));
+  shape.closePath();
+  return shape;
+}
+
+/// Top height of a flat-topped obstacle.
+export function topHeight(o) {
+  if (o.type === 'box') return o.center[2] + o.size[2] / 2;
+  if (o.type === 'cylinder' || o.type === 'prism') return o.z[1];
+  return NaN;
+}
+
+function obstacleMesh(o, mat) {
+  let mesh;
+  if (o.type === 'box') {
+    mesh = new THREE.Mesh(new THREE.BoxGeometry(o.size[0], o.size[1], o.size[2]), mat);
+    mesh.position.copy(v3(o.center));
+    mesh.rotation.z = THREE.MathUtils.degToRad(o.yaw_deg || 0);
+  } else if (o.type === 'cylinder') {
+    const h = o.z[1] - o.z[0];
+    mesh = new THREE.Mesh(new THREE.CylinderGeometry(o.radius, o.radius, h, 48), mat);
+    mesh.rotation.x = Math.PI / 2; // three's cylinders stand on y; ours on z
+    mesh.position.set(o.center[0], o.center[1], (o.z[0] + o.z[1]) / 2);
+  } else if (o.type === 'prism') {
+    const g = new THREE.ExtrudeGeometry(prismShape(o.polygon), { depth: o.z[1] - o.z[0], bevelEnabled: false });
+    mesh = new THREE.Mesh(g, mat);
+    mesh.position.z = o.z[0];
+  } else {
+    mesh = new THREE.Mesh(new THREE.SphereGeometry(o.radius, 32, 16), mat);
+    mesh.position.copy(v3(o.center));
+  }
+  return withEdges(mesh);
+}
+
+function topCap(o, colour, lift) {
+  const mat = new THREE.MeshBasicMaterial({ color: colour, side: THREE.DoubleSide, polygonOffset: true,
+    polygonOffsetFactor: -2, polygonOffsetUnits: -2 });
+  let mesh;
+  if (o.type === 'box') {
+    mesh = new THREE.Mesh(new THREE.PlaneGeometry(o.size[0], o.size[1]), mat);
+    mesh.position.set(o.center[0], o.center[1], topHeight(o) + lift);
+    mesh.rotation.z = THREE.MathUtils.degToRad(o.yaw_deg || 0);
+  } else if (o.type === 'cylinder') {
+    mesh = new THREE.Mesh(new THREE.CircleGeometry(o.radius, 48), mat);
+    mesh.position.set(o.center[0], o.center[1], topHeight(o) + lift);
+  } else {
+    mesh = new THREE.Mesh(new THREE.ShapeGeometry(prismShape(o.polygon)), mat);
+    mesh.position.z = topHeight(o) + lift;
+  }
+  return mesh;
+}
+
+/// Obstacles (grey) and, apart, the rollable surfaces coloured by label (ground and tops).
+export function buildWorld(scene) {
+  const obstacles = new THREE.Group();
+  const surfaces = new THREE.Group();
+  const b = scene.bounds;
+  const size = [b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]];
+  const mat = material(COLOURS.obstacle, { transparent: true, opacity: 0.92 });
+  scene.obstacles.forEach((o) => obstacles.add(obstacleMesh(o, mat)));
+
+  const ground = new THREE.Mesh(
+    new THREE.PlaneGeometry(size[0], size[1]),
+    material(scene.ground_rollable ? '#dfe8f5' : '#e6e6e6', { side: THREE.DoubleSide }),
+  );
+  ground.position.set(b.min[0] + size[0] / 2, b.min[1] + size[1] / 2, b.min[2] - 0.002);
+  ground.receiveShadow = true;
+  obstacles.add(ground);
+  const boxGeom = new THREE.BoxGeometry(size[0], size[1], size[2]);
+  const bounds = new THREE.LineSegments(new THREE.EdgesGeometry(boxGeom),
+    new THREE.LineBasicMaterial({ color: COLOURS.bounds, transparent: true, opacity: 0.5 }));
+  bounds.position.set(b.min[0] + size[0] / 2, b.min[1] + size[1] / 2, b.min[2] + size[2] / 2);
+  obstacles.add(bounds);
+
+  let tops = 0;
+  if (scene.ground_rollable) {
+    const step = Math.pow(10, Math.floor(Math.log10(Math.max(size[0], size[1]) / 4)));
+    const grid = new THREE.Group();
+    const pts = [];
+    for (let x = Math.ceil(b.min[0] / step) * step; x <= b.max[0] + 1e-9; x += step)
+      pts.push(x, b.min[1], b.min[2], x, b.max[1], b.min[2]);
+    for (let y = Math.ceil(b.min[1] / step) * step; y <= b.max[1] + 1e-9; y += step)
+      pts.push(b.min[0], y, b.min[2], b.max[0], y, b.min[2]);
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(pts, 3));
+    grid.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: labelColour('ground'),
+      transparent: true, opacity: 0.35 })));
+    surfaces.add(grid);
+  }
+  scene.obstacles.forEach((o) => {
+    if (o.surface === null || o.surface === undefined) return;
+    surfaces.add(topCap(o, labelColour(o.surface), 0.004));
+    ++tops;
+  });
+  return { obstacles, surfaces, counts: { obstacles: scene.obstacles.length, tops } };
+}
+
+function roadmapNodes(roadmap) {
+  const out = [];
+  const add = (list, kind) =>
+    (list || []).forEach((n) => out.push({
+      p: v3(n.position || n.p),
+      label: labelId(n.label !== undefined ? n.label : n.on),
+      bridge: (n.kind || kind) === 'bridge',
+    }));
+  add(roadmap.nodes, 'guard');
+  add(roadmap.guards, 'guard');
+  add(roadmap.bridges, 'bridge');
+  return out;
+}
+
+function roadmapEdges(roadmap) {
+  return (roadmap.edges || []).map((e) => (Array.isArray(e) ? [e[0], e[1]] : [e.a, e.b]));
+}
+
+/// Guards (spheres) and bridges (octahedra) coloured by label, edges coloured by the kind of link
+/// (Fig. 9a-c), and the guide paths.
+export function buildRoadmap(roadmap, radius) {
+  const group = new THREE.Group();
+  if (!roadmap) return { group, nodes: [], edges: [], counts: { guards: 0, bridges: 0, edges: 0, guide_paths: 0 } };
+  const nodes = roadmapNodes(roadmap);
+  const edges = roadmapEdges(roadmap);
+  const sphere = new THREE.SphereGeometry(radius, 16, 10);
+  const octa = new THREE.OctahedronGeometry(radius * 1.5);
+  const mats = new Map();
+  const mat = (label, bridge) => {
+    const key = `${label}/${bridge}`;
+    if (!mats.has(key))
+      mats.set(key, material(labelColour(label), bridge ? { emissive: labelColour(label), emissiveIntensity: 0.25,
+        flatShading: true } : {}));
+    return mats.get(key);
+  };
+  let guards = 0;
+  let bridges = 0;
+  nodes.forEach((n) => {
+    const m = new THREE.Mesh(n.bridge ? octa : sphere, mat(n.label, n.bridge));
+    m.position.copy(n.p);
+    if (n.bridge) {
+      const ring = new THREE.LineSegments(new THREE.EdgesGeometry(octa),
+        new THREE.LineBasicMaterial({ color: 0xffffff }));
+      m.add(ring);
+    }
+    group.add(m);
+    n.bridge ? ++bridges : ++guards;
+  });
+  const pos = [];
+  const col = [];
+  const c = new THREE.Color();
+  edges.forEach(([a, b]) => {
+    const na = nodes[a];
+    const nb = nodes[b];
+    if (!na || !nb) return;
+    c.set(na.label === nb.label ? labelColour(na.label) : '#ff9f1c');
+    pos.push(na.p.x, na.p.y, na.p.z, nb.p.x, nb.p.y, nb.p.z);
+    col.push(c.r, c.g, c.b, c.r, c.g, c.b);
+  });
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
+  g.setAttribute('color', new THREE.Float32BufferAttribute(col, 3));
+  group.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.7 })));
+  const paths = roadmap.guide_paths || [];
+  paths.slice(0, 1).forEach((gp) => {
+    const pts = [];
+    (gp.legs || []).forEach((leg) => (leg.polyline || []).forEach((p) => pts.push(v3(p))));
+    if (pts.length < 2) return;
+    const curve = new THREE.CurvePath();
+    for (let i = 1; i < pts.length; ++i) curve.add(new THREE.LineCurve3(pts[i - 1], pts[i]));
+    group.add(new THREE.Mesh(new THREE.TubeGeometry(curve, pts.length * 8, radius * 0.35, 6, false),
+      material(COLOURS.guide, { transparent: true, opacity: 0.8 })));
+  });
+  return { group, nodes, edges, counts: { guards, bridges, edges: edges.length, guide_paths: paths.length } };
+}
+
+/// The flight B-splines (curve, control polygon, control points) of every fly segment (Fig. 10).
+export function buildFlights(plan, radius) {
+  const curves = new THREE.Group();
+  const controls = new THREE.Group();
+  let samples = 0;
+  let points = 0;
+  let flights = 0;
+  const segments = plan && plan.segments ? plan.segments : [];
+  segments.filter((s) => s.mode === 'fly').forEach((s) => {
+    ++flights;
+    samples += (s.samples || []).length;
+    const bs = s.bspline || {};
+    const cps = bs.control_points || [];
+    points += cps.length;
+    let pts = [];
+    if (cps.length > bs.degree) {
+      const tEnd = (cps.length - bs.degree) * bs.knot_interval_s;
+      const n = Math.max(64, cps.length * 12);
+      for (let i = 0; i <= n; ++i) pts.push(bsplinePoint(cps, bs.degree, bs.knot_interval_s, (tEnd * i) / n));
+    } else {
+      pts = (s.samples || []).map((x) => v3(x.p));
+    }
+    if (pts.length >= 2) {
+      const curve = new THREE.CatmullRomCurve3(pts, false, 'centripetal');
+      curves.add(new THREE.Mesh(new THREE.TubeGeometry(curve, pts.length * 2, radius * 0.3, 8, false),
+        material(COLOURS.flight, { emissive: COLOURS.flight, emissiveIntensity: 0.3 })));
+    }
+    const cube = new THREE.BoxGeometry(radius * 1.2, radius * 1.2, radius * 1.2);
+    const cmat = material(COLOURS.control);
+    cps.forEach((q) => {
+      const m = new THREE.Mesh(cube, cmat);
+      m.position.copy(v3(q));
+      controls.add(m);
+    });
+    const poly = new THREE.BufferGeometry().setFromPoints(cps.map(v3));
+    const line = new THREE.Line(poly, new THREE.LineDashedMaterial({ color: COLOURS.control, dashSize: radius * 2,
+      gapSize: radius * 1.5 }));
+    line.computeLineDistances();
+    controls.add(line);
+  });
+  return { curves, controls, counts: { flights, flight_samples: samples, control_points: points } };
+}
+
+/// The ESDF slice as a coloured, see-through plane at its height (Fig. 10a).
+export function buildEsdf(esdf) {
+  const group = new THREE.Group();
+  if (!esdf || !esdf.nx || !esdf.ny) return { group, dMax: 0 };
+  const dMax = Math.max(0.5, ...esdf.distance.slice(0, 200000).filter((d) => Number.isFinite(d))) || 1;
+  const data = new Uint8Array(esdf.nx * esdf.ny * 4);
+  esdf.distance.forEach((d, i) => {
+    const [r, g, b] = esdfColour(Number.isFinite(d) ? d : dMax, dMax);
+    data.set([r, g, b, 255], i * 4);
+  });
+  const tex = new THREE.DataTexture(data, esdf.nx, esdf.ny, THREE.RGBAFormat);
+  tex.magFilter = THREE.NearestFilter;
+  tex.colorSpace = THREE.SRGBColorSpace;
+  tex.needsUpdate = true;
+  const w = esdf.nx * esdf.resolution;
+  const h = esdf.ny * esdf.resolution;
+  const plane = new THREE.Mesh(new THREE.PlaneGeometry(w, h),
+    new THREE.MeshBasicMaterial({ map: tex, transparent: true, opacity: 0.55, side: THREE.DoubleSide,
+      depthWrite: false }));
+  plane.position.set(esdf.origin[0] + w / 2, esdf.origin[1] + h / 2, esdf.z);
+  group.add(plane);
+  return { group, dMax };
+}
+
+/// Contact triangles of every roll step, takeoff faces red and others blue (Fig. 11-13), and the
+/// centre's rolling path.
+export function buildFootprints(plan, nodesBody, takeoffFaces) {
+  const group = new THREE.Group();
+  const isTakeoff = (f) => takeoffFaces.some((t) => [...t].sort((a, b) => a - b).join() === [...f].sort((a, b) => a - b).join());
+  let count = 0;
+  let steps = 0;
+  const segments = plan && plan.segments ? plan.segments : [];
+  const mats = {
+    true: new THREE.MeshBasicMaterial({ color: COLOURS.takeoff, side: THREE.DoubleSide, transparent: true, opacity: 0.85 }),
+    false: new THREE.MeshBasicMaterial({ color: COLOURS.otherFace, side: THREE.DoubleSide, transparent: true, opacity: 0.55 }),
+  };
+  const outline = new THREE.LineBasicMaterial({ color: 0x1a1a1a, transparent: true, opacity: 0.6 });
+  segments.filter((s) => s.mode === 'roll').forEach((s) => {
+    const path = [];
+    s.steps.forEach((st) => {
+      ++steps;
+      const q = new THREE.Quaternion(st.rotation[1], st.rotation[2], st.rotation[3], st.rotation[0]);
+      const c = v3(st.center);
+      const pts = st.face.map((n) => v3(nodesBody[n]).applyQuaternion(q).add(c).add(new THREE.Vector3(0, 0, 0.006)));
+      const g = new THREE.BufferGeometry().setFromPoints(pts);
+      g.setIndex([0, 1, 2]);
+      group.add(new THREE.Mesh(g, mats[isTakeoff(st.face)]));
+      group.add(new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(pts), outline));
+      path.push(new THREE.Vector3(c.x, c.y, pts[0].z + 0.004));
+      ++count;
+    });
+    if (path.length >= 2)
+      group.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(path),
+        new THREE.LineBasicMaterial({ color: 0x333333 })));
+  });
+  return { group, counts: { footprints: count, roll_steps: steps } };
+}
+
+/// The six-bar robot: rods as cylinders, cables as lines, nodes as small spheres; update(pose) moves it.
+export function buildRobot(robot, rodLength) {
+  const group = new THREE.Group();
+  const rodRadius = rodLength * 0.018;
+  const rodGeom = new THREE.CylinderGeometry(rodRadius, rodRadius, 1, 12);
+  const rodMat = material(COLOURS.rod, { roughness: 0.5 });
+  const rods = robot.rods.map(() => {
+    const m = new THREE.Mesh(rodGeom, rodMat);
+    group.add(m);
+    return m;
+  });
+  const nodeGeom = new THREE.SphereGeometry(rodRadius * 1.6, 10, 8);
+  const nodeMat = material('#333333');
+  const nodes = robot.nodes_body.map(() => {
+    const m = new THREE.Mesh(nodeGeom, nodeMat);
+    group.add(m);
+    return m;
+  });
+  const cableGeom = new THREE.BufferGeometry();
+  const cablePos = new Float32Array(robot.cables.length * 6);
+  cableGeom.setAttribute('position', new THREE.BufferAttribute(cablePos, 3));
+  const cables = new THREE.LineSegments(cableGeom, new THREE.LineBasicMaterial({ color: COLOURS.cable }));
+  cables.frustumCulled = false;
+  group.add(cables);
+  const up = new THREE.Vector3(0, 1, 0);
+  const world = robot.nodes_body.map(() => new THREE.Vector3());
+  function update(pose) {
+    group.visible = !!pose;
+    if (!pose) return;
+    robot.nodes_body.forEach((n, i) => world[i].set(n[0], n[1], n[2]).applyQuaternion(pose.rotation).add(pose.center));
+    world.forEach((p, i) => nodes[i].position.copy(p));
+    robot.rods.forEach(([a, b], i) => {
+      const d = world[b].clone().sub(world[a]);
+      rods[i].position.copy(world[a]).addScaledVector(d, 0.5);
+      rods[i].scale.set(1, d.length(), 1);
+      rods[i].quaternion.setFromUnitVectors(up, d.normalize());
+    });
+    robot.cables.forEach(([a, b], i) => {
+      cablePos.set([world[a].x, world[a].y, world[a].z, world[b].x, world[b].y, world[b].z], i * 6);
+    });
+    cableGeom.attributes.position.needsUpdate = true;
+  }
+  return { group, update, counts: { rods: rods.length, cables: robot.cables.length }, world };
+}

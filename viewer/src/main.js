@@ -1,0 +1,170 @@
+// The tensegrone viewer page (issue 7; paper Fig. 9-13). Reads the scene (computed by the C++ viz
+// module), the plan and the roadmap from the page's JSON script elements and draws them with three.js.
+// URL hash options: #t=SECONDS (start time), paused, speed=N.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { buildGraphPanel } from './graph_panel.js';
+import { buildEsdf, buildFlights, buildFootprints, buildRoadmap, buildRobot, buildWorld } from './layers.js';
+import { buildTimeline } from './timeline.js';
+import * as ui from './ui.js';
+
+const errors = (window.__tgErrors = window.__tgErrors || []);
+
+function readJson(id) {
+  const el = document.getElementById(id);
+  return el ? JSON.parse(el.textContent) : null;
+}
+
+function hashOptions() {
+  const out = {};
+  location.hash.replace(/^#/, '').split('&').filter(Boolean).forEach((kv) => {
+    const [k, v] = kv.split('=');
+    out[decodeURIComponent(k)] = v === undefined ? true : decodeURIComponent(v);
+  });
+  return out;
+}
+
+function makeRenderer() {
+  const canvas = document.createElement('canvas');
+  canvas.id = 'tg-canvas';
+  document.body.appendChild(canvas);
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.setSize(window.innerWidth, window.innerHeight);
+  return renderer;
+}
+
+function makeCamera(scene, renderer) {
+  const b = scene.bounds;
+  const size = new THREE.Vector3(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]);
+  const centre = new THREE.Vector3(b.min[0] + size.x / 2, b.min[1] + size.y / 2, b.min[2]);
+  const camera = new THREE.PerspectiveCamera(40, window.innerWidth / window.innerHeight, 0.05, size.length() * 20);
+  camera.up.set(0, 0, 1);
+  const r = Math.max(size.x, size.y);
+  camera.position.set(centre.x - 0.15 * r, centre.y - 1.05 * r, centre.z + 0.85 * r);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.copy(centre);
+  controls.enableDamping = true;
+  controls.screenSpacePanning = true;
+  controls.update();
+  return { camera, controls };
+}
+
+function lights(root) {
+  root.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 2.0));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(-0.4, -0.7, 1.0);
+  root.add(sun);
+}
+
+function run() {
+  ui.installStyle();
+  const status = ui.statusElement();
+  const scene = readJson('tg-scene');
+  const plan = readJson('tg-plan');
+  const roadmap = readJson('tg-roadmap');
+  const robot = scene.robot;
+  const nodesBody = plan && plan.robot && plan.robot.nodes_body && plan.robot.nodes_body.length === 12
+    ? plan.robot.nodes_body : robot.nodes_body;
+  const takeoff = plan && plan.robot && plan.robot.takeoff_faces ? plan.robot.takeoff_faces : robot.takeoff_faces;
+  const rodLength = Math.hypot(...nodesBody[0].map((c, i) => c - nodesBody[1][i]));
+
+  const renderer = makeRenderer();
+  const root = new THREE.Scene();
+  root.background = new THREE.Color('#f4f6f9');
+  lights(root);
+  const { camera, controls } = makeCamera(scene, renderer);
+
+  const b = scene.bounds;
+  const markRadius = Math.max(0.08, Math.max(b.max[0] - b.min[0], b.max[1] - b.min[1]) / 250);
+  const world = buildWorld(scene);
+  const map = buildRoadmap(roadmap, markRadius);
+  const flights = buildFlights(plan, markRadius);
+  const esdf = buildEsdf(scene.esdf);
+  const feet = buildFootprints(plan, nodesBody, takeoff);
+  const body = buildRobot({ ...robot, nodes_body: nodesBody }, rodLength);
+  [world.obstacles, world.surfaces, map.group, flights.curves, flights.controls, esdf.group, feet.group, body.group]
+    .forEach((g) => root.add(g));
+
+  const counts = { ...world.counts, ...map.counts, ...flights.counts, ...feet.counts, ...body.counts };
+  ui.buildHeader(scene, plan, counts);
+  const graphHost = map.nodes.length ? ui.buildGraphHost() : null;
+  counts.graph = graphHost ? buildGraphPanel(graphHost, map.nodes, map.edges) : null;
+  ui.buildLegend(scene, esdf.dMax);
+  ui.buildLayerSwitches({
+    obstacles: { label: 'obstacles', objects: [world.obstacles] },
+    surfaces: { label: 'rollable surfaces', objects: [world.surfaces] },
+    roadmap: { label: 'roadmap', objects: [map.group] },
+    graph: { label: 'connectivity graph', objects: [graphHost] },
+    flight: { label: 'flight B-spline', objects: [flights.curves] },
+    control: { label: 'control points', objects: [flights.controls] },
+    esdf: { label: `ESDF slice (z ${scene.esdf.z.toFixed(1)} m)`, objects: [esdf.group], on: !plan },
+    footprints: { label: 'footprints', objects: [feet.group] },
+    robot: { label: 'robot', objects: [body.group] },
+  });
+
+  const start = scene.start.pose
+    ? { center: new THREE.Vector3(...scene.start.pose.center),
+      rotation: new THREE.Quaternion(scene.start.pose.rotation[1], scene.start.pose.rotation[2],
+        scene.start.pose.rotation[3], scene.start.pose.rotation[0]) }
+    : null;
+  const timeline = buildTimeline(plan, nodesBody, robot.roll_s || 1, start);
+  const opts = hashOptions();
+  const ctl = ui.buildControls();
+  let t = opts.t !== undefined ? Number(opts.t) : timeline.start;
+  let playing = !opts.paused;
+  ctl.speed.value = opts.speed || ctl.speed.value;
+  const span = Math.max(timeline.end - timeline.start, 1e-9);
+  const setPlaying = (p) => {
+    playing = p;
+    ctl.play.textContent = p ? '❚❚ pause' : '▶ play';
+  };
+  setPlaying(playing);
+  ctl.play.onclick = () => setPlaying(!playing);
+  ctl.slider.oninput = () => {
+    t = timeline.start + (Number(ctl.slider.value) / 1000) * span;
+    setPlaying(false);
+  };
+
+  const report = { ready: false, errors, counts, frames: 0, t: 0, t_first: null, webgl: renderer.capabilities.isWebGL2 ? 2 : 1,
+    duration_s: timeline.end, pieces: timeline.pieces.length };
+  let last = performance.now();
+  function frame(now) {
+    const dt = Math.min(Math.max((now - last) / 1000, 0), 0.1);
+    last = now;
+    if (playing) {
+      t += dt * Number(ctl.speed.value);
+      if (t > timeline.end + 1) t = timeline.start;
+    }
+    const pose = timeline.poseAt(t);
+    body.update(pose);
+    const piece = timeline.pieceAt(t);
+    ctl.slider.value = String(Math.round(((Math.min(t, timeline.end) - timeline.start) / span) * 1000));
+    ctl.time.textContent = `t ${Math.min(t, timeline.end).toFixed(2)} / ${timeline.end.toFixed(2)} s${piece ? ` · ${piece.kind}` : ''}`;
+    controls.update();
+    renderer.render(root, camera);
+    report.frames += 1;
+    report.t = t;
+    if (report.t_first === null) report.t_first = t;
+    report.ready = true;
+    if (report.frames % 10 === 1 || !playing) status.textContent = JSON.stringify(report);
+    requestAnimationFrame(frame);
+  }
+  window.addEventListener('resize', () => {
+    camera.aspect = window.innerWidth / window.innerHeight;
+    camera.updateProjectionMatrix();
+    renderer.setSize(window.innerWidth, window.innerHeight);
+  });
+  window.tensegrone = { report, timeline, setTime: (x) => (t = x), setPlaying };
+  status.textContent = JSON.stringify(report);
+  requestAnimationFrame(frame);
+}
+
+try {
+  run();
+} catch (e) {
+  errors.push(String(e && e.stack ? e.stack : e));
+  ui.showError(`The viewer failed: ${e}`);
+  const s = document.getElementById('tg-status') || ui.statusElement();
+  s.textContent = JSON.stringify({ ready: false, errors });
+}
