@@ -1,0 +1,59 @@
+#pragma once
+// The aerial leg (paper Sec. 4.1): take-off climb, guided weighted A* over the leg's ESDF,
+// longest-visible- path pruning, B-spline initial solution, L-BFGS optimization, time reallocation,
+// landing descent.
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/plan.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/settings.hpp"
+#include "tensegrone/core/termination.hpp"
+
+namespace tensegrone::world {
+class World;
+}
+
+namespace tensegrone::aerial {
+
+struct AerialRequest {
+  Vec3 start = Vec3::Zero();     ///< resting body centre at takeoff
+  double start_support_z = 0.0;  ///< height of the surface it rests on
+  Vec3 end = Vec3::Zero();       ///< resting centre at landing, or the hover point
+  double end_support_z = 0.0;    ///< surface height at landing (ignored for a hover goal)
+  bool hover_goal = false;
+  std::vector<Vec3> guide;  ///< guide polyline from the roadmap (may be empty)
+};
+
+struct AerialRobot {
+  AerialLimits limits;  ///< max_flight_s bounds this leg (pass what is left of the plan's budget)
+  double bounding_radius = 0.442;
+};
+
+struct AerialResult {
+  bool ok = false;
+  std::string
+      reason;  ///< why not ok, or what was noticed ("end point in an obstacle: truncated ...")
+  FlySegment segment;     ///< t0 left 0: the caller sets it
+  double length_m = 0.0;  ///< arc length
+  double climb_m = 0.0;   ///< sum of rises
+  bool truncated =
+      false;  ///< the end point lay in an obstacle: the flight ends hovering at the last safe point
+  double esdf_ms = 0.0, astar_ms = 0.0, prune_ms = 0.0, optimize_ms = 0.0;
+  int astar_expansions = 0;
+  std::vector<Vec3> astar_path;  ///< voxel centres of the A* path
+  std::vector<Vec3> key_points;  ///< the reduced path (Sec. 4.1.2), climb and descent included
+};
+
+/// Plans one flight leg. The curve starts at rest at `start`, climbs vertically (within 0.01 m of
+/// the resting centre) until the centre is bounding_radius + clearance above the support, flies,
+/// and descends vertically onto `end` (or stops at rest at a hover goal). Builds its own ESDF over
+/// the leg's box plus settings.esdf_margin (collision "esdf"), or none (collision "guided"). Every
+/// returned trajectory has been checked against the exact shapes; settings.collision other than
+/// esdf|guided throws std::invalid_argument.
+AerialResult planFlight(const world::World& world, const AerialRequest& request,
+                        const AerialRobot& robot, const AerialSettings& settings,
+                        const Termination& stop);
+
+}  // namespace tensegrone::aerial
