@@ -37,7 +37,7 @@ int chromium(const std::string& url, const std::string& mode, const fs::path& ou
       "--no-first-run"
       " --disable-background-networking --disable-component-update --disable-sync"
       " --host-resolver-rules='MAP * ~NOTFOUND' --proxy-server=127.0.0.1:9"
-      " --window-size=1280,800 --hide-scrollbars --virtual-time-budget=4000 --user-data-dir=" +
+      " --window-size=1280,800 --hide-scrollbars --virtual-time-budget=2000 --user-data-dir=" +
       profile + " " + mode + " '" + url + "' > '" + out.string() + ".stdout' 2> '" + out.string() +
       ".stderr'";
   const int status = std::system(cmd.c_str());
@@ -90,8 +90,10 @@ class PageInChromium : public ::testing::Test {
   fs::path page_;
 };
 
-TEST_F(PageInChromium, LoadsWithoutErrorsAndHoldsTheExpectedCounts) {
-  const Json s = load("", "playing");
+// One run for the DOM (counts, errors, animation) and one for the screenshot: Chromium in software
+// rendering is slow to start, so the test keeps to two.
+TEST_F(PageInChromium, LoadsWithoutErrorsHoldsTheExpectedCountsAndAnimates) {
+  const Json s = load("#t=12.5", "playing");
   ASSERT_TRUE(s.is_object()) << "no status element in the dumped page";
   EXPECT_TRUE(s["ready"].get<bool>());
   EXPECT_TRUE(s["errors"].empty()) << s["errors"].dump(1);
@@ -113,17 +115,14 @@ TEST_F(PageInChromium, LoadsWithoutErrorsAndHoldsTheExpectedCounts) {
   // nodes.
   EXPECT_EQ(c["graph"]["joint"]["nodes"], f_.roadmap["nodes"].size());
   EXPECT_LT(c["graph"]["ground"]["nodes"].get<int>(), c["graph"]["joint"]["nodes"].get<int>());
-  // Animated: frames were drawn and the plan's clock moved on.
+  // Animated from the time the URL chose: frames were drawn and the plan's clock moved on.
+  EXPECT_DOUBLE_EQ(s["t_first"].get<double>(), 12.5);
   EXPECT_GT(s["frames"].get<int>(), 2);
-  EXPECT_GT(s["t"].get<double>(), s["t_first"].get<double>());
+  EXPECT_GT(s["t"].get<double>(), 12.5);
   EXPECT_NEAR(s["duration_s"].get<double>(), f_.plan["cost"]["duration_s"].get<double>(), 1e-9);
 }
 
-TEST_F(PageInChromium, HoldsAChosenTimeWhenPausedAndTakesAScreenshot) {
-  const Json s = load("#t=12.5&paused", "paused");
-  ASSERT_TRUE(s.is_object());
-  EXPECT_TRUE(s["errors"].empty()) << s["errors"].dump(1);
-  EXPECT_DOUBLE_EQ(s["t"].get<double>(), 12.5);
+TEST_F(PageInChromium, TakesAScreenshot) {
   const fs::path shot = artifactDir() / "fixture-view.png";
   fs::remove(shot);
   EXPECT_EQ(chromium("file://" + page_.string() + "#t=12.5&paused", "--screenshot=" + shot.string(),

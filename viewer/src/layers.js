@@ -131,8 +131,13 @@ function roadmapNodes(roadmap) {
   return out;
 }
 
+/// Edges as [a, b], each with the polyline it follows when the file gives one (docs/roadmap.md).
 function roadmapEdges(roadmap) {
-  return (roadmap.edges || []).map((e) => (Array.isArray(e) ? [e[0], e[1]] : [e.a, e.b]));
+  return (roadmap.edges || []).map((e) => {
+    const ab = Array.isArray(e) ? [e[0], e[1]] : [e.a, e.b];
+    ab.polyline = !Array.isArray(e) && Array.isArray(e.polyline) && e.polyline.length >= 2 ? e.polyline.map(v3) : null;
+    return ab;
+  });
 }
 
 /// Guards (spheres) and bridges (octahedra) coloured by label, edges coloured by the kind of link
@@ -168,13 +173,16 @@ export function buildRoadmap(roadmap, radius) {
   const pos = [];
   const col = [];
   const c = new THREE.Color();
-  edges.forEach(([a, b]) => {
-    const na = nodes[a];
-    const nb = nodes[b];
+  edges.forEach((e) => {
+    const na = nodes[e[0]];
+    const nb = nodes[e[1]];
     if (!na || !nb) return;
     c.set(na.label === nb.label ? labelColour(na.label) : '#ff9f1c');
-    pos.push(na.p.x, na.p.y, na.p.z, nb.p.x, nb.p.y, nb.p.z);
-    col.push(c.r, c.g, c.b, c.r, c.g, c.b);
+    const pts = e.polyline || [na.p, nb.p];
+    for (let i = 1; i < pts.length; ++i) {
+      pos.push(pts[i - 1].x, pts[i - 1].y, pts[i - 1].z, pts[i].x, pts[i].y, pts[i].z);
+      col.push(c.r, c.g, c.b, c.r, c.g, c.b);
+    }
   });
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
@@ -297,7 +305,7 @@ export function buildFootprints(plan, nodesBody, takeoffFaces) {
 /// The six-bar robot: rods as cylinders, cables as lines, nodes as small spheres; update(pose) moves it.
 export function buildRobot(robot, rodLength) {
   const group = new THREE.Group();
-  const rodRadius = rodLength * 0.018;
+  const rodRadius = rodLength * 0.025;
   const rodGeom = new THREE.CylinderGeometry(rodRadius, rodRadius, 1, 12);
   const rodMat = material(COLOURS.rod, { roughness: 0.5 });
   const rods = robot.rods.map(() => {

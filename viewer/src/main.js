@@ -1,6 +1,7 @@
 // The tensegrone viewer page (issue 7; paper Fig. 9-13). Reads the scene (computed by the C++ viz
 // module), the plan and the roadmap from the page's JSON script elements and draws them with three.js.
-// URL hash options: #t=SECONDS (start time), paused, speed=N.
+// URL hash options: #t=SECONDS (start time), paused, speed=N, camera=X,Y,Z,TX,TY,TZ (eye and target),
+// on=LAYER,... and off=LAYER,... (layer names as in the layer panel's data-layer attributes).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { buildGraphPanel } from './graph_panel.js';
@@ -22,6 +23,14 @@ function hashOptions() {
     out[decodeURIComponent(k)] = v === undefined ? true : decodeURIComponent(v);
   });
   return out;
+}
+
+function layerOverrides(opts) {
+  const force = {};
+  const names = (v) => (typeof v === 'string' ? v.split(',').filter(Boolean) : []);
+  names(opts.on).forEach((n) => (force[n] = true));
+  names(opts.off).forEach((n) => (force[n] = false));
+  return force;
 }
 
 function makeRenderer() {
@@ -74,6 +83,13 @@ function run() {
   root.background = new THREE.Color('#f4f6f9');
   lights(root);
   const { camera, controls } = makeCamera(scene, renderer);
+  const opts = hashOptions();
+  const eye = opts.camera ? String(opts.camera).split(',').map(Number) : [];
+  if (eye.length === 6 && eye.every(Number.isFinite)) {
+    camera.position.set(eye[0], eye[1], eye[2]);
+    controls.target.set(eye[3], eye[4], eye[5]);
+    controls.update();
+  }
 
   const b = scene.bounds;
   const markRadius = Math.max(0.08, Math.max(b.max[0] - b.min[0], b.max[1] - b.min[1]) / 250);
@@ -101,7 +117,7 @@ function run() {
     esdf: { label: `ESDF slice (z ${scene.esdf.z.toFixed(1)} m)`, objects: [esdf.group], on: !plan },
     footprints: { label: 'footprints', objects: [feet.group] },
     robot: { label: 'robot', objects: [body.group] },
-  });
+  }, layerOverrides(opts));
 
   const start = scene.start.pose
     ? { center: new THREE.Vector3(...scene.start.pose.center),
@@ -109,7 +125,6 @@ function run() {
         scene.start.pose.rotation[3], scene.start.pose.rotation[0]) }
     : null;
   const timeline = buildTimeline(plan, nodesBody, robot.roll_s || 1, start);
-  const opts = hashOptions();
   const ctl = ui.buildControls();
   let t = opts.t !== undefined ? Number(opts.t) : timeline.start;
   let playing = !opts.paused;
@@ -132,6 +147,7 @@ function run() {
   function frame(now) {
     const dt = Math.min(Math.max((now - last) / 1000, 0), 0.1);
     last = now;
+    if (report.t_first === null) report.t_first = t;
     if (playing) {
       t += dt * Number(ctl.speed.value);
       if (t > timeline.end + 1) t = timeline.start;
@@ -145,7 +161,6 @@ function run() {
     renderer.render(root, camera);
     report.frames += 1;
     report.t = t;
-    if (report.t_first === null) report.t_first = t;
     report.ready = true;
     if (report.frames % 10 === 1 || !playing) status.textContent = JSON.stringify(report);
     requestAnimationFrame(frame);

@@ -61,14 +61,15 @@ export function buildHeader(scene, plan, counts) {
   head.appendChild(sub);
 }
 
-/// Checkboxes that switch layers on and off; `layers` maps a name to {label, objects, on}.
-export function buildLayerSwitches(layers) {
+/// Checkboxes that switch layers on and off; `layers` maps a name to {label, objects, on}; `force`
+/// maps a name to true / false (from the URL's on= and off= options).
+export function buildLayerSwitches(layers, force = {}) {
   const panel = div('tg-layers', 'tg-panel', null, '<h2>Layers</h2>');
   for (const [name, layer] of Object.entries(layers)) {
     const label = document.createElement('label');
     const box = document.createElement('input');
     box.type = 'checkbox';
-    box.checked = layer.on !== false;
+    box.checked = name in force ? force[name] : layer.on !== false;
     box.dataset.layer = name;
     const apply = () => layer.objects.forEach((o) => {
       if (o && 'visible' in o) o.visible = box.checked;
