@@ -199,7 +199,7 @@ void runRandomLegs(const std::string& collision, int worlds, double min_success)
 
 TEST(PlanFlight, RandomForestAndCityWorldsEsdf) { runRandomLegs("esdf", 200, 0.97); }
 
-TEST(PlanFlight, RandomForestAndCityWorldsGuided) { runRandomLegs("guided", 40, 0.85); }
+TEST(PlanFlight, RandomForestAndCityWorldsGuided) { runRandomLegs("guided", 40, 0.9); }
 
 /// A 20 x 10 x 8 m room with the given obstacles, and a ground-to-ground leg across it at y = 5.
 WorldSpec room(std::vector<Obstacle> obstacles) {

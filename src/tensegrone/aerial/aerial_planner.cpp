@@ -233,8 +233,7 @@ void addGuideAnchors(const world::World& world, const LegFrame& f, const std::ve
   };
   for (int i = first; i <= last; ++i) pull(q[i], i, i);
   for (int span = 3; span < curve.size(); ++span)
-    for (double u : {0.25, 0.5, 0.75})
-      pull(curve.evaluate((span - 3 + u) * dt), span - 2, span - 1);
+    for (double u : {0.25, 0.5, 0.75}) pull(curve.evaluate((span - 3 + u) * dt), span - 3, span);
   std::stable_sort(anchors.begin(), anchors.end(),
                    [](const GuideAnchor& a, const GuideAnchor& b) { return a.index < b.index; });
 }
@@ -250,6 +249,13 @@ struct BackEnd {
   std::vector<Vec3> astar_path;
 };
 
+/// How hard the back end tries: collision weight, wanted margin, guided anchor rounds.
+struct Effort {
+  double lambda_c;
+  double d_min;
+  int rounds;
+};
+
 PointCollisionCost boundaryCost(const LegFrame& f, double d_min) {
   return esdfCollisionCost([&f](const Vec3& q, Vec3* g) { return boundaryDistance(f, q, g); },
                            d_min);
@@ -263,8 +269,9 @@ PointCollisionCost sumOf(PointCollisionCost a, PointCollisionCost b) {
 
 /// eq. 11 minimized once with the chosen collision term (rounds of anchors for "guided").
 std::vector<Vec3> optimizeOnce(const BackEnd& be, std::vector<Vec3> q, int first, int last,
-                               double dt, double lambda_c, double d_min) {
-  const OptimizerWeights w{be.settings.lambda_s, lambda_c, be.settings.lambda_d,
+                               double dt, const Effort& e) {
+  const double d_min = e.d_min;
+  const OptimizerWeights w{be.settings.lambda_s, e.lambda_c, be.settings.lambda_d,
                            be.robot.limits.max_vel, be.robot.limits.max_acc};
   const int iters = be.settings.optimizer_iterations;
   if (be.esdf) {
@@ -277,7 +284,7 @@ std::vector<Vec3> optimizeOnce(const BackEnd& be, std::vector<Vec3> q, int first
     return optimizeTrajectory(q, first, last, dt, w, c, iters, be.stop).control_points;
   }
   std::vector<GuideAnchor> anchors;
-  for (int round = 0; round <= std::max(0, be.settings.guided_rounds); ++round) {
+  for (int round = 0; round <= std::max(0, e.rounds); ++round) {
     const std::size_t before = anchors.size();
     if (round > 0)
       addGuideAnchors(be.world, be.frame, q, dt, first, last, be.astar_path, d_min, anchors);
@@ -292,14 +299,14 @@ std::vector<Vec3> optimizeOnce(const BackEnd& be, std::vector<Vec3> q, int first
 /// and |a| <= max_acc (re-optimizing in between, at most time_reallocations times); the last
 /// scaling is exact.
 std::vector<Vec3> optimizeAndReallocate(const BackEnd& be, const std::vector<Vec3>& q0, int first,
-                                        int last, double& dt, double lambda_c, double d_min) {
+                                        int last, double& dt, const Effort& e) {
   const AerialLimits& lim = be.robot.limits;
-  std::vector<Vec3> q = optimizeOnce(be, q0, first, last, dt, lambda_c, d_min);
+  std::vector<Vec3> q = optimizeOnce(be, q0, first, last, dt, e);
   for (int k = 0; k < be.settings.time_reallocations; ++k) {
     const double ratio = limitRatio(q, dt, lim.max_vel, lim.max_acc);
     if (ratio <= 1.05 || be.stop.expired()) break;
     dt *= ratio;
-    q = optimizeOnce(be, q, first, last, dt, lambda_c, d_min);
+    q = optimizeOnce(be, q, first, last, dt, e);
   }
   const double ratio = limitRatio(q, dt, lim.max_vel, lim.max_acc);
   if (ratio > 1.0) dt *= ratio * (1.0 + 1e-9);
@@ -317,15 +324,15 @@ struct Trajectory {
 Trajectory backEnd(const BackEnd& be, const InitialControlPoints& init, int middle, double dt0) {
   const auto [first, last] = init.inner[middle];
   Trajectory t;
-  double lambda_c = be.settings.lambda_c;
-  double d_min = be.settings.d_min;
+  Effort e{be.settings.lambda_c, be.settings.d_min, be.settings.guided_rounds};
   for (int attempt = 0; attempt < 3 && first <= last; ++attempt) {
     t.dt = dt0;
-    t.q = optimizeAndReallocate(be, init.points, first, last, t.dt, lambda_c, d_min);
+    t.q = optimizeAndReallocate(be, init.points, first, last, t.dt, e);
     t.check = checkFlight(be.world, be.frame, UniformBspline(t.q, t.dt, 3));
     if (t.check.ok || be.stop.expired()) return t;
-    lambda_c *= 10.0;
-    d_min += be.settings.resolution;
+    e.lambda_c *= 10.0;  // ESDF: a wider margin; guided: more anchor rounds
+    if (be.esdf) e.d_min += be.settings.resolution;
+    e.rounds *= 2;
   }
   t.q = init.points;
   t.dt = dt0;
