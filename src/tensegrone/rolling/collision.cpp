@@ -1,6 +1,7 @@
 #include "tensegrone/rolling/collision.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
@@ -12,7 +13,7 @@ namespace {
 /// m).
 constexpr int kMaxTriangleDepth = 4;
 /// A swept interval is split until no body point moves more than this from its mid pose (m).
-constexpr double kSweepResolution = 0.002;
+constexpr double kSweepResolution = 0.005;
 
 double distanceToLine(const Vec3& p, const Vec3& a, const Vec3& b) {
   return (b - a).cross(p - a).norm() / (b - a).norm();
@@ -35,12 +36,6 @@ RollingCollision::RollingCollision(const world::World& world, const Tensegrity& 
     : world_(world), t_(tensegrity), surface_(surface), clearance_(clearance) {
   const world::Surface* s = world.surface(surface);
   height_ = s != nullptr ? s->height : world.groundHeight();
-  for (const auto& f : t_.faces())
-    for (int k = 0; k < 3; ++k) {
-      const Edge e{std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3])};
-      if (std::find(hull_edges_.begin(), hull_edges_.end(), e) == hull_edges_.end())
-        hull_edges_.push_back(e);
-    }
 }
 
 bool RollingCollision::supported(const Pose& pose) const {
@@ -59,7 +54,8 @@ RollingCollision::Verdict RollingCollision::triangle(const Vec3& a, const Vec3& 
                                                      double need, int depth) const {
   const Vec3 g = (a + b + c) / 3.0;
   const double r = std::max({(a - g).norm(), (b - g).norm(), (c - g).norm()});
-  const double d = world_.signedDistanceUpTo(g, need + r + 1e-9, surface_);
+  double d = std::numeric_limits<double>::infinity();
+  for (int k : near_) d = std::min(d, world::signedDistance(world_.obstacles()[k], g).distance);
   if (d >= need + r) return Verdict::kClear;
   if (d < clearance_) return Verdict::kBlocked;
   if (depth >= kMaxTriangleDepth) return Verdict::kUnknown;
@@ -92,25 +88,24 @@ RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w,
   const double dc = world_.signedDistanceUpTo(centre, reach + need + 1e-9, surface_);
   if (dc >= reach + need) return unknown ? Verdict::kUnknown : Verdict::kClear;
   if (dc < clearance_) return Verdict::kBlocked;
-  for (const Edge& e : hull_edges_) {
-    if (world_.segmentClear(w[e[0]], w[e[1]], need, surface_)) continue;
-    if (extra == 0.0 || !world_.segmentClear(w[e[0]], w[e[1]], clearance_, surface_))
-      return Verdict::kBlocked;
-    unknown = true;
+  // Only the obstacles near the body matter: query them directly, not through the index.
+  Aabb box{w[0], w[0]};
+  for (const Vec3& p : w) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
   }
+  const Aabb grown{box.min - Vec3::Constant(need), box.max + Vec3::Constant(need)};
+  near_.clear();
+  for (int k : world_.obstaclesInBox(grown))
+    if (surface_ == kGround || world_.surfaceOfObstacle(k) != surface_) near_.push_back(k);
+  // Faces cover the edges (sphere tracing along an edge beside an obstacle would crawl).
   for (const FaceNodes& f : t_.faces()) {
     const Verdict v = triangle(w[f[0]], w[f[1]], w[f[2]], need, 0);
     if (v == Verdict::kBlocked) return v;
     unknown = unknown || v == Verdict::kUnknown;
   }
   // An obstacle wholly inside the hull touches no face: its point nearest the centre is inside.
-  Aabb box{w[0], w[0]};
-  for (const Vec3& p : w) {
-    box.min = box.min.cwiseMin(p);
-    box.max = box.max.cwiseMax(p);
-  }
-  for (int k : world_.obstaclesInBox(box)) {
-    if (surface_ != kGround && world_.surfaceOfObstacle(k) == surface_) continue;
+  for (int k : near_) {
     const world::DistanceResult d = world::signedDistance(world_.obstacles()[k], centre);
     if (d.distance < 0.0 || insideHull(w, centre, t_, d.closest)) return Verdict::kBlocked;
   }

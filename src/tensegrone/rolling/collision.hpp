@@ -30,7 +30,7 @@ class RollingCollision {
   /// The exact roll from `pose` onto `to_face`: every intermediate rotation is clear, and the end
   /// pose is supported.
   bool rollValid(const Pose& pose, int to_face) const;
-  /// How many body checks ran (for benchmarks).
+  /// How many body checks ran (for benchmarks). Not thread-safe: one instance per thread.
   long checks() const { return checks_; }
 
  private:
@@ -47,8 +47,8 @@ class RollingCollision {
   SurfaceId surface_;
   double height_ = 0.0;
   double clearance_ = 0.05;
-  std::vector<Edge> hull_edges_;
   mutable long checks_ = 0;
+  mutable std::vector<int> near_;  ///< obstacles near the body in the current check
 };
 
 }  // namespace tensegrone::rolling

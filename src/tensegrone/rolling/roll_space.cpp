@@ -1,0 +1,89 @@
+#include "tensegrone/rolling/roll_space.hpp"
+
+#include <algorithm>
+#include <deque>
+
+namespace tensegrone::rolling {
+
+bool RollGoal::faceOk(int face) const {
+  return faces.empty() || std::binary_search(faces.begin(), faces.end(), face);
+}
+
+bool RollGoal::reached(const PlanarState& s) const {
+  return (s.xy - xy).norm() <= tolerance && faceOk(s.face);
+}
+
+double RollGoal::gap(const Vec2& p) const { return std::max(0.0, (p - xy).norm() - tolerance); }
+
+Pose RollSpace::pose(const PlanarState& s) const {
+  return poseOf(t_, s, collision_.surface(), collision_.height());
+}
+
+bool RollSpace::step(const PlanarState& s, int to_face, PlanarState* out) const {
+  const Pose p = pose(s);
+  if (!collision_.rollValid(p, to_face)) return false;
+  *out = lib_.apply(s, to_face);
+  if (lib_.calibrated() && !collision_.poseValid(pose(*out))) return false;
+  return true;
+}
+
+bool RollSpace::apply(const PlanarState& s, const Control& c,
+                      std::vector<PlanarState>* states) const {
+  PlanarState x = s;
+  states->clear();
+  for (int f : c.faces) {
+    if (!step(x, f, &x)) return false;
+    states->push_back(x);
+  }
+  return true;
+}
+
+RollBound::RollBound(const Tensegrity& t, const PrimitiveLibrary& lib, int k) {
+  std::vector<double> best(k + 1, 0.0);
+  // Exhaustive over every roll sequence of up to k rolls from every face (3^k each).
+  for (int f = 0; f < Tensegrity::kFaces; ++f) {
+    std::vector<std::pair<PlanarState, int>> stack{{PlanarState{Vec2::Zero(), 0.0, f}, 0}};
+    while (!stack.empty()) {
+      const auto [s, depth] = stack.back();
+      stack.pop_back();
+      best[depth] = std::max(best[depth], s.xy.norm());
+      if (depth == k) continue;
+      for (const Neighbour& nb : t.neighbours(s.face))
+        stack.push_back({lib.apply(s, nb.face), depth + 1});
+    }
+  }
+  reach_.assign(k + 1, 0.0);
+  for (int n = 1; n <= k; ++n) reach_[n] = std::max(reach_[n - 1], best[n]);
+}
+
+int RollBound::rolls(double distance) const {
+  if (distance <= 0.0) return 0;
+  const int k = static_cast<int>(reach_.size()) - 1;
+  const double b = reach_[k];
+  const long q0 = std::max(0L, static_cast<long>(distance / b) - 1);
+  for (long n = q0 * k;; ++n) {
+    const double bound = static_cast<double>(n / k) * b + reach_[n % k];
+    if (bound >= distance) return static_cast<int>(n);
+  }
+}
+
+std::vector<int> faceDistances(const Tensegrity& t, const std::vector<int>& faces) {
+  std::vector<int> d(Tensegrity::kFaces, faces.empty() ? 0 : -1);
+  std::deque<int> queue;
+  for (int f : faces) {
+    d[f] = 0;
+    queue.push_back(f);
+  }
+  while (!queue.empty()) {
+    const int f = queue.front();
+    queue.pop_front();
+    for (const Neighbour& nb : t.neighbours(f))
+      if (d[nb.face] < 0) {
+        d[nb.face] = d[f] + 1;
+        queue.push_back(nb.face);
+      }
+  }
+  return d;
+}
+
+}  // namespace tensegrone::rolling

@@ -1,0 +1,64 @@
+#pragma once
+// What every rolling search steps through: planar states on one surface, moved by the primitive
+// library's outcomes and checked by the collision and support model.
+#include <vector>
+
+#include "tensegrone/rolling/collision.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
+
+namespace tensegrone::rolling {
+
+/// A goal region: within `tolerance` of `xy`, on one of `faces` (ascending indices; empty = any).
+struct RollGoal {
+  Vec2 xy = Vec2::Zero();
+  double tolerance = 0.5;
+  std::vector<int> faces;
+  bool faceOk(int face) const;
+  bool reached(const PlanarState& s) const;
+  /// Ground distance still to cover: max(0, |xy - goal| - tolerance).
+  double gap(const Vec2& p) const;
+};
+
+class RollSpace {
+ public:
+  RollSpace(const Tensegrity& t, const PrimitiveLibrary& lib, const RollingCollision& collision)
+      : t_(t), lib_(lib), collision_(collision) {}
+
+  const Tensegrity& tensegrity() const { return t_; }
+  const PrimitiveLibrary& library() const { return lib_; }
+  const RollingCollision& collision() const { return collision_; }
+  Pose pose(const PlanarState& s) const;
+  /// One roll: the library's outcome. Valid when the exact swept roll from the pose is clear and
+  /// the end pose is supported (and, with a calibrated library, the calibrated end pose is valid
+  /// too).
+  bool step(const PlanarState& s, int to_face, PlanarState* out) const;
+  /// A whole control; `states` receives the state after each roll (when valid).
+  bool apply(const PlanarState& s, const Control& c, std::vector<PlanarState>* states) const;
+
+ private:
+  const Tensegrity& t_;
+  const PrimitiveLibrary& lib_;
+  const RollingCollision& collision_;
+};
+
+/// Lower bound on the rolls needed to cover a ground distance (tensegrity.md "How fast rolling can
+/// be"): the best distance of every roll sequence of up to K rolls, found exhaustively, extended by
+/// subadditivity, dmax(qK + r) <= q dmax(K) + dmax(r).
+class RollBound {
+ public:
+  RollBound(const Tensegrity& t, const PrimitiveLibrary& lib, int k = 7);
+  /// Fewest rolls that can cover `distance`.
+  int rolls(double distance) const;
+  /// Best distance per roll over K rolls (the yardstick of the heuristic).
+  double perRoll() const { return reach_.back() / static_cast<double>(reach_.size() - 1); }
+  /// Largest distance any sequence of n <= K rolls reaches.
+  double reach(int n) const { return reach_[n]; }
+
+ private:
+  std::vector<double> reach_;  ///< monotone envelope of dmax(0..K)
+};
+
+/// Fewest rolls from each face to a face of `faces` in the face graph (all zeros when empty).
+std::vector<int> faceDistances(const Tensegrity& t, const std::vector<int>& faces);
+
+}  // namespace tensegrone::rolling
