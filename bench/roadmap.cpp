@@ -1,0 +1,81 @@
+// Roadmap build + guide-path search on generated worlds (shared/design/targets.md): city and
+// scale-N, one benchmark per seed so that medians over seeds can be taken from the JSON output.
+//   bench_roadmap --benchmark_format=json | python3 scripts/... (see docs/benchmarks.md, ##
+//   Roadmap)
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "tensegrone/generate/generate.hpp"
+#include "tensegrone/roadmap/query.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace {
+
+using namespace tensegrone;
+
+struct Case {
+  Scenario scenario;
+  std::unique_ptr<world::World> world;
+  roadmap::RoadmapQuery query;
+};
+
+roadmap::BodyFigures figures(const Scenario& s) {
+  const Tensegrity body(s.robot.tensegrity);
+  roadmap::BodyFigures b;
+  b.body_radius = body.boundingRadius();
+  for (int f = 0; f < Tensegrity::kFaces; ++f) {
+    const Vec3 c = body.outwardNormal(f) * body.centreHeight(f);
+    for (int n : body.faces()[f])
+      b.footprint_radius = std::max(b.footprint_radius, (body.nodesBody()[n] - c).norm());
+  }
+  b.start_centre_height = body.centreHeight(body.faceIndex(s.start.face));
+  b.goal_centre_height = b.start_centre_height;
+  return b;
+}
+
+const Case& caseOf(const std::string& family, std::uint64_t seed) {
+  static std::map<std::pair<std::string, std::uint64_t>, Case> cache;
+  auto it = cache.find({family, seed});
+  if (it != cache.end()) return it->second;
+  Case c;
+  c.scenario = generate::generateScenario(family, seed).scenario;
+  c.world = std::make_unique<world::World>(c.scenario.world);
+  c.query = roadmap::queryOf(c.scenario, *c.world, figures(c.scenario));
+  return cache.emplace(std::make_pair(family, seed), std::move(c)).first->second;
+}
+
+void runFamily(benchmark::State& state, const std::string& family) {
+  const auto seed = static_cast<std::uint64_t>(state.range(0));
+  const Case& c = caseOf(family, seed);
+  Roadmap r;
+  for (auto _ : state) {
+    Rng rng(c.scenario.planner.seed);
+    r = roadmap::buildRoadmap(*c.world, c.query, c.scenario.planner.roadmap, rng, Termination{});
+    benchmark::DoNotOptimize(r.nodes.data());
+  }
+  int guards = 0;
+  for (const RoadmapNode& n : r.nodes) guards += n.kind == NodeKind::kGuard;
+  state.counters["nodes"] = static_cast<double>(r.nodes.size());
+  state.counters["guards"] = guards;
+  state.counters["edges"] = static_cast<double>(r.edges.size());
+  state.counters["paths"] = static_cast<double>(r.guide_paths.size());
+  state.counters["solved"] = r.guide_paths.empty() ? 0 : 1;
+  state.counters["search_ms"] = r.search_ms;
+  state.counters["obstacles"] = static_cast<double>(c.scenario.world.obstacles.size());
+}
+
+void BM_RoadmapCity(benchmark::State& s) { runFamily(s, "city"); }
+void BM_RoadmapScale10(benchmark::State& s) { runFamily(s, "scale-10"); }
+void BM_RoadmapScale100(benchmark::State& s) { runFamily(s, "scale-100"); }
+void BM_RoadmapScale1000(benchmark::State& s) { runFamily(s, "scale-1000"); }
+
+BENCHMARK(BM_RoadmapCity)->DenseRange(1, 20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RoadmapScale10)->DenseRange(1, 10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RoadmapScale100)->DenseRange(1, 10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RoadmapScale1000)->DenseRange(1, 5)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
