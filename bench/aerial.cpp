@@ -40,30 +40,35 @@ void BM_AerialLeg(benchmark::State& state, const std::string& collision) {
   const std::vector<LegCase> cases = makeCases(length);
   AerialSettings settings;
   settings.collision = collision;
-  std::vector<double> esdf, astar, prune, opt, total, len;
+  std::vector<double> esdf, astar, prune, opt, total, cpu_total, wall_total, len;
   int solved = 0, runs = 0;
   for (auto _ : state) {
     for (const LegCase& c : cases) {
       const aerial::AerialResult r =
           aerial::planFlight(c.world, c.request, kAerialRobot, settings, Termination());
-      esdf.push_back(r.esdf_ms);
-      astar.push_back(r.astar_ms);
-      prune.push_back(r.prune_ms);
-      opt.push_back(r.optimize_ms);
-      total.push_back(r.esdf_ms + r.astar_ms + r.prune_ms + r.optimize_ms);
+      esdf.push_back(r.esdf_cpu_ms);
+      astar.push_back(r.astar_cpu_ms);
+      prune.push_back(r.prune_cpu_ms);
+      opt.push_back(r.optimize_cpu_ms);
+      total.push_back(r.astar_cpu_ms + r.prune_cpu_ms + r.optimize_cpu_ms);
+      cpu_total.push_back(r.esdf_cpu_ms + r.astar_cpu_ms + r.prune_cpu_ms + r.optimize_cpu_ms);
+      wall_total.push_back(r.esdf_ms + r.astar_ms + r.prune_ms + r.optimize_ms);
       if (r.ok) len.push_back(r.length_m / length);
       solved += r.ok;
       ++runs;
     }
   }
+  // Medians over seeds of this thread's CPU time per stage (the machine is shared: wall time is
+  // reported too, but preemption inflates it).
   state.counters["legs"] = static_cast<double>(cases.size());
   state.counters["solved_pct"] = runs ? 100.0 * solved / runs : 0.0;
   state.counters["esdf_ms"] = median(esdf);
   state.counters["astar_ms"] = median(astar);
   state.counters["prune_ms"] = median(prune);
   state.counters["optimize_ms"] = median(opt);
-  state.counters["leg_ms"] = median(total);
-  state.counters["leg_minus_esdf_ms"] = median(astar) + median(prune) + median(opt);
+  state.counters["leg_ms"] = median(total);  // A* + pruning + optimization
+  state.counters["with_esdf_ms"] = median(cpu_total);
+  state.counters["wall_with_esdf_ms"] = median(wall_total);
   state.counters["length_ratio"] = median(len);  // flown arc length / straight-line distance
 }
 

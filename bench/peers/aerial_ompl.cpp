@@ -12,9 +12,9 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <limits>
 #include <string>
 #include <vector>
@@ -32,6 +32,13 @@ double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+/// This thread's CPU time: the machine is shared, so wall time would count other programs too.
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
 struct PeerRun {
@@ -71,11 +78,10 @@ PeerRun runPeer(const tensegrone::world::World& w, const Vec3& a, const Vec3& b,
   ss.setOptimizationObjective(objective);
   ss.setPlanner(std::make_shared<Planner>(ss.getSpaceInformation()));
   ss.setup();
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = threadCpuMs();
   const ob::PlannerStatus status = ss.solve(budget_s);
   PeerRun run;
-  run.first_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  run.first_ms = threadCpuMs() - t0;
   run.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
   if (run.solved) run.length = ss.getSolutionPath().length();
   return run;
@@ -104,8 +110,8 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(1);
   std::printf(
-      "OMPL peers, budget %.3f s; ratio = peer path length after the budget / ours (A* + "
-      "pruning)\n",
+      "OMPL peers, budget %.3f s; ratio = peer path length after the budget / ours (ESDF + A* + "
+      "pruning); times: thread CPU ms\n",
       budget_s);
   std::printf(
       "| leg | planner | legs | solved %% | first solution ms (median) | length ratio (median) "
@@ -114,11 +120,13 @@ int main(int argc, char** argv) {
   for (double length : {10.0, 20.0, 40.0}) {
     std::vector<PeerRun> rrt_first, rrt_budget, bit_first, bit_budget;
     std::vector<double> ours_len, ours_ms;
+    int attempted = 0;
     for (int seed = 1; seed <= 21; ++seed) {
       tensegrone::Rng rng(static_cast<std::uint64_t>(seed), 5);
       const tensegrone::world::World w(tensegrone::bench::cityWorld(rng));
       tensegrone::aerial::AerialRequest req;
       if (!tensegrone::bench::cityLeg(rng, w, length, req)) continue;
+      ++attempted;
       const auto ours =
           tensegrone::aerial::planFlight(w, req, tensegrone::bench::kAerialRobot,
                                          tensegrone::AerialSettings(), tensegrone::Termination());
@@ -127,14 +135,14 @@ int main(int argc, char** argv) {
       const std::vector<Vec3> keys(ours.key_points.begin() + 1, ours.key_points.end() - 1);
       const Vec3 a = keys.front(), b = keys.back();
       ours_len.push_back(tensegrone::aerial::polylineLength(keys));
-      ours_ms.push_back(ours.esdf_ms + ours.astar_ms + ours.prune_ms);
+      ours_ms.push_back(ours.esdf_cpu_ms + ours.astar_cpu_ms + ours.prune_cpu_ms);
       rrt_first.push_back(runPeer<og::RRTstar>(w, a, b, budget_s, true));
       rrt_budget.push_back(runPeer<og::RRTstar>(w, a, b, budget_s, false));
       bit_first.push_back(runPeer<og::BITstar>(w, a, b, budget_s, true));
       bit_budget.push_back(runPeer<og::BITstar>(w, a, b, budget_s, false));
     }
-    std::printf("| %2.0f m | ours    | %zu | 100.0 | %7.2f | 1.000 |\n", length, ours_len.size(),
-                median(ours_ms));
+    std::printf("| %2.0f m | ours    | %d | %5.1f | %7.2f | 1.000 |\n", length, attempted,
+                attempted ? 100.0 * ours_len.size() / attempted : 0.0, median(ours_ms));
     report("RRT*", length, rrt_first, rrt_budget, ours_len);
     report("BIT*", length, bit_first, bit_budget, ours_len);
   }

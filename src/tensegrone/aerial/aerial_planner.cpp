@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -20,9 +21,25 @@ namespace tensegrone::aerial {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+
+/// Times one stage for reporting: wall clock (steady) and this thread's CPU time.
+class StageTimer {
+ public:
+  StageTimer() : wall_(Clock::now()), cpu_(threadCpuMs()) {}
+  void stop(double& wall_ms, double& cpu_ms) const {
+    wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - wall_).count();
+    cpu_ms = threadCpuMs() - cpu_;
+  }
+
+ private:
+  static double threadCpuMs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+  }
+  Clock::time_point wall_;
+  double cpu_;
+};
 
 constexpr double kCorridorXY = 0.01;  // plan.md: the climb stays this close to the resting centre
 
@@ -380,22 +397,22 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   LegFrame frame = makeFrame(world, request, robot, settings);
   const Aabb box = legBox(world, frame, request.guide, settings.esdf_margin);
 
-  auto t0 = Clock::now();
+  const StageTimer esdf_timer;
   std::unique_ptr<world::Esdf> esdf;
   VoxelGrid grid = gridOver(box, settings.resolution);
   if (settings.collision == "esdf") {
     esdf = std::make_unique<world::Esdf>(world, box, settings.resolution);
     grid = VoxelGrid{esdf->origin(), esdf->resolution(), esdf->dims()};
   }
-  out.esdf_ms = msSince(t0);
+  esdf_timer.stop(out.esdf_ms, out.esdf_cpu_ms);
   const FreeSpace space(world, esdf.get(), grid, frame);
   const FreeVoxel free = [&space](const Voxel& v) { return space(v); };
 
-  t0 = Clock::now();
+  const StageTimer astar_timer;
   const AstarSettings as{settings.epsilon1, settings.epsilon2, settings.astar_max_expansions};
   const AstarResult a = guidedAstar(grid, free, grid.voxelOf(frame.climb_top),
                                     grid.voxelOf(frame.descent_top), request.guide, as, stop);
-  out.astar_ms = msSince(t0);
+  astar_timer.stop(out.astar_ms, out.astar_cpu_ms);
   out.astar_expansions = a.expansions;
   if (!a.found) {
     out.reason = astarFailure(a.reason);
@@ -403,9 +420,9 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   }
   for (const Voxel& v : a.voxels) out.astar_path.push_back(grid.centerOf(v));
 
-  t0 = Clock::now();
+  const StageTimer prune_timer;
   std::vector<Vec3> keys = keyPoints(grid, free, a, frame);
-  out.prune_ms = msSince(t0);
+  prune_timer.stop(out.prune_ms, out.prune_cpu_ms);
   if (a.truncated) {  // the end point lies in an obstacle: end hovering at the last safe point
     out.truncated = true;
     frame.landing = false;
@@ -413,7 +430,7 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
     out.reason = "end point in an obstacle: truncated to the last safe point";
   }
 
-  t0 = Clock::now();
+  const StageTimer optimize_timer;
   std::vector<std::vector<Vec3>> pieces{{frame.start, frame.climb_top}, keys};
   if (frame.landing) pieces.push_back({frame.descent_top, frame.end});
   const double dt0 = settings.control_point_spacing / robot.limits.max_vel;
@@ -421,7 +438,7 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
       initialControlPoints(pieces, dt0, robot.limits.max_vel, robot.limits.max_acc);
   const BackEnd be{world, esdf.get(), frame, robot, settings, stop, out.astar_path};
   const Trajectory t = backEnd(be, init, 1, dt0);
-  out.optimize_ms = msSince(t0);
+  optimize_timer.stop(out.optimize_ms, out.optimize_cpu_ms);
   out.key_points = keys;
   out.key_points.insert(out.key_points.begin(), frame.start);
   if (frame.landing) out.key_points.push_back(frame.end);

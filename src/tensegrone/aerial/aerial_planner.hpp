@@ -41,6 +41,8 @@ struct AerialResult {
   bool truncated =
       false;  ///< the end point lay in an obstacle: the flight ends hovering at the last safe point
   double esdf_ms = 0.0, astar_ms = 0.0, prune_ms = 0.0, optimize_ms = 0.0;
+  /// The same stages in this thread's CPU time (what a loaded machine's wall clock hides).
+  double esdf_cpu_ms = 0.0, astar_cpu_ms = 0.0, prune_cpu_ms = 0.0, optimize_cpu_ms = 0.0;
   int astar_expansions = 0;
   std::vector<Vec3> astar_path;  ///< voxel centres of the A* path
   std::vector<Vec3> key_points;  ///< the reduced path (Sec. 4.1.2), climb and descent included
