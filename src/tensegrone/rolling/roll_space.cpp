@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <limits>
 
 namespace tensegrone::rolling {
 
@@ -65,6 +66,41 @@ int RollBound::rolls(double distance) const {
     const double bound = static_cast<double>(n / k) * b + reach_[n % k];
     if (bound >= distance) return static_cast<int>(n);
   }
+}
+
+namespace {
+double bestContinuation(const PrimitiveLibrary& lib, const PlanarState& s, int prev_face, int rolls,
+                        int horizon, const std::function<double(const PlanarState&, int)>& score) {
+  double best = score(s, rolls);
+  for (const Control& c : lib.controls(s.face)) {
+    const int n = rolls + static_cast<int>(c.faces.size());
+    if (n > horizon || c.faces[0] == prev_face) continue;
+    const int before = c.faces.size() > 1 ? c.faces[c.faces.size() - 2] : s.face;
+    best = std::min(best, bestContinuation(lib, lib.apply(s, c), before, n, horizon, score));
+  }
+  return best;
+}
+}  // namespace
+
+int lookahead(const PrimitiveLibrary& lib, const PlanarState& s, int prev_face, int horizon,
+              const std::vector<bool>& excluded,
+              const std::function<double(const PlanarState&, int)>& score) {
+  const auto& controls = lib.controls(s.face);
+  int best = -1;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < static_cast<int>(controls.size()); ++i) {
+    const Control& c = controls[i];
+    if (excluded[i] || c.faces[0] == prev_face) continue;
+    const int n = static_cast<int>(c.faces.size());
+    const int before = n > 1 ? c.faces[n - 2] : s.face;
+    const double sc =
+        bestContinuation(lib, lib.apply(s, c), before, n, std::max(horizon, n), score);
+    if (sc < best_score) {
+      best_score = sc;
+      best = i;
+    }
+  }
+  return best;
 }
 
 std::vector<int> faceDistances(const Tensegrity& t, const std::vector<int>& faces) {

@@ -1,6 +1,7 @@
 #pragma once
 // What every rolling search steps through: planar states on one surface, moved by the primitive
 // library's outcomes and checked by the collision and support model.
+#include <functional>
 #include <vector>
 
 #include "tensegrone/rolling/collision.hpp"
@@ -57,6 +58,14 @@ class RollBound {
  private:
   std::vector<double> reach_;  ///< monotone envelope of dmax(0..K)
 };
+
+/// Receding-horizon primitive choice (the greedy StepDirec of Alg. 8 with a short look-ahead): of
+/// the controls from `s` not marked in `excluded` and not rolling straight back onto `prev_face`,
+/// the one that begins the control sequence of at most `horizon` rolls with the lowest
+/// score(state, rolls so far) at any control boundary. -1 when every control is excluded.
+int lookahead(const PrimitiveLibrary& lib, const PlanarState& s, int prev_face, int horizon,
+              const std::vector<bool>& excluded,
+              const std::function<double(const PlanarState&, int)>& score);
 
 /// Fewest rolls from each face to a face of `faces` in the face graph (all zeros when empty).
 std::vector<int> faceDistances(const Tensegrity& t, const std::vector<int>& faces);

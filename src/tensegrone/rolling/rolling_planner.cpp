@@ -1,0 +1,150 @@
+#include "tensegrone/rolling/rolling_planner.hpp"
+
+#include <algorithm>
+
+#include "tensegrone/rolling/reference_search.hpp"
+#include "tensegrone/rolling/takeoff_search.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::rolling {
+
+struct RollingPlanner::Impl {
+  const world::World& world;
+  const Tensegrity& t;
+  TensegritySpec spec;
+  RollingSettings settings;
+  PrimitiveLibrary library;
+  RollBound bound;
+};
+
+RollingPlanner::RollingPlanner(const world::World& world, const Tensegrity& tensegrity,
+                               const TensegritySpec& spec, RollingSettings settings)
+    : RollingPlanner(world, tensegrity, spec, std::move(settings),
+                     PrimitiveLibrary::fromSpec(tensegrity, spec)) {}
+
+RollingPlanner::RollingPlanner(const world::World& world, const Tensegrity& tensegrity,
+                               const TensegritySpec& spec, RollingSettings settings,
+                               PrimitiveLibrary library)
+    : impl_(new Impl{world, tensegrity, spec, std::move(settings), library,
+                     RollBound(tensegrity, library)}) {}
+
+RollingPlanner::~RollingPlanner() = default;
+
+const PrimitiveLibrary& RollingPlanner::library() const { return impl_->library; }
+
+namespace {
+
+RollResult fail(const std::string& reason, StopReason stopped) {
+  RollResult r;
+  r.reason = stopped == StopReason::kDeadline || stopped == StopReason::kStopRequested
+                 ? "time limit"
+                 : reason;
+  r.stopped_by = stopped == StopReason::kNone ? StopReason::kBudget : stopped;
+  return r;
+}
+
+void finish(const RollSpace& space, const RolledPath& path, SurfaceId surface, RollResult* r) {
+  r->ok = true;
+  r->steps.push_back({space.pose(path.states[0]), "start"});
+  r->steps[0].pose.surface = surface;
+  for (std::size_t i = 1; i < path.states.size(); ++i) {
+    r->steps.push_back({space.pose(path.states[i]), path.primitives[i - 1]});
+    r->length_m += (path.states[i].xy - path.states[i - 1].xy).norm();
+    r->duration_s +=
+        space.library().outcome(path.states[i - 1].face, path.states[i].face).duration_s;
+  }
+  r->rolls = path.rolls();
+}
+
+/// Joins stage 1's path and stage 2's continuation (which starts at stage 1's last state).
+RolledPath join(RolledPath a, const RolledPath& b) {
+  a.states.insert(a.states.end(), b.states.begin() + 1, b.states.end());
+  a.primitives.insert(a.primitives.end(), b.primitives.begin(), b.primitives.end());
+  return a;
+}
+
+RolledPath fromReference(const Tensegrity& t, const SearchResult& s) {
+  RolledPath p;
+  p.states = s.states;
+  for (std::size_t i = 1; i < s.states.size(); ++i)
+    p.primitives.push_back(toString(t.findRoll(s.states[i - 1].face, s.states[i].face)->kind));
+  return p;
+}
+
+}  // namespace
+
+RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
+                                const Termination& termination) const {
+  const Impl& m = *impl_;
+  const RollingCollision collision(m.world, m.t, req.surface, m.spec.clearance);
+  const RollSpace space(m.t, m.library, collision);
+  PlanarState start = planarState(m.t, req.start);
+  if (start.face < 0 || !collision.poseValid(space.pose(start)))
+    return fail("start pose is not valid", StopReason::kBudget);
+  RollGoal goal;
+  goal.xy = req.goal;
+  goal.tolerance = req.tolerance;
+  for (const FaceNodes& f : req.final_faces)
+    if (m.t.faceIndex(f) >= 0) goal.faces.push_back(m.t.faceIndex(f));
+  std::sort(goal.faces.begin(), goal.faces.end());
+  goal.faces.erase(std::unique(goal.faces.begin(), goal.faces.end()), goal.faces.end());
+  if (!req.final_faces.empty() && goal.faces.empty())
+    return fail("no takeoff face reachable in the region", StopReason::kBudget);
+
+  RollResult r;
+  if (m.settings.planner == "reference") {
+    const SearchResult s = referenceSearch(space, m.bound, start, goal, m.settings, termination);
+    if (!s.ok) {
+      r = fail(s.exhausted ? "goal enclosed" : "no plan within the reference search's budget",
+               s.stopped_by);
+    } else {
+      finish(space, fromReference(m.t, s), req.surface, &r);
+      r.stopped_by = StopReason::kBudget;
+    }
+    r.reference_expansions = s.expansions;
+    return r;
+  }
+  if (m.settings.planner != "sst")
+    return fail("unknown rolling planner \"" + m.settings.planner + "\"", StopReason::kBudget);
+
+  // Stage 1 aims at the region around the goal (the goal itself when any face will do).
+  RollGoal region = goal;
+  if (!goal.faces.empty()) {
+    region.faces.clear();
+    region.tolerance = std::max(goal.tolerance, m.settings.stage2_radius);
+  }
+  std::vector<Vec2> guide{start.xy};
+  for (const Vec3& p : req.guide) guide.push_back(p.head<2>());
+  guide.push_back(goal.xy);
+  const world::Surface* surf = m.world.surface(req.surface);
+  const Aabb box = surf != nullptr ? surf->box : m.world.bounds();
+  const SstResult s1 = sst(space, start, region, guide, box, m.settings, rng, termination);
+  r.stage1_iterations = s1.iterations;
+  if (!s1.ok) {
+    RollResult f = fail("goal enclosed", s1.stopped_by);
+    f.stage1_iterations = s1.iterations;
+    return f;
+  }
+  // Stage 2 from stage 1's cheapest ends, in order, until one reaches a required face.
+  int stage2_iterations = 0;
+  StopReason stopped = StopReason::kBudget;
+  for (const RolledPath& p : s1.paths) {
+    const TakeoffResult s2 =
+        takeoffSearch(space, p.states.back(), goal, m.settings, rng, termination);
+    stage2_iterations += s2.iterations;
+    if (s2.ok) {
+      finish(space, join(p, s2.path), req.surface, &r);
+      r.stage2_iterations = stage2_iterations;
+      r.stopped_by = s1.stopped_by == StopReason::kNone ? StopReason::kBudget : s1.stopped_by;
+      return r;
+    }
+    stopped = s2.stopped_by;
+    if (stopped != StopReason::kBudget) break;
+  }
+  RollResult f = fail("no takeoff face reachable in the region", stopped);
+  f.stage1_iterations = s1.iterations;
+  f.stage2_iterations = stage2_iterations;
+  return f;
+}
+
+}  // namespace tensegrone::rolling

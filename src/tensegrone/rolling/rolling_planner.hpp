@@ -1,0 +1,76 @@
+#pragma once
+// The rolling planner the joint planner calls (issue 3, item 8): stage 1 SST over primitives
+// (Alg. 7-9) to the neighbourhood of the goal, stage 2 takeoff-face search (Alg. 10) onto a
+// required face; or the exact reference search, selected by RollingSettings::planner.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/pose.hpp"
+#include "tensegrone/core/random.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/settings.hpp"
+#include "tensegrone/core/termination.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
+
+namespace tensegrone::world {
+class World;
+}
+
+namespace tensegrone::rolling {
+
+struct RollRequest {
+  SurfaceId surface = kGround;
+  Pose start;
+  Vec2 goal = Vec2::Zero();
+  double tolerance = 0.5;
+  std::vector<FaceNodes> final_faces;  ///< empty = any face
+  std::vector<Vec3> guide;             ///< optional guide polyline (from the roadmap)
+};
+
+struct RolledStep {
+  Pose pose;
+  std::string primitive;  ///< "start" for step 0, else the primitive that made this roll
+};
+
+struct RollResult {
+  bool ok = false;
+  /// Why there is no plan: "goal enclosed", "no takeoff face reachable in the region",
+  /// "time limit", "start pose is not valid", "unknown rolling planner".
+  std::string reason;
+  std::vector<RolledStep> steps;  ///< step 0 = start pose
+  int rolls = 0;
+  double length_m = 0;    ///< centre ground travel
+  double duration_s = 0;  ///< sum of the rolls' durations (the library's)
+  StopReason stopped_by = StopReason::kBudget;
+  // Diagnostics (extra fields).
+  int stage1_iterations = 0;
+  int stage2_iterations = 0;
+  long reference_expansions = 0;
+};
+
+class RollingPlanner {
+ public:
+  /// Loads the primitive library named by spec.primitives ("geometric" or a calibration file path,
+  /// taken as given). @throws InputError for a faulty library file.
+  RollingPlanner(const world::World& world, const Tensegrity& tensegrity,
+                 const TensegritySpec& spec, RollingSettings settings);
+  /// With a library already loaded (e.g. relative to the scenario's folder).
+  RollingPlanner(const world::World& world, const Tensegrity& tensegrity,
+                 const TensegritySpec& spec, RollingSettings settings, PrimitiveLibrary library);
+  ~RollingPlanner();
+
+  /// Same request, same Rng state => same result, as long as `termination` does not expire.
+  /// Thread-safe for distinct Rng objects.
+  RollResult plan(const RollRequest& request, Rng& rng, const Termination& termination) const;
+
+  const PrimitiveLibrary& library() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tensegrone::rolling

@@ -1,0 +1,148 @@
+// The two-stage rolling planner end to end: legs that end on a takeoff face, next to obstacles,
+// deterministic per seed, every step an exact valid roll.
+#include "tensegrone/rolling/rolling_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tensegrone/rolling/collision.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::rolling {
+namespace {
+
+Obstacle cylinder(double x, double y, double r) {
+  Obstacle o;
+  o.type = ShapeType::kCylinder;
+  o.center = Vec3(x, y, 0);
+  o.radius = r;
+  o.z_max = 2.0;
+  return o;
+}
+
+/// Every step is one exact roll onto an adjacent face about the fixed shared edge, clear and
+/// supported.
+void expectValidSteps(const world::World& w, const Tensegrity& t, const RollResult& r,
+                      double clearance) {
+  const RollingCollision c(w, t, r.steps[0].pose.surface, clearance);
+  ASSERT_EQ(r.steps[0].primitive, "start");
+  EXPECT_EQ(static_cast<int>(r.steps.size()) - 1, r.rolls);
+  double length = 0.0;
+  for (std::size_t i = 1; i < r.steps.size(); ++i) {
+    const Pose& a = r.steps[i - 1].pose;
+    const Pose& b = r.steps[i].pose;
+    const int to = t.faceIndex(b.face);
+    ASSERT_NE(t.findRoll(t.faceIndex(a.face), to), nullptr) << i;
+    const Pose exact = t.roll(a, to);
+    EXPECT_LT((exact.center - b.center).norm(), 1e-9) << i;
+    EXPECT_LT(exact.rotation.angularDistance(b.rotation), 1e-9) << i;
+    EXPECT_TRUE(c.rollValid(a, to)) << i;
+    length += (b.center - a.center).head<2>().norm();
+  }
+  EXPECT_NEAR(length, r.length_m, 1e-9);
+}
+
+TEST(RollingPlanner, TwentyMetreLegEndsOnATakeoffFace) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(30, 10, 4)};
+  spec.obstacles = {cylinder(8, 5, 0.6), cylinder(14, 4, 0.8), cylinder(19, 6.5, 0.5)};
+  const world::World w(spec);
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  const RollingPlanner planner(w, t, ts, RollingSettings());
+  RollRequest req;
+  req.start = t.restingPose(kGround, 0.0, {0, 4, 8}, Vec2(2, 5), 0.0);
+  req.goal = Vec2(22, 5);
+  req.tolerance = 0.5;
+  req.final_faces = t.takeoffFaces(ts);
+  Rng rng(1);
+  const RollResult r = planner.plan(req, rng, Termination());
+  ASSERT_TRUE(r.ok) << r.reason;
+  expectValidSteps(w, t, r, ts.clearance);
+  const Pose& end = r.steps.back().pose;
+  EXPECT_LE((end.center.head<2>() - req.goal).norm(), req.tolerance);
+  EXPECT_TRUE(end.face == (FaceNodes{0, 9, 10}) || end.face == (FaceNodes{7, 9, 11}));
+  // Not far above the bound geodesic / (0.2934 L) (the obstacles lengthen the way a little).
+  EXPECT_LE(r.rolls, 1.5 * (20.0 - 0.5) / (0.2934 * 0.8)) << r.rolls;
+  // Same seed, same plan.
+  Rng rng2(1);
+  const RollResult again = planner.plan(req, rng2, Termination());
+  ASSERT_EQ(again.steps.size(), r.steps.size());
+  for (std::size_t i = 0; i < r.steps.size(); ++i)
+    EXPECT_EQ(again.steps[i].pose.center, r.steps[i].pose.center);
+}
+
+//   (Fig. 12b) obstacles right next to the end point:   o o
+//                                                   start  * o
+//                                                          o o
+TEST(RollingPlanner, TakeoffFaceNextToObstaclesAtTheEnd) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(12, 8, 4)};
+  spec.obstacles = {cylinder(9.0, 5.2, 0.4), cylinder(10.3, 4.0, 0.4), cylinder(9.0, 2.8, 0.4),
+                    cylinder(7.9, 5.5, 0.3), cylinder(7.9, 2.5, 0.3)};
+  const world::World w(spec);
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  const RollingPlanner planner(w, t, ts, RollingSettings());
+  RollRequest req;
+  req.start = t.restingPose(kGround, 0.0, {0, 4, 8}, Vec2(2, 4), 1.0);
+  req.goal = Vec2(9.0, 4.0);
+  req.tolerance = 0.4;
+  req.final_faces = t.takeoffFaces(ts);
+  int ok = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Rng rng(seed);
+    const RollResult r = planner.plan(req, rng, Termination());
+    if (!r.ok) continue;
+    ++ok;
+    expectValidSteps(w, t, r, ts.clearance);
+    EXPECT_LE((r.steps.back().pose.center.head<2>() - req.goal).norm(), req.tolerance);
+    EXPECT_GE(t.faceIndex(r.steps.back().pose.face), 0);
+    EXPECT_TRUE(r.steps.back().pose.face == (FaceNodes{0, 9, 10}) ||
+                r.steps.back().pose.face == (FaceNodes{7, 9, 11}));
+  }
+  EXPECT_EQ(ok, 5);
+}
+
+TEST(RollingPlanner, EnclosedGoalAndReferenceByName) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(10, 10, 4)};
+  for (int i = 0; i < 12; ++i) {  // a tight ring of posts around (7, 7)
+    const double a = 2.0 * kPi * i / 12;
+    spec.obstacles.push_back(cylinder(7 + 1.0 * std::cos(a), 7 + 1.0 * std::sin(a), 0.3));
+  }
+  const world::World w(spec);
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  RollingSettings settings;
+  settings.sst_iterations = 600;
+  const RollingPlanner planner(w, t, ts, settings);
+  RollRequest req;
+  req.start = t.restingPose(kGround, 0.0, {0, 4, 8}, Vec2(2, 2), 0.0);
+  req.goal = Vec2(7, 7);
+  req.tolerance = 0.3;
+  Rng rng(3);
+  const RollResult r = planner.plan(req, rng, Termination());
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.reason, "goal enclosed");
+
+  // The reference search by name: a short open leg, optimal in rolls, and SST within 1.3x of it.
+  settings.planner = "reference";
+  const RollingPlanner reference(w, t, ts, settings);
+  req.goal = Vec2(3.5, 2.5);
+  req.final_faces = t.takeoffFaces(ts);
+  const RollResult ref = reference.plan(req, rng, Termination());
+  ASSERT_TRUE(ref.ok) << ref.reason;
+  expectValidSteps(w, t, ref, ts.clearance);
+  Rng rng2(4);
+  const RollResult s = planner.plan(req, rng2, Termination());
+  ASSERT_TRUE(s.ok) << s.reason;
+  EXPECT_GE(s.rolls, ref.rolls);
+  EXPECT_LE(s.rolls, ref.rolls * 1.3 + 2);
+
+  settings.planner = "nonsense";
+  const RollResult bad = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
+  EXPECT_FALSE(bad.ok);
+}
+
+}  // namespace
+}  // namespace tensegrone::rolling
