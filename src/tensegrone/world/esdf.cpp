@@ -152,39 +152,42 @@ void Esdf::computeDistances() {
   const std::size_t n = occ_.size();
   dist_.resize(n);
   Eigen::Vector3i lo = dims_, hi = Eigen::Vector3i::Zero();
-  for (int k = 0; k < dims_.z(); ++k) {
-    for (int j = 0; j < dims_.y(); ++j) {
+  for (int k = 0; k < dims_.z(); ++k)
+    for (int j = 0; j < dims_.y(); ++j)
       for (int i = 0; i < dims_.x(); ++i) {
-        const bool occ = occ_[index(i, j, k)] != 0;
-        dist_[index(i, j, k)] = occ ? 0.0f : kFar;
-        if (occ) {
-          lo = lo.cwiseMin(Eigen::Vector3i(i, j, k));
-          hi = hi.cwiseMax(Eigen::Vector3i(i + 1, j + 1, k + 1));
-        }
+        if (!occ_[index(i, j, k)]) continue;
+        lo = lo.cwiseMin(Eigen::Vector3i(i, j, k));
+        hi = hi.cwiseMax(Eigen::Vector3i(i + 1, j + 1, k + 1));
       }
-    }
-  }
-  squaredTransform(dist_, dims_, Eigen::Vector3i::Zero(), dims_);
   const float r = static_cast<float>(res_);
+  // Inside first: the distance to the nearest free centre. That centre lies within the occupied
+  // voxels' box grown by one voxel (clamping a farther free centre onto that box's shell brings it
+  // nearer), so this transform runs over that box only; its results are kept for occupied voxels.
+  std::vector<float> inside;
+  const bool any = (hi.array() > lo.array()).all();
+  if (any) {
+    lo = (lo.array() - 1).max(0);
+    hi = (hi.array() + 1).min(dims_.array());
+    for (int k = lo.z(); k < hi.z(); ++k)
+      for (int j = lo.y(); j < hi.y(); ++j)
+        for (int i = lo.x(); i < hi.x(); ++i)
+          dist_[index(i, j, k)] = occ_[index(i, j, k)] ? kFar : 0.0f;
+    squaredTransform(dist_, dims_, lo, hi);
+    for (int k = lo.z(); k < hi.z(); ++k)
+      for (int j = lo.y(); j < hi.y(); ++j)
+        for (int i = lo.x(); i < hi.x(); ++i)
+          if (occ_[index(i, j, k)]) inside.push_back(-std::sqrt(dist_[index(i, j, k)]) * r);
+  }
+  // Outside: the distance to the nearest occupied centre.
+  for (std::size_t v = 0; v < n; ++v) dist_[v] = occ_[v] ? 0.0f : kFar;
+  squaredTransform(dist_, dims_, Eigen::Vector3i::Zero(), dims_);
   for (std::size_t v = 0; v < n; ++v) dist_[v] = std::sqrt(dist_[v]) * r;
-  if ((hi.array() <= lo.array()).any()) return;  // nothing occupied
-  // Inside: distance to the nearest free centre. That lies within the occupied voxels' box grown by
-  // one voxel (clamping a farther free centre onto that box's shell brings it nearer), so the
-  // second transform runs over that box only.
-  lo = (lo.array() - 1).max(0);
-  hi = (hi.array() + 1).min(dims_.array());
-  std::vector<float> inner(n, 0.0f);
+  if (!any) return;
+  std::size_t next = 0;
   for (int k = lo.z(); k < hi.z(); ++k)
     for (int j = lo.y(); j < hi.y(); ++j)
       for (int i = lo.x(); i < hi.x(); ++i)
-        inner[index(i, j, k)] = occ_[index(i, j, k)] ? kFar : 0.0f;
-  squaredTransform(inner, dims_, lo, hi);
-  for (int k = lo.z(); k < hi.z(); ++k)
-    for (int j = lo.y(); j < hi.y(); ++j)
-      for (int i = lo.x(); i < hi.x(); ++i) {
-        const std::size_t v = index(i, j, k);
-        if (occ_[v]) dist_[v] = -std::sqrt(inner[v]) * r;
-      }
+        if (occ_[index(i, j, k)]) dist_[index(i, j, k)] = inside[next++];
 }
 
 Eigen::Vector3i Esdf::voxelOf(const Vec3& p) const {

@@ -11,6 +11,10 @@ namespace tensegrone::world {
 class World;
 
 /// A flat voxel buffer over a box: voxel (i, j, k) has its centre at origin + (i+0.5, j+0.5, k+0.5) res.
+/// Sign convention: a free voxel holds the distance from its centre to the nearest occupied centre
+/// (>= res); an occupied voxel holds minus the distance to the nearest free centre (<= -res). With no
+/// occupied voxel every value is +infinity; with no free voxel, -infinity. The region is covered by
+/// ceil(size / res) voxels per axis (at least one), so the grid may overhang region.max by < res.
 class Esdf {
  public:
   Esdf() = default;
@@ -37,7 +41,9 @@ class Esdf {
   bool occupied(const Eigen::Vector3i& v) const { return occ_[index(v.x(), v.y(), v.z())] != 0; }
   /// Signed distance at a voxel centre.
   double voxelDistance(const Eigen::Vector3i& v) const { return dist_[index(v.x(), v.y(), v.z())]; }
-  /// Trilinear interpolation of the distance (clamped to the grid) and its gradient.
+  /// Trilinear interpolation of the distance between voxel centres (p clamped to the centres' box; the
+  /// gradient is 0 along a clamped axis) and its analytic gradient. Next to an infinite voxel (no
+  /// site at all) it returns that infinity with a zero gradient.
   double distance(const Vec3& p, Vec3* gradient = nullptr) const;
 
  private:

@@ -29,8 +29,15 @@ SpatialIndex::SpatialIndex(const std::vector<Aabb>& boxes, const Aabb& extent) :
   items_.resize(start_.back());
   for (int k = 0; k < static_cast<int>(boxes_.size()); ++k) {
     const CellRange& r = ranges_[k];
-    for (int j = r.j0; j <= r.j1; ++j)
-      for (int i = r.i0; i <= r.i1; ++i) items_[count[cellIndex(i, j)]++] = k;
+    for (int j = r.j0; j <= r.j1; ++j) {
+      for (int i = r.i0; i <= r.i1; ++i) {
+        CellEntry& e = items_[count[cellIndex(i, j)]++];
+        e.box = boxes_[k];
+        e.k = k;
+        e.edges = (i == r.i0 ? CellEntry::kFirstI : 0) | (i == r.i1 ? CellEntry::kLastI : 0) |
+                  (j == r.j0 ? CellEntry::kFirstJ : 0) | (j == r.j1 ? CellEntry::kLastJ : 0);
+      }
+    }
   }
 }
 
@@ -51,11 +58,6 @@ CellRange SpatialIndex::rangeOf(const Vec2& lo, const Vec2& hi) const {
   r.j0 = static_cast<int>(std::clamp(std::floor(a.y()), 0.0, ny_ - 1.0));
   r.j1 = static_cast<int>(std::clamp(std::floor(b.y()), 0.0, ny_ - 1.0));
   return r;
-}
-
-bool SpatialIndex::isCanonical(int k, int i, int j, int qi, int qj) const {
-  const CellRange& r = ranges_[k];
-  return i == std::clamp(qi, r.i0, r.i1) && j == std::clamp(qj, r.j0, r.j1);
 }
 
 double SpatialIndex::ringLowerBound(const Vec2& p, int ci, int cj, int r) const {

@@ -14,6 +14,22 @@ struct CellRange {
   int i0 = 0, i1 = -1, j0 = 0, j1 = -1;
 };
 
+/// One obstacle as listed in one cell: its box inline (the hot loop reads only the cell's own
+/// entries) and where the cell lies in the obstacle's range, for isCanonical.
+struct CellEntry {
+  Aabb box;
+  int k = 0;
+  std::uint8_t edges = 0;  ///< kFirstI | kLastI | kFirstJ | kLastJ: the cell is on that edge
+  static constexpr std::uint8_t kFirstI = 1, kLastI = 2, kFirstJ = 4, kLastJ = 8;
+  /// True when this cell is the obstacle's range cell nearest to the query cell (qi, qj), given
+  /// this cell (i, j): each obstacle is then met once per query.
+  bool canonical(int i, int j, int qi, int qj) const {
+    const bool ok_i = qi == i || (qi < i ? (edges & kFirstI) : (edges & kLastI));
+    const bool ok_j = qj == j || (qj < j ? (edges & kFirstJ) : (edges & kLastJ));
+    return ok_i && ok_j;
+  }
+};
+
 class SpatialIndex {
  public:
   SpatialIndex() = default;
@@ -29,11 +45,8 @@ class SpatialIndex {
   /// Cells met by the xy rectangle [lo, hi] (empty range when it misses the grid).
   CellRange rangeOf(const Vec2& lo, const Vec2& hi) const;
   /// Obstacles listed in cell (i, j).
-  const int* begin(int i, int j) const { return items_.data() + start_[cellIndex(i, j)]; }
-  const int* end(int i, int j) const { return items_.data() + start_[cellIndex(i, j) + 1]; }
-  /// Each obstacle is reported once per query: only in the first cell of its range that the query
-  /// meets, the range's cell nearest (i, j) in each axis.
-  bool isCanonical(int k, int i, int j, int qi, int qj) const;
+  const CellEntry* begin(int i, int j) const { return items_.data() + start_[cellIndex(i, j)]; }
+  const CellEntry* end(int i, int j) const { return items_.data() + start_[cellIndex(i, j) + 1]; }
   const Aabb& box(int k) const { return boxes_[k]; }
   const CellRange& range(int k) const { return ranges_[k]; }
   /// Lower bound of the xy distance from p to any cell outside the block of radius r around (ci,
@@ -48,7 +61,7 @@ class SpatialIndex {
   std::vector<Aabb> boxes_;
   std::vector<CellRange> ranges_;
   std::vector<std::uint32_t> start_;  ///< CSR offsets, nx*ny + 1
-  std::vector<int> items_;
+  std::vector<CellEntry> items_;
 };
 
 /// Distance from p to the box (0 inside).

@@ -32,12 +32,11 @@ std::vector<int> detail::WorldState::inRectangle(const Vec2& lo, const Vec2& hi)
   const detail::CellRange r = index.rangeOf(lo, hi);
   for (int j = r.j0; j <= r.j1; ++j) {
     for (int i = r.i0; i <= r.i1; ++i) {
-      for (const int* it = index.begin(i, j); it != index.end(i, j); ++it) {
-        if (!index.isCanonical(*it, i, j, r.i0, r.j0)) continue;
-        const Aabb& b = index.box(*it);
-        if ((b.min.head<2>().array() <= hi.array()).all() &&
-            (b.max.head<2>().array() >= lo.array()).all()) {
-          out.push_back(*it);
+      for (const detail::CellEntry* e = index.begin(i, j); e != index.end(i, j); ++e) {
+        if (!e->canonical(i, j, r.i0, r.j0)) continue;
+        if ((e->box.min.head<2>().array() <= hi.array()).all() &&
+            (e->box.max.head<2>().array() >= lo.array()).all()) {
+          out.push_back(e->k);
         }
       }
     }
@@ -72,42 +71,86 @@ const Aabb& World::bounds() const { return impl_->spec.bounds; }
 
 namespace {
 
+/// Candidates met so far, by box lower bound: a small inline buffer (queries meet few obstacles).
+class Candidates {
+ public:
+  void push(double lb, int k) {
+    if (size_ < kInline) {
+      inline_[size_++] = {lb, k};
+    } else {
+      overflow_.push_back({lb, k});
+    }
+  }
+  bool empty() const { return size_ == 0 && overflow_.empty(); }
+  /// Removes and returns the candidate of smallest lower bound (ties: smallest index).
+  std::pair<double, int> popMin() {
+    std::pair<double, int>* best = nullptr;
+    for (int i = 0; i < size_; ++i)
+      if (!best || inline_[i] < *best) best = &inline_[i];
+    for (auto& c : overflow_)
+      if (!best || c < *best) best = &c;
+    const std::pair<double, int> out = *best;
+    *best = overflow_.empty() ? inline_[--size_] : overflow_.back();
+    if (!overflow_.empty()) overflow_.pop_back();
+    return out;
+  }
+  double minBound() const {
+    double m = kInf;
+    for (int i = 0; i < size_; ++i) m = std::min(m, inline_[i].first);
+    for (const auto& c : overflow_) m = std::min(m, c.first);
+    return m;
+  }
+
+ private:
+  static constexpr int kInline = 32;
+  std::pair<double, int> inline_[kInline];
+  int size_ = 0;
+  std::vector<std::pair<double, int>> overflow_;
+};
+
 /// Best-first nearest obstacle: rings of grid cells around p's cell, nearest first, each obstacle
-/// met once; an obstacle is evaluated exactly only when its box's lower bound beats the best so
-/// far, and the search stops when no cell beyond the ring can. Returns `best` unchanged when
-/// nothing beats it.
+/// met once; obstacles are evaluated exactly in the order of their box lower bounds, only while
+/// that bound beats the best so far and no unvisited cell could hold a nearer box. Returns `best`
+/// unchanged when nothing beats it.
 double nearestObstacle(const detail::WorldState& w, const Vec3& p, double best, SurfaceId ignore,
                        int* nearest) {
   const int skip = w.slotOf(ignore);
   int best_k = -1;
   if (!w.index.empty()) {
     const Eigen::Vector2i c = w.index.cellOf(p.head<2>());
+    Candidates cand;
     auto visit = [&](int i, int j) {
-      if (i < 0 || j < 0 || i >= w.index.nx() || j >= w.index.ny()) return;
-      for (const int* it = w.index.begin(i, j); it != w.index.end(i, j); ++it) {
-        const int k = *it;
-        if (!w.index.isCanonical(k, i, j, c.x(), c.y())) continue;
-        if (skip >= 0 && w.slotOf(k) == skip) continue;
-        if (detail::distanceToBox(w.index.box(k), p) >= best) continue;
-        const double d = detail::signedDistance(w.spec.obstacles[k], w.rotation[k], p).distance;
-        if (d < best) {
-          best = d;
-          best_k = k;
-        }
+      for (const detail::CellEntry* e = w.index.begin(i, j); e != w.index.end(i, j); ++e) {
+        if (!e->canonical(i, j, c.x(), c.y())) continue;
+        if (skip >= 0 && w.slotOf(e->k) == skip) continue;
+        const double lb = detail::distanceToBox(e->box, p);
+        if (lb < best) cand.push(lb, e->k);
       }
     };
     for (int r = 0;; ++r) {
       const int i0 = c.x() - r, i1 = c.x() + r, j0 = c.y() - r, j1 = c.y() + r;
       const int ia = std::max(i0, 0), ib = std::min(i1, w.index.nx() - 1);
-      for (int i = ia; i <= ib; ++i) visit(i, j0);
+      if (j0 >= 0)
+        for (int i = ia; i <= ib; ++i) visit(i, j0);
       if (r > 0) {
-        for (int i = ia; i <= ib; ++i) visit(i, j1);
+        if (j1 < w.index.ny())
+          for (int i = ia; i <= ib; ++i) visit(i, j1);
         for (int j = std::max(j0 + 1, 0); j <= std::min(j1 - 1, w.index.ny() - 1); ++j) {
-          visit(i0, j);
-          visit(i1, j);
+          if (i0 >= 0) visit(i0, j);
+          if (i1 < w.index.nx()) visit(i1, j);
         }
       }
-      if (w.index.ringLowerBound(p.head<2>(), c.x(), c.y(), r) >= best) break;
+      const double ring = w.index.ringLowerBound(p.head<2>(), c.x(), c.y(), r);
+      while (!cand.empty() && cand.minBound() < std::min(ring, best)) {
+        const auto [lb, k] = cand.popMin();
+        if (lb >= best) continue;
+        const double d = detail::signedDistance(w.spec.obstacles[k], w.rotation[k], p).distance;
+        if (d < best || (d == best && k < best_k)) {
+          best = d;
+          best_k = k;
+        }
+      }
+      if (ring >= best) break;
     }
   }
   if (nearest) *nearest = best_k;

@@ -43,13 +43,16 @@ class World {
 
   /// The ground first (when rollable), then components in order of their smallest obstacle index.
   const std::vector<Surface>& surfaces() const;
-  /// nullptr when `id` names no rollable surface.
+  /// nullptr when `id` names no rollable surface. Any obstacle index of a component names it (as
+  /// `on: k` does in a scenario); this holds for every SurfaceId argument below.
   const Surface* surface(SurfaceId id) const;
   /// The component holding obstacle k's top, or kAir when that top is not rollable.
   SurfaceId surfaceOfObstacle(int k) const;
   /// True when xy lies in the surface's footprint (ground: inside the bounds).
   bool onSurface(SurfaceId id, const Vec2& xy) const;
-  /// True when the whole disk of radius r at xy lies on the surface.
+  /// True when the whole disk of radius r at xy lies on the surface. Ground: inside the bounds and at
+  /// least r from every footprint standing on the ground (exact); a top: exact when the disk lies in
+  /// one footprint, otherwise sampled on rings (5 mm apart) against the union.
   bool diskOnSurface(SurfaceId id, const Vec2& xy, double r) const;
   /// The surface a point rests on: within `tol` of its height and in its footprint; kAir otherwise.
   /// Tops win over the ground.
