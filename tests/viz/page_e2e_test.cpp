@@ -29,7 +29,7 @@ fs::path artifactDir() {
 /// Runs Chromium headless on a file:// URL with the flags of shared/design/toolchain.md; no network
 /// (every host unresolvable, a dead proxy). Returns the exit status.
 int chromium(const std::string& url, const std::string& mode, const fs::path& out,
-             const std::string& profile) {
+             const std::string& profile, const std::string& size = "1280,800") {
   fs::remove_all(profile);
   const std::string cmd =
       std::string("timeout 120 ") + kChromium +
@@ -37,9 +37,9 @@ int chromium(const std::string& url, const std::string& mode, const fs::path& ou
       "--no-first-run"
       " --disable-background-networking --disable-component-update --disable-sync"
       " --host-resolver-rules='MAP * ~NOTFOUND' --proxy-server=127.0.0.1:9"
-      " --window-size=1280,800 --hide-scrollbars --virtual-time-budget=2000 --user-data-dir=" +
-      profile + " " + mode + " '" + url + "' > '" + out.string() + ".stdout' 2> '" + out.string() +
-      ".stderr'";
+      " --window-size=" +
+      size + " --hide-scrollbars --virtual-time-budget=2000 --user-data-dir=" + profile + " " +
+      mode + " '" + url + "' > '" + out.string() + ".stdout' 2> '" + out.string() + ".stderr'";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -81,7 +81,7 @@ class PageInChromium : public ::testing::Test {
   Json load(const std::string& hash, const std::string& name) {
     const fs::path out = artifactDir() / name;
     EXPECT_EQ(chromium("file://" + page_.string() + hash, "--dump-dom", out,
-                       (artifactDir() / ("profile-" + name)).string()),
+                       (artifactDir() / ("profile-" + name)).string(), "800,600"),
               0)
         << slurp(out.string() + ".stderr");
     return statusOf(slurp(out.string() + ".stdout"));

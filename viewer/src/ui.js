@@ -54,7 +54,8 @@ export function buildHeader(scene, plan, counts) {
   head.appendChild(h1);
   const sub = document.createElement('div');
   sub.className = 'sub';
-  const parts = [`${counts.obstacles} obstacles`, `${counts.roll_steps} roll steps`, `${counts.flights} flights`];
+  const plural = (n, word) => `${n} ${word}${n === 1 ? '' : 's'}`;
+  const parts = [plural(counts.obstacles, 'obstacle'), plural(counts.roll_steps, 'roll step'), plural(counts.flights, 'flight')];
   if (cost) parts.push(`energy ${Number(cost.energy).toFixed(1)}`, `${Number(cost.duration_s).toFixed(1)} s`);
   if (plan && plan.status) parts.unshift(plan.status);
   sub.textContent = parts.join(' · ');
