@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "tensegrone/aerial/bresenham.hpp"
 #include "tensegrone/aerial/bspline.hpp"
@@ -102,16 +103,11 @@ class FreeSpace {
  public:
   FreeSpace(const world::World& world, const world::Esdf* esdf, const VoxelGrid& grid,
             const LegFrame& f)
-      : world_(world),
-        esdf_(esdf),
-        grid_(grid),
-        f_(f),
-        cache_(grid.size(), 0),
-        band_(std::sqrt(3.0) * grid.resolution) {}
+      : world_(world), esdf_(esdf), grid_(grid), f_(f), band_(std::sqrt(3.0) * grid.resolution) {}
   bool operator()(const Voxel& v) const {
-    std::uint8_t& c = cache_[grid_.index(v)];
-    if (c == 0) c = decide(v) ? 1 : 2;
-    return c == 1;
+    const auto [it, inserted] = cache_.try_emplace(grid_.index(v), false);
+    if (inserted) it->second = decide(v);
+    return it->second;
   }
   /// Exact test of a point (no voxels).
   bool pointFree(const Vec3& p) const {
@@ -134,7 +130,7 @@ class FreeSpace {
   const world::Esdf* esdf_;
   const VoxelGrid& grid_;
   const LegFrame& f_;
-  mutable std::vector<std::uint8_t> cache_;
+  mutable std::unordered_map<std::size_t, bool> cache_;  // looked up, never iterated
   double band_;
 };
 

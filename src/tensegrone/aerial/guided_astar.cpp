@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
+#include <unordered_map>
 
 #include "tensegrone/aerial/bresenham.hpp"
 
@@ -43,19 +44,19 @@ Voxel voxelAt(const VoxelGrid& grid, std::size_t index) {
   return Voxel(i, j, k);
 }
 
-/// The search's flat per-voxel state: g, parent, and whether closed.
-struct SearchState {
-  std::vector<float> g;
-  std::vector<std::int32_t> parent;  // -1 none; index as int32 (grids stay below 2^31 voxels)
-  std::vector<std::uint8_t> closed;
-  explicit SearchState(std::size_t n)
-      : g(n, std::numeric_limits<float>::infinity()), parent(n, -1), closed(n, 0) {}
+/// The search's per-voxel state, only for the voxels it touched (a few thousand of a grid's ~10^6):
+/// looked up, never iterated, so the order of the hash map decides nothing.
+struct NodeState {
+  float g = std::numeric_limits<float>::infinity();
+  std::int64_t parent = -1;
+  bool closed = false;
 };
+using SearchState = std::unordered_map<std::size_t, NodeState>;
 
 std::vector<Voxel> tracePath(const VoxelGrid& grid, const SearchState& s, std::size_t goal) {
   std::vector<Voxel> path;
   for (std::int64_t i = static_cast<std::int64_t>(goal); i >= 0;
-       i = s.parent[static_cast<std::size_t>(i)])
+       i = s.at(static_cast<std::size_t>(i)).parent)
     path.push_back(voxelAt(grid, static_cast<std::size_t>(i)));
   std::reverse(path.begin(), path.end());
   return path;
@@ -111,17 +112,19 @@ AstarResult guidedAstar(const VoxelGrid& grid, const FreeVoxel& free, const Voxe
   };
 
   static const std::vector<Neighbour> kNeighbours = neighbours26();
-  SearchState s(grid.size());
+  SearchState s;
+  s.reserve(1 << 14);
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
   std::uint64_t order = 0;
   const std::size_t start_i = grid.index(start);
   const std::size_t goal_i = grid.index(result.goal);
-  s.g[start_i] = 0.0f;
+  s[start_i].g = 0.0f;
   open.push({heuristic(start), order++, start_i});
   while (!open.empty()) {
     const OpenEntry top = open.top();
     open.pop();
-    if (s.closed[top.index]) continue;
+    NodeState& node = s[top.index];
+    if (node.closed) continue;
     if (top.index == goal_i) {
       result.found = true;
       result.voxels = tracePath(grid, s, goal_i);
@@ -136,17 +139,20 @@ AstarResult guidedAstar(const VoxelGrid& grid, const FreeVoxel& free, const Voxe
       return result;
     }
     ++result.expansions;
-    s.closed[top.index] = 1;
+    node.closed = true;
+    const float g_here = node.g;
     const Voxel v = voxelAt(grid, top.index);
     for (const Neighbour& n : kNeighbours) {
       const Voxel w = v + n.offset;
       if (!grid.inside(w)) continue;
       const std::size_t wi = grid.index(w);
-      if (s.closed[wi]) continue;
-      const float g = s.g[top.index] + static_cast<float>(n.length * grid.resolution);
-      if (g >= s.g[wi] || !free(w)) continue;
-      s.g[wi] = g;
-      s.parent[wi] = static_cast<std::int32_t>(top.index);
+      const float g = g_here + static_cast<float>(n.length * grid.resolution);
+      const auto found = s.find(wi);
+      if (found != s.end() && (found->second.closed || g >= found->second.g)) continue;
+      if (!free(w)) continue;
+      NodeState& next = found != s.end() ? found->second : s[wi];
+      next.g = g;
+      next.parent = static_cast<std::int64_t>(top.index);
       open.push({g + heuristic(w), order++, wi});
     }
   }
