@@ -63,6 +63,9 @@ TEST_F(VisibilityWorld, TakeoffClimbsVerticallyThenFlies) {
   EXPECT_EQ(down->kind, LinkKind::kLanding);
   EXPECT_TRUE(down->polyline.front().isApprox(a));
   EXPECT_TRUE(down->polyline.back().isApprox(s));
+  // Straight up from a top: the climb keeps the clearance from its own support by rising.
+  EXPECT_TRUE(vis.link(s, 0, {5, 5, 4}, kAir));
+  EXPECT_TRUE(vis.link({5, 5, 4}, kAir, s, 0));
   // Under the pillar's shadow there is no climb: an air point beyond it is not reachable straight.
   EXPECT_FALSE(vis.link({15, 5, ground_z}, kGround, {19, 5, 3}, kAir));
 }

@@ -11,6 +11,8 @@ namespace {
 constexpr double kSameHeight = 1e-9;
 /// How far beyond the body radius a UVD margin looks (a longer look costs more per query).
 constexpr double kMarginReach = 2.0;
+/// The climb corridor's top lies this far above support + body radius + aerial clearance (m).
+constexpr double kCorridorSlack = 1e-3;
 
 double rises(const Polyline& polyline) {
   double rise = 0.0;
@@ -103,15 +105,18 @@ bool ModeVisibility::airSegmentClear(const Vec3& a, const Vec3& b) const {
 
 // A takeoff link: a vertical climb above the resting point (the sphere may touch only its support
 // until it is body radius + clearance above it), then a straight flight to the air configuration.
+// Above the support's footprint its nearest point is straight below, so the climb ignores it: the
+// climb keeps the clearance from it by rising. The corridor ends kCorridorSlack above that height,
+// so that the flight from there is clear of the support by more than the clearance, not just equal.
 std::optional<Link> ModeVisibility::takeoff(const Vec3& s, SurfaceId support,
                                             const Vec3& air) const {
   const double support_z = restingZ(support) - query_.centre_height;
-  const double corridor_top = support_z + airRadius();
+  const double corridor_top = support_z + airRadius() + kCorridorSlack;
   const Vec3 climbed(s.x(), s.y(), std::max(air.z(), corridor_top));
   if (climbed.z() > world_.bounds().max.z() - query_.body_radius) return std::nullopt;
-  const Vec3 lifted(s.x(), s.y(), std::min(climbed.z(), corridor_top));
+  const Vec3 lifted(s.x(), s.y(), corridor_top);
   if (!world_.segmentClear(s, lifted, query_.body_radius, support)) return std::nullopt;
-  if (climbed.z() > lifted.z() && !world_.segmentClear(lifted, climbed, airRadius(), kAir)) {
+  if (climbed.z() > lifted.z() && !world_.segmentClear(lifted, climbed, airRadius(), support)) {
     return std::nullopt;
   }
   Link link{LinkKind::kTakeoff, {s, climbed}};
