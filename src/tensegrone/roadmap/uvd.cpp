@@ -30,7 +30,10 @@ bool uvdDeformable(const Polyline& path1, const Polyline& path2, const FreeMargi
                    double delta_t, double delta_c) {
   const int nt = stepsOf(delta_t);
   const int nc = stepsOf(delta_c);
-  for (int i = 0; i <= nt; ++i) {
+  // The check lines in the middle of the paths are the likeliest to be blocked: test them first
+  // (the answer does not depend on the order).
+  for (int k = 0; k <= nt; ++k) {
+    const int i = (nt / 2 + k) % (nt + 1);
     const double t = static_cast<double>(i) / nt;
     const Vec3 a = pointAtFraction(path1, t);
     const Vec3 b = pointAtFraction(path2, t);

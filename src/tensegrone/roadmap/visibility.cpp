@@ -49,7 +49,10 @@ Link reversed(const Link& link) {
 }
 
 ModeVisibility::ModeVisibility(const world::World& world, const RoadmapQuery& query)
-    : world_(world), query_(query) {}
+    : world_(world), query_(query), highest_surface_(world.groundHeight()) {
+  for (const world::Surface& s : world.surfaces())
+    highest_surface_ = std::max(highest_surface_, s.height);
+}
 
 double ModeVisibility::restingZ(SurfaceId surface) const {
   const world::Surface* s = world_.surface(surface);

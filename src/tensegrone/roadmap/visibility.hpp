@@ -61,6 +61,7 @@ class ModeVisibility {
 
   const world::World& world_;
   const RoadmapQuery& query_;
+  double highest_surface_ = 0.0;  ///< no surface lies higher
 };
 
 }  // namespace tensegrone::roadmap
