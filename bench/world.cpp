@@ -75,6 +75,32 @@ void BM_SignedDistance(benchmark::State& state) {
 }
 BENCHMARK(BM_SignedDistance)->Arg(10)->Arg(100)->Arg(1000);
 
+/// Points along a random walk (0.5 m steps) through the world, as a planner queries: spatially
+/// coherent, so the cost measures the search rather than cache misses of random access.
+std::vector<Vec3> walkPoints(const WorldSpec& spec, int count) {
+  Rng rng(98);
+  std::vector<Vec3> pts{Vec3(0.5 * spec.bounds.max.x(), 0.5 * spec.bounds.max.y(), 3.0)};
+  while (static_cast<int>(pts.size()) < count) {
+    const double a = rng.uniform(0, 2 * tensegrone::kPi);
+    Vec3 p = pts.back() + 0.5 * Vec3(std::cos(a), std::sin(a), rng.uniform(-0.5, 0.5));
+    p = p.cwiseMax(spec.bounds.min).cwiseMin(spec.bounds.max);
+    pts.push_back(p);
+  }
+  return pts;
+}
+
+void BM_SignedDistanceWalk(benchmark::State& state) {
+  const WorldSpec spec = cityLike(static_cast<int>(state.range(0)), 1);
+  const tensegrone::world::World world(spec);
+  const std::vector<Vec3> pts = walkPoints(spec, 4096);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(world.signedDistance(pts[i++ & 4095]));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SignedDistanceWalk)->Arg(10)->Arg(100)->Arg(1000);
+
 void BM_SegmentClear(benchmark::State& state) {
   // 2 m segments with the aerial clearance.
   const WorldSpec spec = cityLike(static_cast<int>(state.range(0)), 1);
