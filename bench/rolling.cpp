@@ -76,7 +76,7 @@ void rollingLegs(benchmark::State& state) {
   const TensegritySpec ts;
   for (auto _ : state) {
     std::vector<double> ms, over_bound, over_ref, ref_ms;
-    int solved = 0, legs = 0, ref_solved = 0;
+    int solved = 0, legs = 0, ref_solved = 0, fail_stage1 = 0, fail_stage2 = 0, fail_time = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
       const world::World w(makeWorld(city, static_cast<std::uint64_t>(seed)));
       Rng leg_rng(static_cast<std::uint64_t>(seed), 5);
@@ -94,7 +94,12 @@ void rollingLegs(benchmark::State& state) {
       const rolling::RollResult r = planner.plan(req, rng, Termination::afterSeconds(1.0));
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      if (!r.ok) continue;
+      if (!r.ok) {
+        ++(r.reason == "goal enclosed" ? fail_stage1
+           : r.reason == "time limit"  ? fail_time
+                                       : fail_stage2);
+        continue;
+      }
       ++solved;
       over_bound.push_back(r.rolls / ((d - req.tolerance) / (0.2934 * t.rodLength())));
       if (!with_reference) continue;
@@ -110,6 +115,9 @@ void rollingLegs(benchmark::State& state) {
       over_ref.push_back(static_cast<double>(r.rolls) / ref.rolls);
     }
     state.counters["legs"] = legs;
+    state.counters["fail_stage1"] = fail_stage1;
+    state.counters["fail_stage2"] = fail_stage2;
+    state.counters["fail_time"] = fail_time;
     state.counters["success_pct"] = legs > 0 ? 100.0 * solved / legs : 0.0;
     state.counters["median_ms"] = percentile(ms, 0.5);
     state.counters["p95_ms"] = percentile(ms, 0.95);
@@ -128,6 +136,7 @@ void rollingLegs(benchmark::State& state) {
 BENCHMARK(rollingLegs)
     ->ArgNames({"city", "leg_m", "seeds", "ref"})
     ->Args({0, 5, 20, 1})
+    ->Args({0, 20, 20, 0})
     ->Args({0, 20, 20, 1})
     ->Args({0, 40, 20, 0})
     ->Args({1, 5, 20, 1})

@@ -141,6 +141,24 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     stopped = s2.stopped_by;
     if (stopped != StopReason::kBudget) break;
   }
+  // Fallback when Alg. 10's randomized search finds nothing: a bounded best-first search from the
+  // cheapest stage-1 end at a coarser merging resolution (documented in docs/rolling.md).
+  if (stopped == StopReason::kBudget && !s1.paths.empty()) {
+    RollingSettings coarse = m.settings;
+    coarse.reference_resolution_m = 0.05;
+    coarse.reference_resolution_deg = 5.0;
+    coarse.reference_max_expansions = 10 * m.settings.stage2_iterations;
+    const SearchResult s =
+        referenceSearch(space, m.bound, s1.paths[0].states.back(), goal, coarse, termination);
+    r.reference_expansions = s.expansions;
+    if (s.ok) {
+      finish(space, join(s1.paths[0], fromReference(m.t, s)), req.surface, &r);
+      r.stage1_iterations = s1.iterations;
+      r.stage2_iterations = stage2_iterations;
+      return r;
+    }
+    stopped = s.stopped_by == StopReason::kNone ? StopReason::kBudget : s.stopped_by;
+  }
   RollResult f = fail("no takeoff face reachable in the region", stopped);
   f.stage1_iterations = s1.iterations;
   f.stage2_iterations = stage2_iterations;
