@@ -1,0 +1,196 @@
+// tensegrone bench SUITE --seeds A-B: plans every generated scenario of a suite, verifies each
+// plan, and reports success, time per phase (median, p95), energy against a lower bound and peak
+// memory.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "command.hpp"
+#include "tensegrone/core/error.hpp"
+#include "tensegrone/generate/generate.hpp"
+#include "tensegrone/io/files.hpp"
+#include "tensegrone/planner/joint_planner.hpp"
+#include "tensegrone/verify/plan_check.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::cli {
+namespace {
+
+struct BenchArgs {
+  std::string suite, seeds = "1-100", out_dir = "bench-results";
+  double time_limit = 1.0;
+};
+
+struct Row {
+  int seed = 0;
+  bool solved = false, valid = false;
+  std::string reason;
+  PlanTiming t;
+  double wall_ms = 0.0, energy = 0.0, lower_bound = 0.0;
+  int rolls = 0, flights = 0;
+};
+
+std::pair<int, int> parseSeeds(const std::string& s) {
+  const auto dash = s.find('-');
+  try {
+    if (dash == std::string::npos) return {std::stoi(s), std::stoi(s)};
+    return {std::stoi(s.substr(0, dash)), std::stoi(s.substr(dash + 1))};
+  } catch (const std::exception&) {
+    throw InputError("--seeds: expected A-B or N, got '" + s + "'");
+  }
+}
+
+/// No plan can cost less than the straight line at the cheapest allowed mode's price.
+double energyLowerBound(const Scenario& sc) {
+  const Vec3 a(sc.start.position.x(), sc.start.position.y(), 0.0);
+  const Vec3 b(sc.goal.position.x(), sc.goal.position.y(), 0.0);
+  const double d = (a - b).norm();
+  const auto& e = sc.robot.energy;
+  double per_m = std::numeric_limits<double>::infinity();
+  if (sc.robot.can_roll) per_m = std::min(per_m, e.roll_per_m);
+  if (sc.robot.can_fly) per_m = std::min(per_m, e.fly_per_m);
+  const double fixed = sc.robot.can_roll ? 0.0 : e.takeoff;
+  return d * per_m + fixed;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+double peakRssMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+Row runOne(const std::string& suite, int seed, double time_limit) {
+  Row row;
+  row.seed = seed;
+  Scenario sc = generate::generateScenario(suite, static_cast<std::uint64_t>(seed)).scenario;
+  sc.planner.time_limit_s = time_limit;
+  row.lower_bound = energyLowerBound(sc);
+  const auto t0 = std::chrono::steady_clock::now();
+  planner::JointPlanner jp(sc);
+  const planner::PlanOutcome out = jp.plan(Termination::afterSeconds(time_limit));
+  row.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  row.t = out.plan.timing;
+  row.solved = out.solved;
+  row.reason = out.reason;
+  if (out.solved) {
+    const auto v = verify::verifyPlan(sc, jp.world(), out.plan);
+    row.valid = v.empty();
+    if (!row.valid) row.reason = "invalid: " + v.front().str();
+    row.energy = out.plan.cost.energy;
+    row.rolls = out.plan.cost.rolls;
+    row.flights = out.plan.cost.flights;
+  }
+  return row;
+}
+
+void progress(int done, int total) {
+  if (!isatty(STDERR_FILENO)) return;
+  const int width = 40, fill = total > 0 ? done * width / total : width;
+  std::cerr << "\r[" << std::string(fill, '#') << std::string(width - fill, ' ') << "] " << done
+            << "/" << total << std::flush;
+  if (done == total) std::cerr << '\n';
+}
+
+std::string csvOf(const std::vector<Row>& rows) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "seed,solved,valid,world_ms,roadmap_ms,rolling_ms,aerial_ms,total_ms,wall_ms,energy,energy_"
+       "lower_bound,"
+       "rolls,flights,reason\n";
+  for (const Row& r : rows) {
+    s << r.seed << ',' << r.solved << ',' << r.valid << ',' << r.t.world << ',' << r.t.roadmap
+      << ',' << r.t.rolling << ',' << r.t.aerial << ',' << r.t.total << ',' << r.wall_ms << ','
+      << r.energy << ',' << r.lower_bound << ',' << r.rolls << ',' << r.flights << ",\"" << r.reason
+      << "\"\n";
+  }
+  return s.str();
+}
+
+std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, double time_limit,
+                       double rss) {
+  std::vector<double> world, roadmap, rolling, aerial, total, ratio, over;
+  int ok = 0;
+  for (const Row& r : rows) {
+    over.push_back(std::max(0.0, r.wall_ms - 1000.0 * time_limit));
+    if (!r.valid) continue;
+    ++ok;
+    world.push_back(r.t.world);
+    roadmap.push_back(r.t.roadmap);
+    rolling.push_back(r.t.rolling);
+    aerial.push_back(r.t.aerial);
+    total.push_back(r.t.total);
+    if (r.lower_bound > 0) ratio.push_back(r.energy / r.lower_bound);
+  }
+  char buf[1024];
+  std::ostringstream s;
+  std::snprintf(
+      buf, sizeof buf,
+      "| suite | seeds | solved and valid | total ms median / p95 | world | roadmap | rolling | "
+      "aerial "
+      "(medians, ms) | energy / lower bound (median) | wall past the limit, max ms | peak RSS MiB "
+      "|\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "| %s | %zu | %.1f %% | %.2f / %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %.1f | %.0f |\n",
+      suite.c_str(), rows.size(), rows.empty() ? 0.0 : 100.0 * ok / rows.size(),
+      quantile(total, 0.5), quantile(total, 0.95), quantile(world, 0.5), quantile(roadmap, 0.5),
+      quantile(rolling, 0.5), quantile(aerial, 0.5), quantile(ratio, 0.5),
+      over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss);
+  s << buf;
+  for (const Row& r : rows) {
+    if (!r.valid) s << "\n- seed " << r.seed << ": " << (r.reason.empty() ? "failed" : r.reason);
+  }
+  s << '\n';
+  return s.str();
+}
+
+int runBench(const BenchArgs& args) {
+  const auto [first, last] = parseSeeds(args.seeds);
+  if (first > last || first < 0) throw InputError("--seeds: empty range '" + args.seeds + "'");
+  (void)generate::generateScenario(args.suite,
+                                   static_cast<std::uint64_t>(first));  // fails early on a bad name
+  std::vector<Row> rows;
+  for (int seed = first; seed <= last; ++seed) {
+    rows.push_back(runOne(args.suite, seed, args.time_limit));
+    progress(seed - first + 1, last - first + 1);
+  }
+  std::filesystem::create_directories(args.out_dir);
+  const std::string md = markdownOf(args.suite, rows, args.time_limit, peakRssMiB());
+  io::writeFileAtomically(args.out_dir + "/" + args.suite + ".csv", csvOf(rows));
+  io::writeFileAtomically(args.out_dir + "/" + args.suite + ".md", md);
+  std::cout << md;
+  return kExitOk;
+}
+
+const bool registered = registerCommand(
+    {"bench", "Plan and verify a generated suite over seeds; write CSV and Markdown results",
+     [](CLI::App& sub) {
+       auto args = std::make_shared<BenchArgs>();
+       sub.add_option("suite", args->suite,
+                      "forest | city | wall | plateau | scale-10 | scale-100 | scale-1000")
+           ->required();
+       sub.add_option("--seeds", args->seeds, "Seed range A-B (default 1-100)");
+       sub.add_option("--time-limit", args->time_limit, "Seconds per plan (default 1)")
+           ->check(CLI::PositiveNumber);
+       sub.add_option("-o,--out-dir", args->out_dir, "Folder for SUITE.csv and SUITE.md");
+       return [args]() { return runBench(*args); };
+     }});
+
+}  // namespace
+}  // namespace tensegrone::cli

@@ -1,0 +1,127 @@
+#include "tensegrone/planner/joint_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "tensegrone/aerial/aerial_planner.hpp"
+#include "tensegrone/core/random.hpp"
+#include "tensegrone/planner/legs.hpp"
+#include "tensegrone/roadmap/roadmap.hpp"
+#include "tensegrone/rolling/rolling_planner.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+struct JointPlanner::Impl {
+  Scenario scenario;
+  world::World world;
+  Tensegrity geometry;
+  rolling::RollingPlanner rolling;
+  double world_ms = 0.0;
+
+  Impl(const Scenario& s, Clock::time_point t0)
+      : scenario(s),
+        world(s.world),
+        geometry(s.robot.tensegrity),
+        rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
+        world_ms(msSince(t0)) {}
+
+  /// A calibrated primitive library is named relative to the scenario's folder.
+  static TensegritySpec withLibraryPath(const Scenario& s) {
+    TensegritySpec spec = s.robot.tensegrity;
+    if (spec.primitives != "geometric" && !spec.primitives.empty() && spec.primitives[0] != '/' &&
+        !s.base_dir.empty()) {
+      spec.primitives = s.base_dir + "/" + spec.primitives;
+    }
+    return spec;
+  }
+
+  roadmap::RoadmapQuery query(const Pose& start) const {
+    const auto& robot = scenario.robot;
+    roadmap::RoadmapQuery q;
+    q.start = start.center;
+    q.start_surface = start.surface;
+    q.goal_surface = scenario.goal.on;
+    q.centre_height = typicalCentreHeight(geometry);
+    q.goal = scenario.goal.position;
+    if (q.goal_surface != kAir) q.goal.z() = surfaceHeight(world, q.goal_surface) + q.centre_height;
+    q.can_roll = robot.can_roll;
+    q.can_fly = robot.can_fly;
+    q.body_radius = geometry.boundingRadius();
+    q.footprint_radius = footprintRadius(geometry);
+    q.rolling_clearance = robot.tensegrity.clearance;
+    q.aerial_clearance = robot.aerial.clearance;
+    q.energy = robot.energy;
+    return q;
+  }
+};
+
+JointPlanner::JointPlanner(const Scenario& scenario)
+    : impl_(std::make_unique<Impl>(scenario, Clock::now())) {}
+
+JointPlanner::~JointPlanner() = default;
+
+const world::World& JointPlanner::world() const { return impl_->world; }
+
+PlanOutcome JointPlanner::plan(const Termination& termination) const {
+  const auto t0 = Clock::now();
+  const Scenario& sc = impl_->scenario;
+  PlanOutcome out;
+  LegContext ctx{sc, impl_->world, impl_->geometry, impl_->rolling, termination};
+  const Pose start = startPose(ctx);
+
+  Rng roadmap_rng(sc.planner.seed, 1);
+  const auto t_roadmap = Clock::now();
+  out.roadmap = roadmap::buildRoadmap(impl_->world, impl_->query(start), sc.planner.roadmap,
+                                      roadmap_rng, termination);
+  const double roadmap_ms = msSince(t_roadmap);
+
+  PlanTiming timing;
+  timing.world = impl_->world_ms;
+  timing.roadmap = roadmap_ms;
+  std::vector<std::string> attempts;
+  for (std::size_t g = 0; g < out.roadmap.guide_paths.size(); ++g) {
+    if (termination.expired()) {
+      attempts.push_back("time limit reached before guide path " + std::to_string(g));
+      break;
+    }
+    const GuidePath& guide = out.roadmap.guide_paths[g];
+    Rng rng(sc.planner.seed, 100 + g);
+    Attempt attempt = followGuidePath(ctx, guide, start, rng);
+    timing.rolling += attempt.rolling_ms;
+    timing.aerial += attempt.aerial_ms;
+    if (!attempt.ok) {
+      attempts.push_back("guide path " + std::to_string(g) + " (" + guide.graph + ", " +
+                         std::to_string(guide.legs.size()) + " legs): " + attempt.reason);
+      continue;
+    }
+    out.solved = true;
+    out.plan = assemblePlan(ctx, std::move(attempt), guide);
+    out.plan.attempts = attempts;
+    break;
+  }
+  timing.total = impl_->world_ms + msSince(t0);
+  if (!out.solved) {
+    out.reason = out.roadmap.guide_paths.empty()
+                     ? noGuidePathReason(ctx, out.roadmap)
+                     : "no guide path could be followed: " + attempts.back();
+    if (out.roadmap.guide_paths.empty()) attempts.push_back(out.reason);
+    out.plan.attempts = attempts;
+  }
+  out.plan.timing = timing;
+  out.plan.stopped_by = termination.reason() == StopReason::kNone ? "budget" : "deadline";
+  return out;
+}
+
+}  // namespace tensegrone::planner

@@ -1,0 +1,45 @@
+#pragma once
+// The joint planner (paper Fig. 2): world -> roadmap guide paths -> for each guide path, leg by
+// leg, rolling legs (two-stage: SST, then a search that ends on a takeoff face before a flight) and
+// aerial legs (A* -> pruning -> B-spline optimization) from where the previous leg really ended.
+#include <memory>
+#include <string>
+
+#include "tensegrone/core/guide_path.hpp"
+#include "tensegrone/core/plan.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/termination.hpp"
+
+namespace tensegrone::world {
+class World;
+}
+
+namespace tensegrone::planner {
+
+/// What a planning run gives back: a plan, or the reason there is none.
+struct PlanOutcome {
+  bool solved = false;
+  std::string reason;  ///< why no plan exists, e.g. "goal enclosed on surface 3"
+  Plan plan;           ///< valid when solved
+  Roadmap roadmap;     ///< the roadmap the run searched (for output and the viewer)
+};
+
+class JointPlanner {
+ public:
+  /// Builds the world (timed as timing_ms.world). @pre scenario passed io's and verify's scenario
+  /// rules.
+  explicit JointPlanner(const Scenario& scenario);
+  ~JointPlanner();
+
+  /// Plans under `termination` (the scenario's time limit is the caller's to turn into one). The
+  /// same scenario and seed give the same plan as long as `termination` does not expire.
+  PlanOutcome plan(const Termination& termination) const;
+
+  const world::World& world() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tensegrone::planner

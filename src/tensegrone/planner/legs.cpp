@@ -1,0 +1,366 @@
+#include "tensegrone/planner/legs.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "tensegrone/aerial/aerial_planner.hpp"
+#include "tensegrone/rolling/rolling_planner.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+FaceNodes sorted(FaceNodes f) {
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+/// Consecutive roll legs on one surface are one leg.
+std::vector<GuideLeg> mergedLegs(const GuidePath& guide) {
+  std::vector<GuideLeg> legs;
+  for (const auto& leg : guide.legs) {
+    if (!legs.empty() && leg.mode == Mode::kRoll && legs.back().mode == Mode::kRoll &&
+        legs.back().surface == leg.surface) {
+      auto& poly = legs.back().polyline;
+      poly.insert(poly.end(), leg.polyline.begin() + (leg.polyline.empty() ? 0 : 1),
+                  leg.polyline.end());
+      legs.back().cost += leg.cost;
+    } else {
+      legs.push_back(leg);
+    }
+  }
+  return legs;
+}
+
+/// The state of the robot while a guide path is followed.
+class LegRunner {
+ public:
+  LegRunner(const LegContext& ctx, const Pose& start, Rng& rng)
+      : ctx_(ctx),
+        rng_(rng),
+        pose_(start),
+        takeoff_(ctx.geometry.takeoffFaces(ctx.scenario.robot.tensegrity)) {}
+
+  Attempt run(const GuidePath& guide) {
+    const std::vector<GuideLeg> legs = mergedLegs(guide);
+    const auto& goal = ctx_.scenario.goal;
+    for (std::size_t i = 0; i < legs.size() && a_.reason.empty(); ++i) {
+      const GuideLeg& leg = legs[i];
+      const bool last = i + 1 == legs.size();
+      if (leg.mode == Mode::kRoll) {
+        if (last) {
+          roll(leg.surface, goal.position.head<2>(), goal.tolerance, goalFaces(), leg.polyline,
+               "final roll leg");
+        } else {
+          roll(leg.surface, leg.polyline.back().head<2>(), kSwitchTolerance, takeoff_, leg.polyline,
+               "roll leg before take-off");
+        }
+      } else {
+        fly(leg, last ? nullptr : &legs[i + 1]);
+      }
+    }
+    if (a_.reason.empty()) finishAtGoal();
+    a_.ok = a_.reason.empty();
+    a_.time_s = t_;
+    return std::move(a_);
+  }
+
+ private:
+  static constexpr double kSwitchTolerance =
+      0.6;  ///< a take-off may start this far from the switch point
+
+  std::vector<FaceNodes> goalFaces() const {
+    const auto& g = ctx_.scenario.goal;
+    if (g.face_requirement == FaceRequirement::kTakeoff) return takeoff_;
+    if (g.face_requirement == FaceRequirement::kFace) return {sorted(g.face)};
+    return {};
+  }
+
+  bool onTakeoffFace() const {
+    return std::find(takeoff_.begin(), takeoff_.end(), sorted(pose_.face)) != takeoff_.end();
+  }
+
+  void fail(const std::string& why) {
+    if (a_.reason.empty()) a_.reason = why;
+  }
+
+  void roll(SurfaceId surface, const Vec2& target, double tolerance,
+            const std::vector<FaceNodes>& faces, const std::vector<Vec3>& guide,
+            const std::string& what) {
+    if (!ctx_.scenario.robot.can_roll) {
+      fail(what + ": this robot cannot roll");
+      return;
+    }
+    const auto t0 = Clock::now();
+    rolling::RollRequest req;
+    req.surface = surface;
+    req.start = pose_;
+    req.goal = target;
+    req.tolerance = tolerance;
+    req.final_faces = faces;
+    req.guide = guide;
+    const rolling::RollResult res = ctx_.rolling.plan(req, rng_, ctx_.termination);
+    a_.rolling_ms += msSince(t0);
+    if (!res.ok) {
+      fail(what + " on " + surfaceName(surface) + ": " + res.reason);
+      return;
+    }
+    appendRollSteps(surface, res.steps);
+  }
+
+  void appendRollSteps(SurfaceId surface, const std::vector<rolling::RolledStep>& steps) {
+    const double roll_s = ctx_.scenario.robot.tensegrity.roll_s;
+    RollSegment* seg = openRollSegment(surface, "start");
+    for (std::size_t k = 1; k < steps.size(); ++k) {
+      const Pose& p = steps[k].pose;
+      RollStep st{t_, steps[k].primitive, sorted(p.face), p.center, canonical(p.rotation)};
+      a_.roll_length_m += (p.center - pose_.center).head<2>().norm();
+      seg->steps.push_back(st);
+      pose_ = p;
+      t_ += roll_s;
+      ++a_.rolls;
+    }
+  }
+
+  /// The trailing roll segment on `surface`, or a new one whose step 0 is the current pose.
+  RollSegment* openRollSegment(SurfaceId surface, const std::string& first) {
+    if (a_.segments.empty() || a_.segments.back().mode != Mode::kRoll ||
+        a_.segments.back().roll.on != surface) {
+      Segment s;
+      s.mode = Mode::kRoll;
+      s.roll.on = surface;
+      s.roll.steps.push_back(
+          RollStep{t_, first, sorted(pose_.face), pose_.center, canonical(pose_.rotation)});
+      a_.segments.push_back(std::move(s));
+    }
+    return &a_.segments.back().roll;
+  }
+
+  static Quat canonical(Quat q) {
+    q.normalize();
+    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    return q;
+  }
+
+  void fly(const GuideLeg& leg, const GuideLeg* next) {
+    const auto& sc = ctx_.scenario;
+    if (!sc.robot.can_fly) {
+      fail("fly leg: this robot cannot fly");
+      return;
+    }
+    if (!onTakeoffFace()) {
+      roll(pose_.surface, pose_.center.head<2>(), 1.0, takeoff_, {}, "roll to a takeoff face");
+      if (!a_.reason.empty()) return;
+    }
+    const double R = ctx_.geometry.boundingRadius();
+    if (ctx_.world.signedDistance(pose_.center, pose_.surface) < R) {
+      fail("take-off spot on " + surfaceName(pose_.surface) +
+           " is too close to an obstacle to climb");
+      return;
+    }
+    aerial::AerialRequest req;
+    req.start = pose_.center;
+    req.start_support_z = surfaceHeight(ctx_.world, pose_.surface);
+    req.guide = leg.polyline;
+    Pose landing = pose_;
+    const bool hover = next == nullptr && sc.goal.on == kAir;
+    if (hover) {
+      req.hover_goal = true;
+      req.end = sc.goal.position;
+    } else {
+      const SurfaceId s = next ? next->surface : sc.goal.on;
+      const Vec2 xy = next ? leg.polyline.back().head<2>() : sc.goal.position.head<2>();
+      const double radius = next ? kSwitchTolerance : sc.goal.tolerance;
+      if (!landingPose(s, xy, radius, &landing)) {
+        fail("no clear landing spot on " + surfaceName(s) + " near the switch point");
+        return;
+      }
+      req.end = landing.center;
+      req.end_support_z = surfaceHeight(ctx_.world, s);
+    }
+    aerial::AerialRobot robot{sc.robot.aerial, R};
+    robot.limits.max_flight_s =
+        sc.robot.aerial.max_flight_s - flight_s_;  // what is left of the plan's
+    const auto t0 = Clock::now();
+    aerial::AerialResult res =
+        aerial::planFlight(ctx_.world, req, robot, sc.planner.aerial, ctx_.termination);
+    a_.aerial_ms += msSince(t0);
+    if (!res.ok || res.truncated) {
+      fail("flight from " + surfaceName(pose_.surface) + ": " + res.reason);
+      return;
+    }
+    flight_s_ +=
+        res.segment.control_points.size() > 3
+            ? (res.segment.control_points.size() - res.segment.degree) * res.segment.knot_interval_s
+            : 0.0;
+    if (flight_s_ > sc.robot.aerial.max_flight_s) {
+      fail("flights exceed max_flight_s");
+      return;
+    }
+    Segment s;
+    s.mode = Mode::kFly;
+    s.fly = std::move(res.segment);
+    s.fly.t0 = t_;
+    t_ += (s.fly.control_points.size() - s.fly.degree) * s.fly.knot_interval_s;
+    a_.segments.push_back(std::move(s));
+    a_.fly_length_m += res.length_m;
+    a_.climb_m += res.climb_m;
+    ++a_.flights;
+    if (hover) {
+      hovering_ = true;
+      return;
+    }
+    ++a_.landings;
+    pose_ = landing;
+    openRollSegment(landing.surface, "landing");
+  }
+
+  /// A resting pose with the current attitude (a flight keeps it up to yaw) on surface s, within
+  /// `radius` of xy, whose bounding sphere keeps the rolling clearance from everything but its
+  /// support.
+  bool landingPose(SurfaceId s, const Vec2& xy, double radius, Pose* out) const {
+    const double h = surfaceHeight(ctx_.world, s);
+    const double R = ctx_.geometry.boundingRadius() + ctx_.scenario.robot.tensegrity.clearance;
+    const double yaw = ctx_.geometry.yawOf(pose_);
+    for (int ring = 0; ring <= 6; ++ring) {
+      const double r = radius * ring / 6.0;
+      const int n = ring == 0 ? 1 : 6 * ring;
+      for (int k = 0; k < n; ++k) {
+        const double phi = 2.0 * kPi * k / n;
+        const Vec2 p = xy + r * Vec2(std::cos(phi), std::sin(phi));
+        Pose cand = ctx_.geometry.restingPose(s, h, sorted(pose_.face), p, yaw);
+        if (ctx_.world.signedDistance(cand.center, s) < R) continue;
+        const auto nodes = ctx_.geometry.worldNodes(cand);
+        bool supported = true;
+        for (int i : cand.face)
+          supported = supported && ctx_.world.onSurface(s, nodes[i].head<2>());
+        const Aabb& b = ctx_.world.bounds();
+        for (const auto& q : nodes) supported = supported && b.contains(q);
+        if (supported) {
+          *out = cand;
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  void finishAtGoal() {
+    const auto& g = ctx_.scenario.goal;
+    if (g.on == kAir) {
+      if (!hovering_) fail("the guide path does not end in the air");
+      return;
+    }
+    if (hovering_ || pose_.surface != g.on) {
+      fail("the guide path does not end on the goal's surface");
+      return;
+    }
+    const auto faces = goalFaces();
+    const bool face_ok =
+        faces.empty() || std::find(faces.begin(), faces.end(), sorted(pose_.face)) != faces.end();
+    const bool near = (pose_.center.head<2>() - g.position.head<2>()).norm() <= g.tolerance;
+    if (!face_ok || !near) {
+      roll(g.on, g.position.head<2>(), g.tolerance, faces, {}, "final roll to the goal");
+    }
+  }
+
+  std::string surfaceName(SurfaceId s) const {
+    return s == kGround ? std::string("the ground") : "surface " + std::to_string(s);
+  }
+
+  const LegContext& ctx_;
+  Rng& rng_;
+  Pose pose_;
+  std::vector<FaceNodes> takeoff_;
+  Attempt a_;
+  double t_ = 0.0;
+  double flight_s_ = 0.0;
+  bool hovering_ = false;
+};
+
+}  // namespace
+
+double surfaceHeight(const world::World& world, SurfaceId id) {
+  const world::Surface* s = id == kGround ? nullptr : world.surface(id);
+  return s ? s->height : world.groundHeight();
+}
+
+double typicalCentreHeight(const Tensegrity& geometry) {
+  double sum = 0.0;
+  for (int f = 0; f < Tensegrity::kFaces; ++f) sum += geometry.centreHeight(f);
+  return sum / Tensegrity::kFaces;
+}
+
+double footprintRadius(const Tensegrity& geometry) {
+  double r = 0.0;
+  for (int f = 0; f < Tensegrity::kFaces; ++f) {
+    const double h = geometry.centreHeight(f);
+    r = std::max(
+        r, std::sqrt(std::max(0.0, geometry.boundingRadius() * geometry.boundingRadius() - h * h)));
+  }
+  return r;
+}
+
+Pose startPose(const LegContext& ctx) {
+  const auto& s = ctx.scenario.start;
+  return ctx.geometry.restingPose(s.on, surfaceHeight(ctx.world, s.on), sorted(s.face), s.position,
+                                  deg2rad(s.yaw_deg));
+}
+
+Attempt followGuidePath(const LegContext& ctx, const GuidePath& guide, const Pose& start,
+                        Rng& rng) {
+  return LegRunner(ctx, start, rng).run(guide);
+}
+
+Plan assemblePlan(const LegContext& ctx, Attempt a, const GuidePath& guide) {
+  const auto& sc = ctx.scenario;
+  Plan plan;
+  plan.scenario = sc.name;
+  plan.scenario_sha256 = sc.sha256;
+  plan.seed = sc.planner.seed;
+  auto& r = plan.robot;
+  r.rod_length = sc.robot.tensegrity.rod_length;
+  r.open_face_apex_deg = sc.robot.tensegrity.open_face_apex_deg;
+  r.nodes_body.assign(ctx.geometry.nodesBody().begin(), ctx.geometry.nodesBody().end());
+  r.takeoff_faces = ctx.geometry.takeoffFaces(sc.robot.tensegrity);
+  r.bounding_radius = ctx.geometry.boundingRadius();
+  r.primitives = sc.robot.tensegrity.primitives;
+  const auto& e = sc.robot.energy;
+  plan.cost.roll_length_m = a.roll_length_m;
+  plan.cost.fly_length_m = a.fly_length_m;
+  plan.cost.rolls = a.rolls;
+  plan.cost.flights = a.flights;
+  plan.cost.duration_s = a.time_s;
+  plan.cost.energy = e.roll_per_m * a.roll_length_m + e.fly_per_m * a.fly_length_m +
+                     e.climb_per_m * a.climb_m + e.takeoff * a.flights + e.landing * a.landings;
+  plan.segments = std::move(a.segments);
+  plan.guide = guide;
+  return plan;
+}
+
+std::string noGuidePathReason(const LegContext& ctx, const Roadmap& roadmap) {
+  const auto& sc = ctx.scenario;
+  std::string modes = sc.robot.can_roll && sc.robot.can_fly
+                          ? "joint"
+                          : (sc.robot.can_roll ? "terrestrial" : "aerial");
+  const std::string where = sc.goal.on == kAir      ? "in the air"
+                            : sc.goal.on == kGround ? "on the ground"
+                                                    : "on surface " + std::to_string(sc.goal.on);
+  if (!sc.robot.can_fly && sc.goal.on != sc.start.on) {
+    return "the goal lies " + where +
+           ", another surface than the start's, and this robot cannot fly";
+  }
+  return "goal enclosed " + where + ": the " + modes + " roadmap (" +
+         std::to_string(roadmap.nodes.size()) + " nodes from " + std::to_string(roadmap.samples) +
+         " samples) connects no path from the start";
+}
+
+}  // namespace tensegrone::planner
