@@ -173,6 +173,56 @@ TEST(Surfaces, OnSurfaceAndDisks) {
   EXPECT_TRUE(w.diskOnSurface(kGround, {6.6, 1}, 0.5));
 }
 
+/// True when every sample of the disk (a polar grid, ~1 cm apart) lies in some footprint.
+bool sampledDiskInUnion(const std::vector<Obstacle>& obs, const Vec2& c, double r) {
+  for (int ring = 0; ring <= 40; ++ring) {
+    const double rr = r * ring / 40.0;
+    const int n = std::max(1, static_cast<int>(2 * kPi * rr / 0.01));
+    for (int i = 0; i < n; ++i) {
+      const Vec2 q = c + rr * Vec2(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n));
+      bool in = false;
+      for (const Obstacle& o : obs) in = in || footprintSignedDistance(o, q) <= 0;
+      if (!in) return false;
+    }
+  }
+  return true;
+}
+
+TEST(Surfaces, DisksOnUnionsMatchDenseSampling) {
+  Rng rng(21);
+  int yes = 0, no = 0;
+  for (int world = 0; world < 4; ++world) {
+    WorldSpec spec;
+    spec.bounds.max = Vec3(10, 10, 5);
+    for (int k = 0; k < 5; ++k) {  // a chain of overlapping tops at one height
+      const Vec2 c(3 + 0.9 * k, 5 + rng.uniform(-0.5, 0.5));
+      if (k % 3 == 0)
+        spec.obstacles.push_back(
+            makeBox({c.x(), c.y(), 1}, {1.5, 1.2, 2}, rng.uniform(0, 90), true));
+      if (k % 3 == 1) spec.obstacles.push_back(makeCylinder(c, 0.7, 0, 2, true));
+      if (k % 3 == 2)
+        spec.obstacles.push_back(
+            makePrism(testing::lShape(c - Vec2(0.8, 0.8), k % 2 == 0), 0, 2, true));
+    }
+    const World w(spec);
+    ASSERT_EQ(w.surface(0)->obstacles.size(), 5u);
+    for (int t = 0; t < 60; ++t) {
+      const Vec2 c(rng.uniform(2.5, 7.5), rng.uniform(4, 6));
+      const double r = rng.uniform(0.05, 0.8);
+      const bool got = w.diskOnSurface(0, c, r);
+      if (sampledDiskInUnion(spec.obstacles, c, 1.05 * r)) {
+        EXPECT_TRUE(got) << c.transpose() << " r " << r;
+        ++yes;
+      } else if (!sampledDiskInUnion(spec.obstacles, c, 0.95 * r)) {
+        EXPECT_FALSE(got) << c.transpose() << " r " << r;
+        ++no;
+      }
+    }
+  }
+  EXPECT_GT(yes, 10);
+  EXPECT_GT(no, 10);
+}
+
 TEST(Surfaces, SurfaceAt) {
   const World w(blocks());
   EXPECT_EQ(w.surfaceAt({3, 1, 2}), 0);

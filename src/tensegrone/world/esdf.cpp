@@ -99,7 +99,7 @@ void rasterize(const Obstacle& o, const Vec3& origin, double res, const Eigen::V
                std::vector<std::uint8_t>& occ) {
   const Aabb b = boundingBox(o);
   auto first = [&](double x, int a) {  // first centre index >= x
-    return std::clamp(static_cast<int>(std::ceil((x - origin[a]) / res - 0.5)), 0, dims[a]);
+    return static_cast<int>(std::clamp(std::ceil((x - origin[a]) / res - 0.5), 0.0, 1.0 * dims[a]));
   };
   const Eigen::Vector3i lo(first(b.min.x(), 0), first(b.min.y(), 1), first(b.min.z(), 2));
   const Eigen::Vector3i hi(first(b.max.x(), 0), first(b.max.y(), 1), first(b.max.z(), 2));

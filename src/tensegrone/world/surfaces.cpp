@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "tensegrone/world/union_boundary.hpp"
 #include "tensegrone/world/world.hpp"
 #include "tensegrone/world/world_impl.hpp"
 
@@ -222,17 +223,12 @@ bool World::diskOnSurface(SurfaceId id, const Vec2& xy, double r) const {
   const double depth = depthInComponent(*impl_, root, xy);
   if (depth >= r) return true;  // wholly inside one top
   if (depth < 0.0 || impl_->surfaces[s].obstacles.size() == 1) return false;
-  // Spanning several tops: every sample of the disk (rings at r/4 .. r) must be on the union.
-  for (int ring = 1; ring <= 4; ++ring) {
-    const double rr = r * ring / 4.0;
-    const int n = std::max(16, static_cast<int>(std::ceil(2.0 * kPi * rr / 0.005)));
-    for (int i = 0; i < n; ++i) {
-      const double a = 2.0 * kPi * i / n;
-      if (depthInComponent(*impl_, root, xy + rr * Vec2(std::cos(a), std::sin(a))) < 0.0)
-        return false;
-    }
+  // Spanning several tops: on the union iff no piece of the union's boundary comes nearer than r.
+  std::vector<const Obstacle*> near;
+  for (int k : impl_->inRectangle(xy.array() - r - kTouchTol, xy.array() + r + kTouchTol)) {
+    if (impl_->component[k] == root) near.push_back(&impl_->spec.obstacles[k]);
   }
-  return true;
+  return detail::distanceToUnionBoundary(near, xy) >= r;
 }
 
 SurfaceId World::surfaceAt(const Vec3& p, double tol) const {

@@ -51,8 +51,8 @@ class World {
   /// True when xy lies in the surface's footprint (ground: inside the bounds).
   bool onSurface(SurfaceId id, const Vec2& xy) const;
   /// True when the whole disk of radius r at xy lies on the surface. Ground: inside the bounds and at
-  /// least r from every footprint standing on the ground (exact); a top: exact when the disk lies in
-  /// one footprint, otherwise sampled on rings (5 mm apart) against the union.
+  /// least r from every footprint standing on the ground; a top: inside the union of its footprints
+  /// (exact: no piece of the union's outline nearer than r; seams under 2e-6 m do not count).
   bool diskOnSurface(SurfaceId id, const Vec2& xy, double r) const;
   /// The surface a point rests on: within `tol` of its height and in its footprint; kAir otherwise.
   /// Tops win over the ground.
