@@ -4,6 +4,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <map>
+#include <memory>
 #include <regex>
 #include <sstream>
 
@@ -527,15 +528,17 @@ std::string directoryOf(const std::string& path) {
 
 Scenario parseScenario(const std::string& text, const std::string& file_label,
                        const std::string& base_dir) {
-  Scenario s;
-  s.source.file = file_label;
-  s.base_dir = base_dir;
-  s.sha256 = sha256Hex(text);
+  // Held on the heap: GCC 12 at -O3 destroyed a named return value that was never built when
+  // the function threw after it (seen under valgrind as invalid frees in ~Scenario).
+  auto s = std::make_unique<Scenario>();
+  s->source.file = file_label;
+  s->base_dir = base_dir;
+  s->sha256 = sha256Hex(text);
   std::vector<Fault> faults;
-  const YNode root = parseYamlTree(text, file_label, faults, s.source);
+  const YNode root = parseYamlTree(text, file_label, faults, s->source);
   if (faults.empty() || root.kind != Kind::kNull) {
     YamlReader r(file_label, faults);
-    ScenarioReader reader(r, s, base_dir);
+    ScenarioReader reader(r, *s, base_dir);
     reader.read(root);
     reader.crossCheck(root);
   }
@@ -545,7 +548,7 @@ Scenario parseScenario(const std::string& text, const std::string& file_label,
     });
     throw InputError(std::move(faults));
   }
-  return s;
+  return std::move(*s);
 }
 
 Scenario readScenarioFile(const std::string& path) {
