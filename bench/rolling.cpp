@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <vector>
 
 #include "tensegrone/rolling/rolling_planner.hpp"
@@ -60,6 +61,12 @@ bool makeLeg(const world::World& w, const Tensegrity& t, double d, Rng& rng, Leg
   return false;
 }
 
+/// The planner's safety-net deadline: TENSEGRONE_BENCH_TIME_S, default 1 s.
+double timeLimit() {
+  const char* v = std::getenv("TENSEGRONE_BENCH_TIME_S");
+  return v != nullptr ? std::atof(v) : 1.0;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -91,7 +98,7 @@ void rollingLegs(benchmark::State& state) {
       const rolling::RollingPlanner planner(w, t, ts, RollingSettings());
       Rng rng(static_cast<std::uint64_t>(seed));
       const auto t0 = std::chrono::steady_clock::now();
-      const rolling::RollResult r = planner.plan(req, rng, Termination::afterSeconds(1.0));
+      const rolling::RollResult r = planner.plan(req, rng, Termination::afterSeconds(timeLimit()));
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       if (!r.ok) {
