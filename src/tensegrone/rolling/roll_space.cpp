@@ -21,11 +21,19 @@ Pose RollSpace::pose(const PlanarState& s) const {
 }
 
 bool RollSpace::step(const PlanarState& s, int to_face, PlanarState* out) const {
-  const Pose p = pose(s);
-  if (!collision_.rollValid(p, to_face)) return false;
-  *out = lib_.apply(s, to_face);
-  if (lib_.calibrated() && !collision_.poseValid(pose(*out))) return false;
-  return true;
+  const PlanarState next = lib_.apply(s, to_face);  // `out` may alias `s`
+  const auto key = std::make_tuple(s.xy.x(), s.xy.y(), s.yaw, s.face, to_face);
+  const auto it = memo_.find(key);
+  bool ok = false;
+  if (it != memo_.end()) {
+    ok = it->second;
+  } else {
+    ok = collision_.rollValid(pose(s), to_face);
+    if (ok && lib_.calibrated()) ok = collision_.poseValid(pose(next));
+    memo_.emplace(key, ok);
+  }
+  *out = next;
+  return ok;
 }
 
 bool RollSpace::apply(const PlanarState& s, const Control& c,

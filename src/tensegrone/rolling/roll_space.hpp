@@ -2,6 +2,8 @@
 // What every rolling search steps through: planar states on one surface, moved by the primitive
 // library's outcomes and checked by the collision and support model.
 #include <functional>
+#include <map>
+#include <tuple>
 #include <vector>
 
 #include "tensegrone/rolling/collision.hpp"
@@ -33,13 +35,17 @@ class RollSpace {
   /// the end pose is supported (and, with a calibrated library, the calibrated end pose is valid
   /// too).
   bool step(const PlanarState& s, int to_face, PlanarState* out) const;
-  /// A whole control; `states` receives the state after each roll (when valid).
+  /// A whole control (not thread-safe: one RollSpace per plan); `states` receives the state after
+  /// each roll (when valid).
   bool apply(const PlanarState& s, const Control& c, std::vector<PlanarState>* states) const;
 
  private:
   const Tensegrity& t_;
   const PrimitiveLibrary& lib_;
   const RollingCollision& collision_;
+  /// Verdicts of rolls already checked, by the exact state and target face: SST and stage 2 expand
+  /// the same nodes again and again (lookup only, so no iteration order decides anything).
+  mutable std::map<std::tuple<double, double, double, int, int>, bool> memo_;
 };
 
 /// Lower bound on the rolls needed to cover a ground distance (tensegrity.md "How fast rolling can
