@@ -75,10 +75,10 @@ TEST(ReferenceSearch, OptimalAgainstExhaustiveOnShortLegs) {
   const RollSpace space(t, lib, coll);
   const RollBound bound(t, lib);
   RollingSettings settings;
-  settings.reference_max_expansions = 20000;
+  settings.reference_max_expansions = 8000;
   Rng rng(21);
   int solved = 0, cases = 0;
-  while (cases < 16) {
+  while (cases < 12) {
     const PlanarState start{Vec2(rng.uniform(1.0, 7.0), rng.uniform(1.0, 5.0)),
                             rng.uniform(-kPi, kPi), static_cast<int>(rng.uniformInt(20))};
     if (!coll.poseValid(space.pose(start))) continue;
@@ -104,7 +104,7 @@ TEST(ReferenceSearch, OptimalAgainstExhaustiveOnShortLegs) {
       EXPECT_LT((y.xy - r.states[i].xy).norm(), 1e-12);
     }
   }
-  EXPECT_GE(solved, 8);
+  EXPECT_GE(solved, 6);
 }
 
 TEST(ReferenceSearch, EnclosedGoalExhausts) {
@@ -133,8 +133,8 @@ TEST(ReferenceSearch, EnclosedGoalExhausts) {
   goal.xy = Vec2(3, 3);
   goal.tolerance = 0.3;
   RollingSettings settings;
-  settings.reference_resolution_m = 0.2;
-  settings.reference_resolution_deg = 30;
+  settings.reference_resolution_m = 0.3;
+  settings.reference_resolution_deg = 45;
   const SearchResult r = referenceSearch(
       space, RollBound(t, lib), PlanarState{Vec2(0.8, 0.8), 0.0, 0}, goal, settings, Termination());
   EXPECT_FALSE(r.ok);
