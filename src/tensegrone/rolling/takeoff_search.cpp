@@ -68,8 +68,15 @@ class TakeoffGraph {
         break;
       }
     if (!seen_.insert(cell(states.back())).second) return -1;  // merged with a known state
-    const std::string name = space_.library().primitives()[controls[u].primitive].name;
-    add(states.back(), now_, states, std::vector<std::string>(states.size(), name));
+    std::vector<std::string> names(states.size(),
+                                   space_.library().primitives()[controls[u].primitive].name);
+    if (states.size() < controls[u].faces.size()) {  // cut short: label each roll by its own kind
+      for (std::size_t k = 0; k < states.size(); ++k) {
+        const int before = k == 0 ? from.face : states[k - 1].face;
+        names[k] = toString(space_.tensegrity().findRoll(before, states[k].face)->kind);
+      }
+    }
+    add(states.back(), now_, states, names);
     now_ = static_cast<int>(nodes_.size()) - 1;
     return goal_.reached(states.back()) ? now_ : -1;
   }
