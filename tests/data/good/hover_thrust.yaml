@@ -7,7 +7,7 @@ world:
     - {type: box, center: [3, 5, 0], size: [6, 6, 2], top: rollable}
     - {type: sphere, center: [12, 5, 3], radius: 1.5}
 robot:
-  tensegrity: {rod_length: 0.6, open_face_apex_deg: 31.89, thrust_axis: [0, -0.5, -1], max_takeoff_tilt_deg: 20}
+  tensegrity: {rod_length: 0.6, open_face_apex_deg: 31.89, thrust_axis: [-1, 1, 1], max_takeoff_tilt_deg: 20}
   aerial: {max_vel: 1.5, max_acc: 1.0}
   modes: [fly]
 start: {position: [3, 5], on: 0, face: [0, 9, 10], yaw_deg: -45.5}

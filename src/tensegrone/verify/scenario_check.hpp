@@ -1,0 +1,35 @@
+#pragma once
+// The scenario rules that need geometry (shared/spec/scenario.md, Faults); io checks the rest.
+#include <vector>
+
+#include "tensegrone/core/error.hpp"
+#include "tensegrone/core/scenario.hpp"
+
+namespace tensegrone {
+class Tensegrity;
+}
+namespace tensegrone::world {
+class World;
+}
+
+namespace tensegrone::verify {
+
+/// Faults of a scenario that io's reader cannot see without geometry: the start's resting body
+/// (its face on its surface at start.position, turned by yaw_deg) collides with an obstacle,
+/// leaves the bounds, or is not supported (a contact node off its surface); the goal position lies
+/// on no part of its surface (or inside an obstacle; a hover goal: inside an obstacle); a
+/// thrust-axis rule that makes no face a takeoff face while the robot can fly; a flying-only robot
+/// whose start face is not a takeoff face. Each fault carries FILE:LINE:COLUMN from
+/// scenario.source. @pre scenario passed io's checks and world was built from scenario.world.
+std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world,
+                                 const Tensegrity& tensegrity);
+
+/// The same with the Tensegrity built from scenario.robot.tensegrity.
+std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world);
+
+/// True when the body at `pose` (its hull, sampled on every face at spacing <= rod_length / 16)
+/// keeps `clearance` from every obstacle except those of `ignore` (the surface it rests on).
+bool bodyClear(const Tensegrity& tensegrity, const world::World& world,
+               const std::array<Vec3, 12>& nodes, double clearance, SurfaceId ignore);
+
+}  // namespace tensegrone::verify
