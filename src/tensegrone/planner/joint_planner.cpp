@@ -7,6 +7,7 @@
 #include "tensegrone/aerial/aerial_planner.hpp"
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/planner/legs.hpp"
+#include "tensegrone/roadmap/query.hpp"
 #include "tensegrone/roadmap/roadmap.hpp"
 #include "tensegrone/rolling/rolling_planner.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
@@ -47,23 +48,18 @@ struct JointPlanner::Impl {
     return spec;
   }
 
+  /// The roadmap's query, with body figures from the tensegrity model: surface nodes sit at the
+  /// centre height of the face the robot rests on.
   roadmap::RoadmapQuery query(const Pose& start) const {
-    const auto& robot = scenario.robot;
-    roadmap::RoadmapQuery q;
-    q.start = start.center;
-    q.start_surface = start.surface;
-    q.goal_surface = scenario.goal.on;
-    q.centre_height = typicalCentreHeight(geometry);
-    q.goal = scenario.goal.position;
-    if (q.goal_surface != kAir) q.goal.z() = surfaceHeight(world, q.goal_surface) + q.centre_height;
-    q.can_roll = robot.can_roll;
-    q.can_fly = robot.can_fly;
-    q.body_radius = geometry.boundingRadius();
-    q.footprint_radius = footprintRadius(geometry);
-    q.rolling_clearance = robot.tensegrity.clearance;
-    q.aerial_clearance = robot.aerial.clearance;
-    q.energy = robot.energy;
-    return q;
+    roadmap::BodyFigures body;
+    body.body_radius = geometry.boundingRadius();
+    body.footprint_radius = footprintRadius(geometry);
+    body.start_centre_height = geometry.centreHeight(geometry.faceIndex(start.face));
+    const auto& g = scenario.goal;
+    body.goal_centre_height = g.face_requirement == FaceRequirement::kFace
+                                  ? geometry.centreHeight(geometry.faceIndex(g.face))
+                                  : body.start_centre_height;
+    return roadmap::queryOf(scenario, world, body);
   }
 };
 

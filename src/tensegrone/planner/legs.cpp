@@ -293,12 +293,6 @@ double surfaceHeight(const world::World& world, SurfaceId id) {
   return s ? s->height : world.groundHeight();
 }
 
-double typicalCentreHeight(const Tensegrity& geometry) {
-  double sum = 0.0;
-  for (int f = 0; f < Tensegrity::kFaces; ++f) sum += geometry.centreHeight(f);
-  return sum / Tensegrity::kFaces;
-}
-
 double footprintRadius(const Tensegrity& geometry) {
   double r = 0.0;
   for (int f = 0; f < Tensegrity::kFaces; ++f) {

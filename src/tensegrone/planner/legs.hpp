@@ -42,8 +42,6 @@ struct Attempt {
 };
 
 double surfaceHeight(const world::World& world, SurfaceId id);
-/// Mean resting centre height over the faces: where the roadmap puts surface nodes.
-double typicalCentreHeight(const Tensegrity& geometry);
 /// Largest circumradius of a face: the contact nodes lie this far from the centre's projection.
 double footprintRadius(const Tensegrity& geometry);
 

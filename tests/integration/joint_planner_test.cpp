@@ -1,0 +1,136 @@
+#include "tensegrone/planner/joint_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tensegrone/generate/generate.hpp"
+#include "tensegrone/io/plan_json.hpp"
+#include "tensegrone/io/scenario_yaml.hpp"
+#include "tensegrone/verify/plan_check.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone {
+namespace {
+
+std::string scenarioPath(const std::string& name) {
+  return std::string(TENSEGRONE_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+/// Plans with budgets only (no deadline), so results are deterministic.
+planner::PlanOutcome planScenario(const Scenario& sc) {
+  planner::JointPlanner jp(sc);
+  return jp.plan(Termination());
+}
+
+std::string violations(const Scenario& sc, const Plan& plan) {
+  const world::World w(sc.world);
+  std::string s;
+  for (const auto& v : verify::verifyPlan(sc, w, plan)) s += v.str() + "\n";
+  return s;
+}
+
+/// The plan file with the timing fields blanked: what must be byte-identical across runs.
+std::string withoutTimings(Plan p) {
+  p.timing = PlanTiming{};
+  return io::writePlanJson(p);
+}
+
+bool flies(const Plan& p) { return p.cost.flights > 0; }
+
+TEST(JointPlanner, EveryBundledScenarioPlansAndVerifies) {
+  int count = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(TENSEGRONE_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Scenario sc = io::readScenarioFile(entry.path().string());
+    const auto out = planScenario(sc);
+    ASSERT_TRUE(out.solved) << out.reason;
+    EXPECT_EQ(violations(sc, out.plan), "");
+    ++count;
+  }
+  EXPECT_GE(count, 6);
+}
+
+TEST(JointPlanner, PlateauNeedsAFlightGroundOnlyHasNone) {
+  const auto plateau = planScenario(io::readScenarioFile(scenarioPath("plateau")));
+  ASSERT_TRUE(plateau.solved) << plateau.reason;
+  EXPECT_TRUE(flies(plateau.plan));
+  const auto ground = planScenario(io::readScenarioFile(scenarioPath("ground_only")));
+  ASSERT_TRUE(ground.solved) << ground.reason;
+  EXPECT_FALSE(flies(ground.plan));
+  EXPECT_GT(ground.plan.cost.rolls, 0);
+}
+
+TEST(JointPlanner, AerialOnlyRobotNeverRolls) {
+  const auto out = planScenario(io::readScenarioFile(scenarioPath("air_only")));
+  ASSERT_TRUE(out.solved) << out.reason;
+  EXPECT_EQ(out.plan.cost.rolls, 0);
+  EXPECT_GT(out.plan.cost.flights, 0);
+}
+
+TEST(JointPlanner, Fig9JointPlanIsCheaperThanRollingOnlyWhenFlyingPays) {
+  Scenario sc = io::readScenarioFile(scenarioPath("paper_fig9"));
+  sc.robot.energy.fly_per_m = 0.5;  // flying pays
+  sc.robot.energy.takeoff = 1.0;
+  sc.robot.energy.landing = 1.0;
+  const auto joint = planScenario(sc);
+  ASSERT_TRUE(joint.solved) << joint.reason;
+  Scenario roll_only = sc;
+  roll_only.robot.can_fly = false;
+  const auto rolling = planScenario(roll_only);
+  ASSERT_TRUE(rolling.solved) << rolling.reason;
+  EXPECT_FALSE(flies(rolling.plan));
+  EXPECT_LT(joint.plan.cost.energy, rolling.plan.cost.energy);
+  EXPECT_EQ(violations(sc, joint.plan), "");
+}
+
+TEST(JointPlanner, SameSeedSamePlanBytes) {
+  const Scenario sc = io::readScenarioFile(scenarioPath("default"));
+  const auto a = planScenario(sc), b = planScenario(sc);
+  ASSERT_TRUE(a.solved) << a.reason;
+  EXPECT_EQ(withoutTimings(a.plan), withoutTimings(b.plan));
+  EXPECT_EQ(a.plan.stopped_by, "budget");
+}
+
+TEST(JointPlanner, WallAroundTheStartIsNoPlanWithAReason) {
+  Scenario sc = io::readScenarioFile(scenarioPath("ground_only"));
+  // A closed ring of tall boxes around the start; this robot cannot fly.
+  const Vec2 s = sc.start.position;
+  for (int k = 0; k < 4; ++k) {
+    Obstacle wall;
+    wall.type = ShapeType::kBox;
+    const bool horizontal = k < 2;
+    const double sign = k % 2 == 0 ? 1.0 : -1.0;
+    wall.center =
+        Vec3(s.x() + (horizontal ? 0.0 : sign * 1.5), s.y() + (horizontal ? sign * 1.5 : 0.0), 1.0);
+    wall.size = horizontal ? Vec3(3.3, 0.2, 2.0) : Vec3(0.2, 3.3, 2.0);
+    sc.world.obstacles.push_back(wall);
+  }
+  const auto out = planScenario(sc);
+  EXPECT_FALSE(out.solved);
+  EXPECT_FALSE(out.reason.empty());
+}
+
+TEST(JointPlanner, GeneratedSeedsVerifyOrExplain) {
+  int solved = 0, total = 0;
+  for (const char* family : {"forest", "city", "wall", "plateau"}) {
+    for (int seed = 1; seed <= 10; ++seed) {
+      SCOPED_TRACE(std::string(family) + " seed " + std::to_string(seed));
+      const Scenario sc = generate::generateScenario(family, seed).scenario;
+      const auto out = planScenario(sc);
+      ++total;
+      if (!out.solved) {
+        EXPECT_FALSE(out.reason.empty());
+        continue;
+      }
+      ++solved;
+      EXPECT_EQ(violations(sc, out.plan), "");
+    }
+  }
+  EXPECT_GE(solved, total * 9 / 10);
+}
+
+}  // namespace
+}  // namespace tensegrone
