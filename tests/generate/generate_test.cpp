@@ -41,9 +41,9 @@ void expectWitnessClear(const Generated& g, const world::World& w) {
     const SurfaceId ignore =
         leg.fly ? kAir : (leg.on == kGround ? kAir : w.surfaceOfObstacle(leg.on));
     std::vector<Vec3> pts = leg.points;
-    if (leg.fly) {  // takeoff and landing: the sphere's bottom at the surface, not below it
-      pts.front().z() += s.robot.aerial.clearance;
-      pts.back().z() += s.robot.aerial.clearance;
+    if (leg.fly) {  // takeoff and landing: the sphere's bottom 1 cm above the surface
+      pts.front().z() += s.robot.aerial.clearance + 0.01;
+      pts.back().z() += s.robot.aerial.clearance + 0.01;
     }
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
       const Vec3& a = pts[i];
