@@ -19,6 +19,9 @@ class Checker {
     checkTakeoffFaces();
     checkStart();
     checkGoal();
+    std::stable_sort(faults_.begin(), faults_.end(), [](const Fault& a, const Fault& b) {
+      return std::make_pair(a.line, a.column) < std::make_pair(b.line, b.column);
+    });
     return std::move(faults_);
   }
 
