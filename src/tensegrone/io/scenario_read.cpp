@@ -311,6 +311,10 @@ class ScenarioReader {
   }
   void readPrimitives(const YNode& n, std::string& out) {
     if (!r_.text(n, out) || out == "geometric") return;
+    if (out.empty()) {
+      r_.fault(n, "must be geometric or a file path, got an empty string");
+      return;
+    }
     const std::string full = out.front() == '/' || base_dir_.empty() ? out : base_dir_ + "/" + out;
     if (!std::ifstream(full).good()) r_.fault(n, "no such primitive library file: " + full);
   }
