@@ -66,4 +66,20 @@ TEST_F(CmdRoadmap, NoGuidePathExitsThreeAndBadInputTwo) {
   EXPECT_FALSE(fs::exists(dir / "bad.json"));
 }
 
+TEST_F(CmdRoadmap, PlateauScenarioTopIsReachedOnlyThroughTheAir) {
+  const fs::path out = dir / "plateau.json";
+  const std::string cmd = std::string(TENSEGRONE_CLI) + " roadmap " + TENSEGRONE_SOURCE_DIR +
+                          "/scenarios/plateau.yaml -o " + out.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream f(out);
+  const auto j = nlohmann::json::parse(f);
+  ASSERT_FALSE(j["guide_paths"].empty());
+  for (const auto& p : j["guide_paths"]) {
+    EXPECT_NE(p["graph"], "ground");
+    bool flies = false;
+    for (const auto& leg : p["legs"]) flies |= leg["mode"] == "fly";
+    EXPECT_TRUE(flies);
+  }
+}
+
 }  // namespace
