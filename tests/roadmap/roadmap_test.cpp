@@ -6,6 +6,8 @@
 #include <limits>
 #include <set>
 
+#include "tensegrone/io/scenario_yaml.hpp"
+#include "tensegrone/roadmap/query.hpp"
 #include "tensegrone/roadmap/visibility.hpp"
 #include "worlds.hpp"
 
@@ -200,6 +202,30 @@ TEST_F(Fig9Like, GuardsOfOneSpaceDoNotSeeEachOther) {
       EXPECT_FALSE(vis.link(b.position, b.label, a.position, a.label)) << i << " " << j;
     }
   }
+}
+
+// scenarios/paper_fig9.yaml; body figures of the default robot from shared/design/tensegrity.md
+// (bounding radius 0.559 L, centre height 0.4241 L on a closed face, L = 0.8).
+TEST(PaperFig9Scenario, JointGraphHoldsTheThreeKindsOfPath) {
+  const Scenario sc =
+      io::readScenarioFile(std::string(TENSEGRONE_SOURCE_DIR) + "/scenarios/paper_fig9.yaml");
+  const world::World world(sc.world);
+  const BodyFigures body{0.559 * 0.8, 0.3, 0.4241 * 0.8, 0.4241 * 0.8};
+  const RoadmapQuery query = queryOf(sc, world, body);
+  Rng rng(sc.planner.seed);
+  const Roadmap r = buildRoadmap(world, query, sc.planner.roadmap, rng, Termination{});
+  const auto any = [](const RoadmapEdge&) { return true; };
+  const auto label = [&](int n) { return r.nodes[n].label; };
+  EXPECT_TRUE(walkExists(
+      r, [](const RoadmapEdge& e) { return e.mode == Mode::kRoll; }, any));
+  const auto ground_or_air = [&](const RoadmapEdge& e) {
+    return (label(e.a) == kGround || label(e.a) == kAir) &&
+           (label(e.b) == kGround || label(e.b) == kAir);
+  };
+  EXPECT_TRUE(
+      walkExists(r, ground_or_air, [](const RoadmapEdge& e) { return e.mode == Mode::kFly; }));
+  EXPECT_TRUE(walkExists(
+      r, any, [&](const RoadmapEdge& e) { return e.mode == Mode::kRoll && label(e.a) == 0; }));
 }
 
 // Side view of a plateau (20 x 20 x 8 m): a tall box P (6 x 6 x 4) with a rollable top holding the
