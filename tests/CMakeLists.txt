@@ -19,9 +19,9 @@ foreach(dir ${module_dirs})
     target_link_libraries(${target} PRIVATE tensegrone_${module} tensegrone_io)
   else()
     target_link_libraries(${target} PRIVATE tensegrone)
-    add_dependencies(${target} tensegrone_cli)
   endif()
   target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock)
+  add_dependencies(${target} tensegrone_cli)  # some tests run the CLI: never a stale one
   target_compile_definitions(${target} PRIVATE
     TENSEGRONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TENSEGRONE_CLI="$<TARGET_FILE:tensegrone_cli>")
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60

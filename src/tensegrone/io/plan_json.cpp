@@ -1,5 +1,6 @@
 #include "tensegrone/io/plan_json.hpp"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "tensegrone/core/error.hpp"
@@ -95,6 +96,15 @@ class Reader {
     }
     return j->get<double>();
   }
+  /// A whole number in [0, 1e9].
+  int count(const Json& obj, const std::string& key, const std::string& path) {
+    const double v = number(obj, key, path);
+    if (!(v >= 0 && v <= 1e9 && v == std::floor(v))) {
+      fault(join(path, key), "must be a whole number from 0 to 1e9");
+      return 0;
+    }
+    return static_cast<int>(v);
+  }
   std::string text(const Json& obj, const std::string& key, const std::string& path) {
     const Json* j = field(obj, key, path);
     if (j == nullptr) return "";
@@ -130,8 +140,9 @@ class Reader {
       return f;
     }
     for (int i = 0; i < 3; ++i) {
-      if (!j[i].is_number_integer()) {
-        fault(path + "[" + std::to_string(i) + "]", "must be a node number");
+      if (!j[i].is_number_integer() || j[i].get<std::int64_t>() < 0 ||
+          j[i].get<std::int64_t>() > 11) {
+        fault(path + "[" + std::to_string(i) + "]", "must be a node number 0 to 11");
       } else {
         f[i] = j[i].get<int>();
       }
@@ -150,7 +161,10 @@ class Reader {
     const Json* j = field(obj, "on", path);
     if (j == nullptr) return kGround;
     if (j->is_string() && j->get<std::string>() == "ground") return kGround;
-    if (j->is_number_integer() && j->get<int>() >= 0) return j->get<int>();
+    if (j->is_number_integer() && j->get<std::int64_t>() >= 0 &&
+        j->get<std::int64_t>() < (1 << 30)) {
+      return static_cast<SurfaceId>(j->get<std::int64_t>());
+    }
     fault(join(path, "on"), "must be \"ground\" or an obstacle index");
     return kGround;
   }
@@ -215,8 +229,9 @@ void readFly(Reader& r, const Json& j, const std::string& p, FlySegment& seg) {
   if (const Json* b = r.field(j, "bspline", p)) {
     const std::string bp = p + ".bspline";
     const double degree = r.number(*b, "degree", bp);
-    seg.degree = static_cast<int>(degree);
-    if (degree != seg.degree || degree < 1 || degree > 7) r.fault(bp + ".degree", "must be 1 to 7");
+    const bool whole = degree >= 1 && degree <= 7 && degree == std::floor(degree);
+    seg.degree = whole ? static_cast<int>(degree) : 3;
+    if (!whole) r.fault(bp + ".degree", "must be a whole number from 1 to 7");
     seg.knot_interval_s = r.number(*b, "knot_interval_s", bp);
     if (const Json* cps = r.array(*b, "control_points", bp)) {
       for (std::size_t i = 0; i < cps->size(); ++i) {
@@ -239,8 +254,8 @@ void readCost(Reader& r, const Json& j, PlanCost& c) {
   c.energy = r.number(j, "energy", "cost");
   c.roll_length_m = r.number(j, "roll_length_m", "cost");
   c.fly_length_m = r.number(j, "fly_length_m", "cost");
-  c.rolls = static_cast<int>(r.number(j, "rolls", "cost"));
-  c.flights = static_cast<int>(r.number(j, "flights", "cost"));
+  c.rolls = r.count(j, "rolls", "cost");
+  c.flights = r.count(j, "flights", "cost");
   c.duration_s = r.number(j, "duration_s", "cost");
 }
 
@@ -301,6 +316,11 @@ Plan parsePlanJson(const std::string& text, const std::string& file_label) {
     const auto cut = what.find("syntax error");
     throw InputError(
         {Fault{file_label, line, col, "", cut == std::string::npos ? what : what.substr(cut)}});
+  } catch (const Json::exception& e) {  // e.g. a number too large for a double
+    std::string what = e.what();
+    const auto cut = what.find("] ");
+    throw InputError(
+        {Fault{file_label, 0, 0, "", cut == std::string::npos ? what : what.substr(cut + 2)}});
   }
   Reader r(file_label);
   Plan plan;
@@ -311,7 +331,9 @@ Plan parsePlanJson(const std::string& text, const std::string& file_label) {
   plan.scenario_sha256 = r.text(j, "scenario_sha256", "");
   plan.status = r.text(j, "status", "");
   const double seed = r.number(j, "seed", "");
-  plan.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : 0;
+  if (!(seed >= 0 && seed < 1.8e19 && seed == std::floor(seed)))
+    r.fault("seed", "must be a whole number >= 0");
+  plan.seed = r.faults().empty() ? static_cast<std::uint64_t>(seed) : 0;
   plan.stopped_by = r.text(j, "stopped_by", "");
   if (const Json* robot = r.field(j, "robot", "")) readRobot(r, *robot, plan.robot);
   if (const Json* cost = r.field(j, "cost", "")) readCost(r, *cost, plan.cost);

@@ -5,7 +5,6 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
-#include <regex>
 #include <sstream>
 
 #include "tensegrone/io/polygon_check.hpp"
@@ -15,6 +14,17 @@
 
 namespace tensegrone::io {
 namespace {
+
+/// A name is [A-Za-z0-9_.-]{1,128} (scenario.md).
+bool validName(const std::string& name) {
+  if (name.empty() || name.size() > 128) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '.' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
 
 using Kind = YNode::Kind;
 constexpr std::size_t kMaxPolygonVertices = 1000;
@@ -122,8 +132,7 @@ class ScenarioReader {
     }
   }
   void readName(const YNode& n) {
-    static const std::regex pattern("[A-Za-z0-9_.-]{1,128}");
-    if (r_.text(n, s_.name) && !std::regex_match(s_.name, pattern)) {
+    if (r_.text(n, s_.name) && !validName(s_.name)) {
       r_.fault(n, "must be 1 to 128 of [A-Za-z0-9_.-], got " + describe(n));
     }
   }
@@ -145,7 +154,9 @@ class ScenarioReader {
     const YNode* hi = f.require("max");
     f.finish();
     if (lo == nullptr || hi == nullptr) return;
-    const bool ok = r_.vec3(*lo, s_.world.bounds.min) & r_.vec3(*hi, s_.world.bounds.max);
+    const bool lo_ok = r_.vec3(*lo, s_.world.bounds.min);  // both read, so both report faults
+    const bool hi_ok = r_.vec3(*hi, s_.world.bounds.max);
+    const bool ok = lo_ok && hi_ok;
     bounds_ok_ = ok && increasing(*lo, *hi, s_.world.bounds.min, s_.world.bounds.max, 3);
   }
   // hi[i] > lo[i] for each axis, faulting at hi's item.

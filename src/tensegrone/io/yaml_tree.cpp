@@ -26,6 +26,7 @@ class TreeBuilder : public YAML::EventHandler {
     if (++documents_ == 2) fault(m, "", "several documents in one file: only one is allowed");
   }
   void OnDocumentEnd() override {}
+  int documents() const { return documents_; }
   void OnNull(const YAML::Mark& m, YAML::anchor_t anchor) override {
     if (skip()) return;
     add(leaf(m, Kind::kNull, anchor));
@@ -142,7 +143,9 @@ YNode parseYamlTree(const std::string& text, const std::string& file, std::vecto
   TreeBuilder builder(file, faults, marks);
   try {
     YAML::Parser parser(in);
-    while (parser.HandleNextDocument(builder)) {
+    // Stop at the second document: it is a fault anyway, and yaml-cpp 0.7 can return true forever
+    // on some malformed input (an empty document per call; fixed upstream after 0.8).
+    while (builder.documents() < 2 && parser.HandleNextDocument(builder)) {
     }
   } catch (const YAML::Exception& e) {
     builder.fault(e.mark, "", "syntax error: " + e.msg);

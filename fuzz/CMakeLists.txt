@@ -1,0 +1,10 @@
+# libFuzzer targets (clang): the scenario reader and the plan reader used by verify.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "TENSEGRONE_FUZZ needs clang (CXX=clang++)")
+endif()
+foreach(name scenario_reader plan_reader)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_compile_options(fuzz_${name} PRIVATE ${TENSEGRONE_WARNINGS} -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} PRIVATE tensegrone_io)
+endforeach()
