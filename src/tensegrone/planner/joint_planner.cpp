@@ -63,6 +63,29 @@ struct JointPlanner::Impl {
   }
 };
 
+namespace {
+constexpr int kRoadmapGrowths =
+    2;  ///< a roadmap without guide paths is rebuilt with 2x, then 4x the samples
+}  // namespace
+
+/// A sample budget fixed for a city covers a large world too thinly: while the roadmap holds no
+/// guide path, rebuild it with twice the samples (deterministic: each size has its own random
+/// stream).
+Roadmap JointPlanner::roadmapWithGuidePaths(const Pose& start,
+                                            const Termination& termination) const {
+  const Scenario& sc = impl_->scenario;
+  RoadmapSettings settings = sc.planner.roadmap;
+  Roadmap r;
+  for (int k = 0; k <= kRoadmapGrowths; ++k) {
+    Rng rng(sc.planner.seed, 1 + k);
+    r = roadmap::buildRoadmap(impl_->world, impl_->query(start), settings, rng, termination);
+    if (!r.guide_paths.empty() || termination.expired()) break;
+    settings.max_samples *= 2;
+    settings.max_time_s *= 2;
+  }
+  return r;
+}
+
 JointPlanner::JointPlanner(const Scenario& scenario)
     : impl_(std::make_unique<Impl>(scenario, Clock::now())) {}
 
@@ -77,10 +100,8 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
   LegContext ctx{sc, impl_->world, impl_->geometry, impl_->rolling, termination};
   const Pose start = startPose(ctx);
 
-  Rng roadmap_rng(sc.planner.seed, 1);
   const auto t_roadmap = Clock::now();
-  out.roadmap = roadmap::buildRoadmap(impl_->world, impl_->query(start), sc.planner.roadmap,
-                                      roadmap_rng, termination);
+  out.roadmap = roadmapWithGuidePaths(start, termination);
   const double roadmap_ms = msSince(t_roadmap);
 
   PlanTiming timing;

@@ -7,6 +7,7 @@
 
 #include "tensegrone/core/guide_path.hpp"
 #include "tensegrone/core/plan.hpp"
+#include "tensegrone/core/pose.hpp"
 #include "tensegrone/core/scenario.hpp"
 #include "tensegrone/core/termination.hpp"
 
@@ -38,6 +39,7 @@ class JointPlanner {
   const world::World& world() const;
 
  private:
+  Roadmap roadmapWithGuidePaths(const Pose& start, const Termination& termination) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
