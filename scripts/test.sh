@@ -3,6 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh --viewer
-scripts/build.sh
+scripts/build.sh -DTENSEGRONE_PEERS=OFF  # OMPL peers are benchmarks, built with --peers
 ctest --test-dir "${BUILD_DIR:-build}" --output-on-failure -j2 --timeout 600
 scripts/test-consumer.sh
