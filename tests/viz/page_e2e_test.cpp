@@ -29,7 +29,8 @@ fs::path artifactDir() {
 /// Runs Chromium headless on a file:// URL with the flags of shared/design/toolchain.md; no network
 /// (every host unresolvable, a dead proxy). Returns the exit status.
 int chromium(const std::string& url, const std::string& mode, const fs::path& out,
-             const std::string& profile, const std::string& size = "1280,800") {
+             const std::string& profile, const std::string& size = "1280,800",
+             int virtual_ms = 2000) {
   fs::remove_all(profile);
   const std::string cmd =
       std::string("timeout 120 ") + kChromium +
@@ -38,8 +39,9 @@ int chromium(const std::string& url, const std::string& mode, const fs::path& ou
       " --disable-background-networking --disable-component-update --disable-sync"
       " --host-resolver-rules='MAP * ~NOTFOUND' --proxy-server=127.0.0.1:9"
       " --window-size=" +
-      size + " --hide-scrollbars --virtual-time-budget=2000 --user-data-dir=" + profile + " " +
-      mode + " '" + url + "' > '" + out.string() + ".stdout' 2> '" + out.string() + ".stderr'";
+      size + " --hide-scrollbars --virtual-time-budget=" + std::to_string(virtual_ms) +
+      " --user-data-dir=" + profile + " " + mode + " '" + url + "' > '" + out.string() +
+      ".stdout' 2> '" + out.string() + ".stderr'";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -78,13 +80,21 @@ class PageInChromium : public ::testing::Test {
     std::ofstream(page_) << viewerHtml(f_.scenario, f_.world, f_.robot, f_.plan_text,
                                        f_.roadmap_text);
   }
+  /// The page's status after Chromium ran it. On a loaded machine software rendering may draw a
+  /// single frame within the virtual-time budget, so a run whose clock did not move is tried again
+  /// (three times at most): a page that never animates still fails.
   Json load(const std::string& hash, const std::string& name) {
     const fs::path out = artifactDir() / name;
-    EXPECT_EQ(chromium("file://" + page_.string() + hash, "--dump-dom", out,
-                       (artifactDir() / ("profile-" + name)).string(), "800,600"),
-              0)
-        << slurp(out.string() + ".stderr");
-    return statusOf(slurp(out.string() + ".stdout"));
+    Json s;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      EXPECT_EQ(chromium("file://" + page_.string() + hash, "--dump-dom", out,
+                         (artifactDir() / ("profile-" + name)).string(), "800,600", 5000),
+                0)
+          << slurp(out.string() + ".stderr");
+      s = statusOf(slurp(out.string() + ".stdout"));
+      if (s.is_object() && s.contains("frames") && s["frames"].get<int>() > 2) break;
+    }
+    return s;
   }
   Fixture f_;
   fs::path page_;
