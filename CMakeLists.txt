@@ -28,6 +28,11 @@ set(TENSEGRONE_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 add_compile_options(-ffp-contract=off)
 if(TENSEGRONE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # GCC 12's maybe-uninitialized analysis gives false positives under -fsanitize (inside std::regex and
+  # std::function); the Release build keeps the warning as an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
