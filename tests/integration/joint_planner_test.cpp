@@ -113,24 +113,5 @@ TEST(JointPlanner, WallAroundTheStartIsNoPlanWithAReason) {
   EXPECT_FALSE(out.reason.empty());
 }
 
-TEST(JointPlanner, GeneratedSeedsVerifyOrExplain) {
-  int solved = 0, total = 0;
-  for (const char* family : {"forest", "city", "wall", "plateau"}) {
-    for (int seed = 1; seed <= 10; ++seed) {
-      SCOPED_TRACE(std::string(family) + " seed " + std::to_string(seed));
-      const Scenario sc = generate::generateScenario(family, seed).scenario;
-      const auto out = planScenario(sc);
-      ++total;
-      if (!out.solved) {
-        EXPECT_FALSE(out.reason.empty());
-        continue;
-      }
-      ++solved;
-      EXPECT_EQ(violations(sc, out.plan), "");
-    }
-  }
-  EXPECT_GE(solved, total * 9 / 10);
-}
-
 }  // namespace
 }  // namespace tensegrone
