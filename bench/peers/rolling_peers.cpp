@@ -5,8 +5,8 @@
 //    heading) x contact face (+ a zero-weight roll counter), control = an index into the face's
 //    primitive instances, the propagator applies the primitive with our exact model and marks the
 //    state invalid when our collision/support model rejects a swept roll; goal = within the
-//    tolerance AND on a takeoff face; cost = rolls. Run to the first solution ("SST first") and for
-//    the whole time limit ("SST budget");
+//    tolerance AND on a takeoff face; cost = rolls. One run per leg for the whole time limit (of
+//    thread CPU time), reported at its first solution and at the limit;
 //  - a regular-hexagon lattice A*: the body as a regular icosahedron with the same face graph
 //    rolling on a triangle lattice (centres on a honeycomb, fixed step), cells blocked by a
 //    bounding- sphere clearance test; its roll sequence is executed in the exact model, which gives
@@ -32,6 +32,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <limits>
 #include <map>
 #include <queue>
@@ -67,16 +68,17 @@ struct Run {
 /// Thread CPU time and wall time since construction (the machine is shared: CPU is the fair one).
 class Stopwatch {
  public:
-  Stopwatch() : cpu0_(cpuMs()), wall0_(std::chrono::steady_clock::now()) {}
+  Stopwatch() : cpu0_(threadCpuMs()), wall0_(std::chrono::steady_clock::now()) {}
+  double cpuMs() const { return threadCpuMs() - cpu0_; }
   void stop(Run* run) const {
-    run->cpu_ms = cpuMs() - cpu0_;
+    run->cpu_ms = cpuMs();
     run->wall_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0_)
             .count();
   }
 
  private:
-  static double cpuMs() {
+  static double threadCpuMs() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
@@ -184,11 +186,23 @@ ob::StateSpacePtr makeStateSpace(const Aabb& bounds) {
 }
 
 /// Within the tolerance of the goal AND on a takeoff face; samples such states for goal bias.
+/// `on_first` sees the first state found in the goal (SST tests each new tree node once, so this is
+/// its first solution; OMPL 1.5's SST has no intermediate-solution callback).
 class TakeoffGoal : public ob::GoalSampleableRegion {
  public:
-  TakeoffGoal(const ob::SpaceInformationPtr& si, const rolling::RollGoal& goal)
-      : ob::GoalSampleableRegion(si), goal_(goal) {
+  TakeoffGoal(const ob::SpaceInformationPtr& si, const rolling::RollGoal& goal,
+              std::function<void(const ob::State*)> on_first)
+      : ob::GoalSampleableRegion(si), goal_(goal), on_first_(std::move(on_first)) {
     setThreshold(1e-9);  // GoalRegion is satisfied when distanceGoal < threshold
+  }
+  using ob::GoalSampleableRegion::isSatisfied;
+  bool isSatisfied(const ob::State* s, double* distance) const override {
+    const bool in = ob::GoalSampleableRegion::isSatisfied(s, distance);
+    if (in && !found_) {
+      found_ = true;
+      on_first_(s);
+    }
+    return in;
   }
   double distanceGoal(const ob::State* s) const override {
     const PlanarState p = readState(s);
@@ -205,6 +219,8 @@ class TakeoffGoal : public ob::GoalSampleableRegion {
 
  private:
   rolling::RollGoal goal_;
+  std::function<void(const ob::State*)> on_first_;
+  mutable bool found_ = false;
   mutable ompl::RNG rng_;
 };
 
@@ -240,51 +256,60 @@ void propagate(const rolling::RollSpace& space, const ob::State* from, const oc:
   writeState(states.back(), rolls + static_cast<double>(states.size()), to);
 }
 
-Run runOmplSst(const LegContext& c, bool first_solution) {
-  const rolling::RollingCollision collision(c.world, c.t, kGround, c.spec.clearance);
-  const rolling::RollSpace space(c.t, c.library, collision);
-  const ob::StateSpacePtr states = makeStateSpace(c.world.bounds());
-  auto controls = std::make_shared<oc::DiscreteControlSpace>(states, 0, 5);
-  oc::SimpleSetup ss(controls);
-  ss.setStateValidityChecker([](const ob::State* s) { return rollCount(s) >= 0.0; });
-  ss.setStatePropagator([&space](const ob::State* from, const oc::Control* u, double,
-                                 ob::State* to) { propagate(space, from, u, to); });
-  const oc::SpaceInformationPtr& si = ss.getSpaceInformation();
-  si->setPropagationStepSize(1.0);
-  si->setMinMaxControlDuration(1, RollingSettings().max_steps);  // like Alg. 8's step counts
-  ob::ScopedState<> start(states);
-  writeState(planarState(c.t, c.leg.start), 0.0, start.get());
-  ss.setStartState(start);
-  ss.setGoal(std::make_shared<TakeoffGoal>(si, c.goal));
-  auto objective = std::make_shared<RollsObjective>(si);
-  if (first_solution)
-    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-  ss.setOptimizationObjective(objective);
-  auto sst = std::make_shared<oc::SST>(si);
-  const RollingSettings ours;
-  sst->setSelectionRadius(ours.delta_bn);
-  sst->setPruningRadius(ours.delta_s);
-  sst->setGoalBias(ours.goal_bias);
-  ss.setPlanner(sst);
-  Run run;
-  const Stopwatch watch;
-  const ob::PlannerStatus status = ss.solve(c.time_limit_s);
-  watch.stop(&run);
-  run.ok = status == ob::PlannerStatus::EXACT_SOLUTION;
-  if (std::getenv("PEER_DEBUG") != nullptr) {
-    ob::PlannerData data(si);
-    ss.getPlanner()->getPlannerData(data);
-    std::fprintf(stderr, "sst: status %s, vertices %u, diff %.3f, checks %ld\n",
-                 status.asString().c_str(), data.numVertices(),
-                 ss.getProblemDefinition()->getSolutionDifference(), collision.checks());
+/// OMPL's control::SST set up on one leg, with SST's radii and goal bias set to ours (δ_BN, δ_s).
+class SstPeer {
+ public:
+  explicit SstPeer(const LegContext& c)
+      : c_(c),
+        collision_(c.world, c.t, kGround, c.spec.clearance),
+        space_(c.t, c.library, collision_),
+        ss_(std::make_shared<oc::DiscreteControlSpace>(makeStateSpace(c.world.bounds()), 0, 5)) {
+    ss_.setStateValidityChecker([](const ob::State* s) { return rollCount(s) >= 0.0; });
+    ss_.setStatePropagator([this](const ob::State* from, const oc::Control* u, double,
+                                  ob::State* to) { propagate(space_, from, u, to); });
+    const oc::SpaceInformationPtr& si = ss_.getSpaceInformation();
+    si->setPropagationStepSize(1.0);
+    si->setMinMaxControlDuration(1, RollingSettings().max_steps);  // like Alg. 8's step counts
+    ob::ScopedState<> start(ss_.getStateSpace());
+    writeState(planarState(c.t, c.leg.start), 0.0, start.get());
+    ss_.setStartState(start);
+    ss_.setOptimizationObjective(std::make_shared<RollsObjective>(si));
+    auto sst = std::make_shared<oc::SST>(si);
+    const RollingSettings ours;
+    sst->setSelectionRadius(ours.delta_bn);
+    sst->setPruningRadius(ours.delta_s);
+    sst->setGoalBias(ours.goal_bias);
+    ss_.setPlanner(sst);
   }
-  if (run.ok) {
-    const ob::State* end = ss.getSolutionPath().getStates().back();
-    run.planned = run.ok = c.goal.reached(readState(end));
-    run.rolls = static_cast<int>(std::lround(rollCount(end)));
+
+  /// Runs for `limit_s` of this thread's CPU time (the machine is shared; a wall limit would give
+  /// SST a fraction of a core): `first` = its first solution (times until then), `last` = the
+  /// best one at the limit (times of the whole run).
+  void run(double limit_s, Run* first, Run* last) {
+    const Stopwatch watch;
+    ss_.setGoal(
+        std::make_shared<TakeoffGoal>(ss_.getSpaceInformation(), c_.goal, [&](const ob::State* s) {
+          watch.stop(first);
+          first->planned = first->ok = c_.goal.reached(readState(s));
+          first->rolls = static_cast<int>(std::lround(rollCount(s)));
+        }));
+    const ob::PlannerStatus status =
+        ss_.solve(ob::PlannerTerminationCondition([&] { return watch.cpuMs() > 1e3 * limit_s; }));
+    watch.stop(last);
+    if (!first->planned) watch.stop(first);
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+      const ob::State* end = ss_.getSolutionPath().getStates().back();
+      last->planned = last->ok = c_.goal.reached(readState(end));
+      last->rolls = static_cast<int>(std::lround(rollCount(end)));
+    }
   }
-  return run;
-}
+
+ private:
+  const LegContext& c_;
+  const rolling::RollingCollision collision_;
+  const rolling::RollSpace space_;
+  oc::SimpleSetup ss_;
+};
 
 // ---------------------------------------------------------------------------------------------
 // Regular-hexagon lattice A*
@@ -631,7 +656,7 @@ void runRow(bool city, int length, const Options& opt) {
   const PrimitiveLibrary library = PrimitiveLibrary::geometric(t, spec.roll_s);
   const double step = latticeStep(t, opt);
   std::vector<Run> ours;
-  Column first{"OMPL SST, first solution", {}}, budget{"OMPL SST, whole limit", {}},
+  Column first{"OMPL SST, first solution", {}}, budget{"OMPL SST, at the limit", {}},
       lattice{"hex lattice A*", {}};
   for (int seed = 1; seed <= opt.seeds; ++seed) {
     const auto s = static_cast<std::uint64_t>(seed);
@@ -642,8 +667,10 @@ void runRow(bool city, int length, const Options& opt) {
     c.goal.tolerance = kTolerance;
     c.goal.faces = t.takeoffFaceIndices(spec);
     ours.push_back(runOurs(c, s));
-    first.runs.push_back(runOmplSst(c, true));
-    budget.runs.push_back(runOmplSst(c, false));
+    SstPeer sst(c);
+    first.runs.emplace_back();
+    budget.runs.emplace_back();
+    sst.run(opt.time_limit_s, &first.runs.back(), &budget.runs.back());
     lattice.runs.push_back(runLattice(c, step));
   }
   const char* name = city ? "city" : "forest";
