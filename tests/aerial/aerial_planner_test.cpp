@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "tensegrone/aerial/bspline.hpp"
 #include "tensegrone/core/random.hpp"
@@ -225,6 +227,7 @@ TEST(PlanFlight, FliesOverAWallAndLands) {
   const AerialRequest req = acrossRoom();
   const AerialResult res = planFlight(w, req, kRobot, AerialSettings(), Termination());
   ASSERT_TRUE(res.ok) << res.reason;
+  EXPECT_TRUE(res.used_esdf);
   expectValidFlight(w, req, res, "wall");
   EXPECT_GT(res.climb_m, 5.0 + 0.64 - kRestHeight);  // over the wall with clearance
   EXPECT_GT(res.length_m, 14.0);
@@ -278,6 +281,46 @@ TEST(PlanFlight, ReportsNoPathAndFlightTimeLimit) {
   AerialSettings bad;
   bad.collision = "magic";
   EXPECT_THROW(planFlight(open, req, kRobot, bad, Termination()), std::invalid_argument);
+}
+
+/// A clock that moves 1 ms forward each time it is read: a Termination on it expires after a
+/// known number of polls, whatever the machine's speed.
+Termination expiresAfterPolls(int polls) {
+  const auto t0 = Termination::Clock::time_point{};
+  auto reads = std::make_shared<int>(0);
+  return Termination(t0 + std::chrono::milliseconds(polls),
+                     [t0, reads] { return t0 + std::chrono::milliseconds(++*reads); });
+}
+
+TEST(PlanFlight, ADeadlineStopsTheLegWithTimeLimit) {
+  const world::World w(room({box(10, 5, 1, 10, 5, 0)}));
+  const AerialRequest req = acrossRoom();
+  for (int polls : {1, 3, 20, 60}) {  // within the ESDF build
+    const AerialResult res = planFlight(w, req, kRobot, AerialSettings(), expiresAfterPolls(polls));
+    EXPECT_FALSE(res.ok) << polls;
+    EXPECT_EQ(res.reason, "time limit") << polls;
+  }
+  // Polled often enough, never expiring: the same leg plans.
+  EXPECT_TRUE(planFlight(w, req, kRobot, AerialSettings(), expiresAfterPolls(1 << 30)).ok);
+}
+
+//  Top view: a 200 x 200 m field, a 6 m wall across the diagonal; the leg's box would hold
+//  ~4e7 voxels at 0.2 m, so it flies with the guided collision term instead of an ESDF.
+TEST(PlanFlight, ALegTooLargeForAnEsdfUsesTheGuidedTerm) {
+  WorldSpec spec;
+  spec.bounds = Aabb{Vec3(0, 0, 0), Vec3(200, 200, 8)};
+  spec.obstacles.push_back(box(100, 100, 2, 60, 6, 45));
+  const world::World w(spec);
+  AerialRequest req;
+  req.start = Vec3(3, 3, kRestHeight);
+  req.end = Vec3(197, 197, kRestHeight);
+  AerialRobot robot = kRobot;
+  robot.limits.max_flight_s = 600.0;
+  const AerialResult res = planFlight(w, req, robot, AerialSettings(), Termination());
+  ASSERT_TRUE(res.ok) << res.reason;
+  EXPECT_FALSE(res.used_esdf);
+  expectValidFlight(w, req, res, "field");
+  EXPECT_GT(res.climb_m, 6.0 + 0.64 - kRestHeight);  // over the wall with clearance
 }
 
 }  // namespace

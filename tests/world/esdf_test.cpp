@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
@@ -135,6 +137,38 @@ TEST(Esdf, InterpolationAndGradient) {
   Vec3 g;
   e.distance(Vec3(-1.0, 1.0, 1.0), &g);
   EXPECT_EQ(g.x(), 0.0);
+}
+
+/// A clock that moves 1 ms forward each time it is read (counted in *reads): the Termination
+/// expires at the given read.
+Termination expiresAtRead(int read, const std::shared_ptr<int>& reads) {
+  const auto t0 = Termination::Clock::time_point{};
+  return Termination(t0 + std::chrono::milliseconds(read),
+                     [t0, reads] { return t0 + std::chrono::milliseconds(++*reads); });
+}
+
+TEST(Esdf, ADeadlineStopsTheBuildAndSaysSo) {
+  const World w(testing::randomWorld(5, 12, 8.0));
+  const Aabb region{Vec3(0, 0, 0), Vec3(8, 8, 3)};
+  const Esdf full(w, region, 0.25);
+  EXPECT_TRUE(full.complete());
+  // How often a whole build polls: once per obstacle, then once per slab of each pass.
+  auto reads = std::make_shared<int>(0);
+  const Esdf late(w, region, 0.25, expiresAtRead(1 << 30, reads));
+  const int polls = *reads;
+  EXPECT_GE(polls, 12 + 12 + 32);  // at least the outside transform: z, z and y slabs
+  EXPECT_TRUE(late.complete());
+  for (std::size_t v = 0; v < full.voxelCount(); ++v)
+    ASSERT_EQ(late.voxelDistance({static_cast<int>(v % 32), static_cast<int>(v / 32 % 32),
+                                  static_cast<int>(v / 1024)}),
+              full.voxelDistance({static_cast<int>(v % 32), static_cast<int>(v / 32 % 32),
+                                  static_cast<int>(v / 1024)}));
+  // Expiring at any one of those polls stops the build, in the rasterization or in a pass.
+  for (int poll = 1; poll <= polls; ++poll) {
+    const Esdf cut(w, region, 0.25, expiresAtRead(poll, std::make_shared<int>(0)));
+    EXPECT_FALSE(cut.complete()) << poll;
+  }
+  EXPECT_TRUE(Esdf(w, region, 0.25, expiresAtRead(polls + 1, std::make_shared<int>(0))).complete());
 }
 
 }  // namespace

@@ -43,6 +43,10 @@ class StageTimer {
 };
 
 constexpr double kCorridorXY = 0.01;  // plan.md: the climb stays this close to the resting centre
+/// Above this many voxels (5 bytes each) a leg's ESDF costs more time and memory than the rest of
+/// the leg: such a leg uses the guided collision term on the exact shapes instead, whose A* only
+/// looks at the voxels it expands.
+constexpr std::size_t kMaxEsdfVoxels = std::size_t{1} << 24;
 
 /// What every stage of one leg needs to know about the body and the world.
 struct LegFrame {
@@ -396,11 +400,16 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   const StageTimer esdf_timer;
   std::unique_ptr<world::Esdf> esdf;
   VoxelGrid grid = gridOver(box, settings.resolution);
-  if (settings.collision == "esdf") {
-    esdf = std::make_unique<world::Esdf>(world, box, settings.resolution);
+  out.used_esdf = settings.collision == "esdf" && grid.size() <= kMaxEsdfVoxels;
+  if (out.used_esdf) {
+    esdf = std::make_unique<world::Esdf>(world, box, settings.resolution, stop);
     grid = VoxelGrid{esdf->origin(), esdf->resolution(), esdf->dims()};
   }
   esdf_timer.stop(out.esdf_ms, out.esdf_cpu_ms);
+  if ((esdf && !esdf->complete()) || stop.expired()) {
+    out.reason = "time limit";
+    return out;
+  }
   const FreeSpace space(world, esdf.get(), grid, frame);
   const FreeVoxel free = [&space](const Voxel& v) { return space(v); };
 

@@ -22,6 +22,17 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+/// Why a run cut short by its Termination has no plan: the limit, then what was under way.
+std::string stoppedReason(const Termination& termination, const PlanOutcome& out) {
+  const std::string what =
+      termination.reason() == StopReason::kDeadline ? "time limit reached" : "stop requested";
+  if (out.roadmap.guide_paths.empty()) {
+    return what + " while building the roadmap (" + std::to_string(out.roadmap.nodes.size()) +
+           " nodes from " + std::to_string(out.roadmap.samples) + " samples, no guide path yet)";
+  }
+  return what + ": " + out.reason;
+}
+
 }  // namespace
 
 struct JointPlanner::Impl {
@@ -133,6 +144,7 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
     out.reason = out.roadmap.guide_paths.empty()
                      ? noGuidePathReason(ctx, out.roadmap)
                      : "no guide path could be followed: " + attempts.back();
+    if (termination.reason() != StopReason::kNone) out.reason = stoppedReason(termination, out);
     if (out.roadmap.guide_paths.empty()) attempts.push_back(out.reason);
     out.plan.attempts = attempts;
   }

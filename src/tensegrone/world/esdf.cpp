@@ -73,25 +73,32 @@ void rowDistance(float* row, int n) {
 }
 
 /// Squared voxel distance from every voxel of the box [lo, hi) to the nearest site, in place:
-/// `f` holds 0 at sites and infinity elsewhere.
-void squaredTransform(std::vector<float>& f, const Eigen::Vector3i& dims, const Eigen::Vector3i& lo,
-                      const Eigen::Vector3i& hi) {
+/// `f` holds 0 at sites and infinity elsewhere. Polls `stop` once per slab of each pass; false when
+/// it fired (f is then partly transformed).
+bool squaredTransform(std::vector<float>& f, const Eigen::Vector3i& dims, const Eigen::Vector3i& lo,
+                      const Eigen::Vector3i& hi, const Termination& stop) {
   const std::ptrdiff_t sy = dims.x(), sz = static_cast<std::ptrdiff_t>(dims.x()) * dims.y();
   const Eigen::Vector3i n = hi - lo;
   Envelope e;
   e.resize(n.maxCoeff());
   auto at = [&](int i, int j, int k) { return f.data() + k * sz + j * sy + i; };
-  for (int k = lo.z(); k < hi.z(); ++k)
+  for (int k = lo.z(); k < hi.z(); ++k) {
+    if (stop.expired()) return false;
     for (int j = lo.y(); j < hi.y(); ++j) rowDistance(at(lo.x(), j, k), n.x());
-  for (int k = lo.z(); k < hi.z(); ++k)
+  }
+  for (int k = lo.z(); k < hi.z(); ++k) {
+    if (stop.expired()) return false;
     for (int i = lo.x(); i < hi.x(); ++i) transform1d(at(i, lo.y(), k), n.y(), sy, e);
+  }
   // Along z a whole row of x at a time is gathered into a small buffer, so lines are cache-local.
   std::vector<float> slab(static_cast<std::size_t>(n.x()) * n.z());
   for (int j = lo.y(); j < hi.y(); ++j) {
+    if (stop.expired()) return false;
     for (int k = 0; k < n.z(); ++k) std::copy_n(at(lo.x(), j, lo.z() + k), n.x(), &slab[k * n.x()]);
     for (int i = 0; i < n.x(); ++i) transform1d(&slab[i], n.z(), n.x(), e);
     for (int k = 0; k < n.z(); ++k) std::copy_n(&slab[k * n.x()], n.x(), at(lo.x(), j, lo.z() + k));
   }
+  return true;
 }
 
 /// Marks the voxels whose centres lie inside obstacle o (an extrusion: column by column).
@@ -123,7 +130,7 @@ void rasterize(const Obstacle& o, const Vec3& origin, double res, const Eigen::V
 
 }  // namespace
 
-Esdf::Esdf(const World& world, const Aabb& region, double resolution)
+Esdf::Esdf(const World& world, const Aabb& region, double resolution, const Termination& stop)
     : origin_(region.min), res_(resolution) {
   const Vec3 n = (region.max - region.min) / resolution;
   for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil(n[a] - 1e-9)));
@@ -132,9 +139,13 @@ Esdf::Esdf(const World& world, const Aabb& region, double resolution)
   covered.min = origin_;
   covered.max = origin_ + dims_.cast<double>() * res_;
   for (int k : world.obstaclesInBox(covered)) {
+    if (stop.expired()) {
+      complete_ = false;
+      return;
+    }
     rasterize(world.obstacles()[k], origin_, res_, dims_, occ_);
   }
-  computeDistances();
+  computeDistances(stop);
 }
 
 Esdf Esdf::fromOccupancy(const Vec3& origin, double resolution, const Eigen::Vector3i& dims,
@@ -144,11 +155,11 @@ Esdf Esdf::fromOccupancy(const Vec3& origin, double resolution, const Eigen::Vec
   e.res_ = resolution;
   e.dims_ = dims;
   e.occ_ = occupied;
-  e.computeDistances();
+  e.computeDistances(Termination());
   return e;
 }
 
-void Esdf::computeDistances() {
+void Esdf::computeDistances(const Termination& stop) {
   const std::size_t n = occ_.size();
   dist_.resize(n);
   Eigen::Vector3i lo = dims_, hi = Eigen::Vector3i::Zero();
@@ -172,7 +183,10 @@ void Esdf::computeDistances() {
       for (int j = lo.y(); j < hi.y(); ++j)
         for (int i = lo.x(); i < hi.x(); ++i)
           dist_[index(i, j, k)] = occ_[index(i, j, k)] ? kFar : 0.0f;
-    squaredTransform(dist_, dims_, lo, hi);
+    if (!squaredTransform(dist_, dims_, lo, hi, stop)) {
+      complete_ = false;
+      return;
+    }
     for (int k = lo.z(); k < hi.z(); ++k)
       for (int j = lo.y(); j < hi.y(); ++j)
         for (int i = lo.x(); i < hi.x(); ++i)
@@ -180,7 +194,10 @@ void Esdf::computeDistances() {
   }
   // Outside: the distance to the nearest occupied centre.
   for (std::size_t v = 0; v < n; ++v) dist_[v] = occ_[v] ? 0.0f : kFar;
-  squaredTransform(dist_, dims_, Eigen::Vector3i::Zero(), dims_);
+  if (!squaredTransform(dist_, dims_, Eigen::Vector3i::Zero(), dims_, stop)) {
+    complete_ = false;
+    return;
+  }
   for (std::size_t v = 0; v < n; ++v) dist_[v] = std::sqrt(dist_[v]) * r;
   if (!any) return;
   std::size_t next = 0;

@@ -5,23 +5,29 @@
 #include <vector>
 
 #include "tensegrone/core/math.hpp"
+#include "tensegrone/core/termination.hpp"
 
 namespace tensegrone::world {
 
 class World;
 
-/// A flat voxel buffer over a box: voxel (i, j, k) has its centre at origin + (i+0.5, j+0.5, k+0.5) res.
-/// Sign convention: a free voxel holds the distance from its centre to the nearest occupied centre
-/// (>= res); an occupied voxel holds minus the distance to the nearest free centre (<= -res). With no
-/// occupied voxel every value is +infinity; with no free voxel, -infinity. The region is covered by
-/// ceil(size / res) voxels per axis (at least one), so the grid may overhang region.max by < res.
+/// A flat voxel buffer over a box: voxel (i, j, k) has its centre at origin + (i+0.5, j+0.5, k+0.5)
+/// res. Sign convention: a free voxel holds the distance from its centre to the nearest occupied
+/// centre
+/// (>= res); an occupied voxel holds minus the distance to the nearest free centre (<= -res). With
+/// no occupied voxel every value is +infinity; with no free voxel, -infinity. The region is covered
+/// by ceil(size / res) voxels per axis (at least one), so the grid may overhang region.max by <
+/// res.
 class Esdf {
  public:
   Esdf() = default;
-  /// Rasterizes obstacles (a voxel is occupied when its centre lies inside an obstacle) over `region`
-  /// at `resolution`, then computes the signed distance of every voxel centre (metres; negative inside).
-  /// Ground and bounds are not obstacles here. @pre resolution > 0
-  Esdf(const World& world, const Aabb& region, double resolution);
+  /// Rasterizes obstacles (a voxel is occupied when its centre lies inside an obstacle) over
+  /// `region` at `resolution`, then computes the signed distance of every voxel centre (metres;
+  /// negative inside). Ground and bounds are not obstacles here. `stop` is polled between obstacles
+  /// and between slabs of the transform: when it fires the build stops and complete() is false (the
+  /// distances are then meaningless). @pre resolution > 0
+  Esdf(const World& world, const Aabb& region, double resolution,
+       const Termination& stop = Termination());
   /// From an occupancy buffer (x fastest, then y, then z), for tests and other sources.
   static Esdf fromOccupancy(const Vec3& origin, double resolution, const Eigen::Vector3i& dims,
                             const std::vector<std::uint8_t>& occupied);
@@ -30,6 +36,8 @@ class Esdf {
   const Vec3& origin() const { return origin_; }
   double resolution() const { return res_; }
   std::size_t voxelCount() const { return dist_.size(); }
+  /// False when the build was cut short by its Termination.
+  bool complete() const { return complete_; }
   std::size_t index(int i, int j, int k) const {
     return (static_cast<std::size_t>(k) * dims_.y() + j) * dims_.x() + i;
   }
@@ -41,18 +49,19 @@ class Esdf {
   bool occupied(const Eigen::Vector3i& v) const { return occ_[index(v.x(), v.y(), v.z())] != 0; }
   /// Signed distance at a voxel centre.
   double voxelDistance(const Eigen::Vector3i& v) const { return dist_[index(v.x(), v.y(), v.z())]; }
-  /// Trilinear interpolation of the distance between voxel centres (p clamped to the centres' box; the
-  /// gradient is 0 along a clamped axis) and its analytic gradient. Next to an infinite voxel (no
-  /// site at all) it returns that infinity with a zero gradient.
+  /// Trilinear interpolation of the distance between voxel centres (p clamped to the centres' box;
+  /// the gradient is 0 along a clamped axis) and its analytic gradient. Next to an infinite voxel
+  /// (no site at all) it returns that infinity with a zero gradient.
   double distance(const Vec3& p, Vec3* gradient = nullptr) const;
 
  private:
-  void computeDistances();
+  void computeDistances(const Termination& stop);
   Vec3 origin_ = Vec3::Zero();
   double res_ = 1.0;
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   std::vector<std::uint8_t> occ_;
   std::vector<float> dist_;
+  bool complete_ = true;
 };
 
 }  // namespace tensegrone::world
