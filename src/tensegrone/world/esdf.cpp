@@ -101,6 +101,19 @@ bool squaredTransform(std::vector<float>& f, const Eigen::Vector3i& dims, const 
   return true;
 }
 
+/// Resizes `v` to `n` zeroes one slab at a time, polling `stop` between slabs: on a large grid the
+/// first touch of fresh pages is itself a long step. False when `stop` fired.
+template <class T>
+bool zeroedPolled(std::vector<T>& v, std::size_t n, std::size_t slab, const Termination& stop) {
+  v.clear();
+  v.reserve(n);
+  while (v.size() < n) {
+    if (stop.expired()) return false;
+    v.resize(std::min(n, v.size() + slab), T(0));
+  }
+  return true;
+}
+
 /// Marks the voxels whose centres lie inside obstacle o (an extrusion: column by column).
 void rasterize(const Obstacle& o, const Vec3& origin, double res, const Eigen::Vector3i& dims,
                std::vector<std::uint8_t>& occ) {
@@ -134,7 +147,11 @@ Esdf::Esdf(const World& world, const Aabb& region, double resolution, const Term
     : origin_(region.min), res_(resolution) {
   const Vec3 n = (region.max - region.min) / resolution;
   for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil(n[a] - 1e-9)));
-  occ_.assign(static_cast<std::size_t>(dims_.prod()), 0);
+  const std::size_t slab = static_cast<std::size_t>(dims_.x()) * dims_.y();
+  if (!zeroedPolled(occ_, slab * dims_.z(), slab, stop)) {
+    complete_ = false;
+    return;
+  }
   Aabb covered;
   covered.min = origin_;
   covered.max = origin_ + dims_.cast<double>() * res_;
@@ -161,7 +178,10 @@ Esdf Esdf::fromOccupancy(const Vec3& origin, double resolution, const Eigen::Vec
 
 void Esdf::computeDistances(const Termination& stop) {
   const std::size_t n = occ_.size();
-  dist_.resize(n);
+  if (!zeroedPolled(dist_, n, std::max<std::size_t>(1, n / std::max(1, dims_.z())), stop)) {
+    complete_ = false;
+    return;
+  }
   Eigen::Vector3i lo = dims_, hi = Eigen::Vector3i::Zero();
   for (int k = 0; k < dims_.z(); ++k)
     for (int j = 0; j < dims_.y(); ++j)
