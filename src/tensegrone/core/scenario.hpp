@@ -46,6 +46,7 @@ struct TensegritySpec {
   std::optional<Vec3> thrust_axis;  ///< with max_takeoff_tilt_deg, instead of takeoff_faces
   double max_takeoff_tilt_deg = 0.0;
   std::string primitives = "geometric";  ///< or a calibration file path, relative to the scenario
+  std::string primitives_sha256;          ///< of that file's bytes when read (plan.md names it)
   double roll_s = 1.0;
   double clearance = 0.05;
 };

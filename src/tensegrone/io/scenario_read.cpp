@@ -3,6 +3,7 @@
 #include <climits>
 #include <fstream>
 #include <initializer_list>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -278,7 +279,7 @@ class ScenarioReader {
     takeoff_node_ = f.get("takeoff_faces");
     if (takeoff_node_) readTakeoffFaces(*takeoff_node_);
     if (const YNode* v = f.get("thrust_axis")) readThrust(f, *v);
-    if (const YNode* v = f.get("primitives")) readPrimitives(*v, t.primitives);
+    if (const YNode* v = f.get("primitives")) readPrimitives(*v, t);
     if (const YNode* v = f.get("roll_s")) r_.positive(*v, t.roll_s);
     if (const YNode* v = f.get("clearance")) r_.nonNegative(*v, t.clearance);
     f.finish();
@@ -320,14 +321,21 @@ class ScenarioReader {
       }
     }
   }
-  void readPrimitives(const YNode& n, std::string& out) {
-    if (!r_.text(n, out) || out == "geometric") return;
+  void readPrimitives(const YNode& n, TensegritySpec& t) {
+    const std::string& out = t.primitives;
+    if (!r_.text(n, t.primitives) || out == "geometric") return;
     if (out.empty()) {
       r_.fault(n, "must be geometric or a file path, got an empty string");
       return;
     }
     const std::string full = out.front() == '/' || base_dir_.empty() ? out : base_dir_ + "/" + out;
-    if (!std::ifstream(full).good()) r_.fault(n, "no such primitive library file: " + full);
+    std::ifstream in(full, std::ios::binary);
+    if (!in.good()) {
+      r_.fault(n, "no such primitive library file: " + full);
+      return;
+    }
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    t.primitives_sha256 = sha256Hex(bytes);
   }
   enum class Rule { kPositive, kNonNegative };
   struct NumberField {

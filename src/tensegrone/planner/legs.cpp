@@ -117,15 +117,17 @@ class LegRunner {
   }
 
   void appendRollSteps(SurfaceId surface, const std::vector<rolling::RolledStep>& steps) {
-    const double roll_s = ctx_.scenario.robot.tensegrity.roll_s;
+    const PrimitiveLibrary& library = ctx_.rolling.library();
     RollSegment* seg = openRollSegment(surface, "start");
     for (std::size_t k = 1; k < steps.size(); ++k) {
       const Pose& p = steps[k].pose;
       RollStep st{t_, steps[k].primitive, sorted(p.face), p.center, canonical(p.rotation)};
       a_.roll_length_m += (p.center - pose_.center).head<2>().norm();
       seg->steps.push_back(st);
+      // A roll lasts what the library says (calibrated libraries measure it; geometric: roll_s).
+      t_ += library.outcome(ctx_.geometry.faceIndex(pose_.face), ctx_.geometry.faceIndex(p.face))
+                .duration_s;
       pose_ = p;
-      t_ += roll_s;
       ++a_.rolls;
     }
   }
@@ -327,6 +329,7 @@ Plan assemblePlan(const LegContext& ctx, Attempt a, const GuidePath& guide) {
   r.takeoff_faces = ctx.geometry.takeoffFaces(sc.robot.tensegrity);
   r.bounding_radius = ctx.geometry.boundingRadius();
   r.primitives = sc.robot.tensegrity.primitives;
+  r.primitives_sha256 = sc.robot.tensegrity.primitives_sha256;
   const auto& e = sc.robot.energy;
   plan.cost.roll_length_m = a.roll_length_m;
   plan.cost.fly_length_m = a.fly_length_m;

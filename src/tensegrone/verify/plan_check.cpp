@@ -4,13 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::verify {
+
+constexpr double kCalibratedTolM =
+    1e-3;  // plan.md: calibrated steps agree with the library within 1 mm
 
 std::string Violation::str() const {
   std::ostringstream s;
@@ -70,7 +75,7 @@ bool adjacent(const FaceNodes& f, const FaceNodes& g, std::array<int, 2>* edge) 
   int k = 0;
   for (int a : f) {
     if (std::find(g.begin(), g.end(), a) != g.end()) {
-      if (k < 2) (*edge)[k] = a;
+      if (k < 2 && edge != nullptr) (*edge)[k] = a;
       ++k;
     }
   }
@@ -154,9 +159,17 @@ class Checker {
     std::sort(got.begin(), got.end());
     if (want != got) add(-1, -1, "robot", "takeoff_faces differ from the scenario robot's");
     takeoff_ = want;
-    if (r.primitives != "geometric") {
-      add(-1, -1, "robot", "calibrated primitive libraries are not checked by this verifier yet");
+    if (r.primitives != t.primitives) {
+      add(-1, -1, "robot", "primitives differs from the scenario robot's");
     }
+    if (!t.primitives_sha256.empty() && r.primitives_sha256 != t.primitives_sha256) {
+      add(-1, -1, "robot", "primitives_sha256 does not match the primitive library file");
+    }
+    geometry_ = std::make_unique<Tensegrity>(t.rod_length, t.open_face_apex_deg);
+    // A calibrated library's outcomes are data (measured rolls), not planning code: steps are
+    // compared with them (plan.md: within 1 mm). Unreadable files throw InputError (exit 2).
+    library_ =
+        std::make_unique<PrimitiveLibrary>(PrimitiveLibrary::fromSpec(*geometry_, t, sc_.base_dir));
     return out_.empty();
   }
 
@@ -201,7 +214,8 @@ class Checker {
       if (!checkResting(seg, k, next, h)) return next;
       if (k > 0) {
         checkRollStep(seg, k, cur, next, h);
-        if (st.t < r.steps[k - 1].t + (k > 1 ? sc_.robot.tensegrity.roll_s : 0.0) - 1e-9) {
+        if (st.t < r.steps[k - 1].t + (k > 1 ? rollDuration(r.steps[k - 2], r.steps[k - 1]) : 0.0) -
+                       1e-9) {
           add(seg, k, "time", "a roll starts before the previous one ended");
         }
         totals_.roll_length += (next.center - cur.center).head<2>().norm();
@@ -209,8 +223,18 @@ class Checker {
       }
       cur = next;
     }
-    totals_.end_time = r.steps.back().t + (r.steps.size() > 1 ? sc_.robot.tensegrity.roll_s : 0.0);
+    const std::size_t n = r.steps.size();
+    totals_.end_time =
+        r.steps.back().t + (n > 1 ? rollDuration(r.steps[n - 2], r.steps[n - 1]) : 0.0);
     return cur;
+  }
+
+  /// How long the roll a -> b takes: the library's outcome (geometric: the robot's roll_s).
+  double rollDuration(const RollStep& a, const RollStep& b) const {
+    const int from = geometry_->faceIndex(a.face), to = geometry_->faceIndex(b.face);
+    if (from < 0 || to < 0 || !adjacent(a.face, b.face, nullptr))
+      return sc_.robot.tensegrity.roll_s;
+    return library_->outcome(from, to).duration_s;
   }
 
   /// Step 0 of a roll segment is the pose the robot is in: the start, or where a flight landed.
@@ -272,12 +296,46 @@ class Checker {
       return;
     }
     const Nodes wa = worldNodes(a.rotation, a.center), wb = worldNodes(b.rotation, b.center);
-    for (int e : edge) {
-      if ((wa[e] - wb[e]).norm() > opt_.tol_m) {
-        add(seg, k, "roll.edge-fixed", "node " + std::to_string(e) + " of the shared edge moved");
-        return;
+    if (library_->calibrated()) {
+      if (!matchesLibrary(seg, k, a, b, h)) return;
+    } else {
+      for (int e : edge) {
+        if ((wa[e] - wb[e]).norm() > opt_.tol_m) {
+          add(seg, k, "roll.edge-fixed", "node " + std::to_string(e) + " of the shared edge moved");
+          return;
+        }
       }
     }
+    // A calibrated step is swept as the exact roll about the shared edge it stands for (its end
+    // pose is checked at rest like every step).
+    const Pose swept =
+        library_->calibrated() ? geometry_->roll(a, geometry_->faceIndex(b.face)) : b;
+    checkSweep(seg, k, a, swept, h, edge);
+  }
+
+  /// Calibrated libraries (plan.md): the step's nodes lie within 1 mm of the library's outcome
+  /// composed in the previous pose's face frame (docs/primitives.md).
+  bool matchesLibrary(int seg, int k, const Pose& a, const Pose& b, double h) {
+    const int from = geometry_->faceIndex(a.face), to = geometry_->faceIndex(b.face);
+    const RollOutcome& o = library_->outcome(from, to);
+    const double yaw = geometry_->yawOf(a);
+    const Vec2 xy = a.center.head<2>() + Eigen::Rotation2Dd(yaw) * o.displacement;
+    const Pose want = geometry_->restingPose(a.surface, h, b.face, xy, yaw + o.heading_change);
+    const Nodes ww = worldNodes(want.rotation, want.center), wb = worldNodes(b.rotation, b.center);
+    for (int i = 0; i < 12; ++i) {
+      if ((ww[i] - wb[i]).norm() > kCalibratedTolM) {
+        add(seg, k, "roll.library",
+            "node " + std::to_string(i) + " is " + fmt((ww[i] - wb[i]).norm()) +
+                " m from the primitive library's outcome");
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void checkSweep(int seg, int k, const Pose& a, const Pose& b, double h,
+                  const std::array<int, 2>& edge) {
+    const Nodes wa = worldNodes(a.rotation, a.center);
     // Two fixed points of a rigid motion: a rotation about the shared edge. Sweep it.
     const Quat rel = b.rotation * a.rotation.inverse();
     const double angle = 2.0 * std::acos(std::min(1.0, std::abs(rel.w())));
@@ -588,6 +646,8 @@ class Checker {
   double node_radius_ = 0.0;
   std::vector<FaceNodes> takeoff_;
   Totals totals_;
+  std::unique_ptr<Tensegrity> geometry_;
+  std::unique_ptr<PrimitiveLibrary> library_;
 };
 
 }  // namespace
