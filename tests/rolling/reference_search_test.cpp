@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rolling_test_worlds.hpp"
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/world/world.hpp"
 
@@ -16,14 +17,7 @@ namespace {
 world::World smallWorld() {
   WorldSpec spec;
   spec.bounds = {Vec3(0, 0, 0), Vec3(8, 6, 3)};
-  auto cylinder = [](double x, double y, double r) {
-    Obstacle o;
-    o.type = ShapeType::kCylinder;
-    o.center = Vec3(x, y, 0);
-    o.radius = r;
-    o.z_max = 1.5;
-    return o;
-  };
+  auto cylinder = [](double x, double y, double r) { return testing::cylinder(x, y, r, 1.5); };
   Obstacle b;
   b.type = ShapeType::kBox;
   b.center = Vec3(4, 3, 0.5);

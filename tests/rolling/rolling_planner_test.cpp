@@ -4,20 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "rolling_test_worlds.hpp"
 #include "tensegrone/rolling/collision.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::rolling {
 namespace {
 
-Obstacle cylinder(double x, double y, double r) {
-  Obstacle o;
-  o.type = ShapeType::kCylinder;
-  o.center = Vec3(x, y, 0);
-  o.radius = r;
-  o.z_max = 2.0;
-  return o;
-}
+using testing::cylinder;
 
 /// Every step is one exact roll onto an adjacent face about the fixed shared edge, clear and
 /// supported.

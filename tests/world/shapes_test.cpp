@@ -174,5 +174,27 @@ TEST(Shapes, BoundsTopAndFootprints) {
   EXPECT_NEAR(boundingBox(s).min.z(), 2.0, 1e-12);
 }
 
+// The prepared obstacle (yaw computed once) gives the same distances and closest points as the
+// per-call function, for all four shapes, inside and outside, above and below.
+TEST(Shapes, PreparedObstacleMatchesSignedDistance) {
+  Rng rng(11);
+  int inside = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Obstacle o = testing::randomObstacle(rng, trial % 5, Vec3(0, 0, 1), 1.0);
+    const PreparedObstacle prepared(o);
+    for (int k = 0; k < 25; ++k) {
+      const double w = k % 2 == 0 ? 0.8 : 3.0;  // near (often inside) or anywhere around
+      const Vec3 p(rng.uniform(-w, w), rng.uniform(-w, w), 1.0 + rng.uniform(-w, w));
+      const DistanceResult a = signedDistance(o, p);
+      const DistanceResult b = prepared.signedDistance(p);
+      EXPECT_EQ(a.distance, b.distance);
+      EXPECT_EQ(a.closest, b.closest);
+      EXPECT_NEAR(prepared.distance(p), a.distance, 1e-12) << trial << " " << k;
+      inside += a.distance < 0.0;
+    }
+  }
+  EXPECT_GT(inside, 100);  // the samples cover the inside too
+}
+
 }  // namespace
 }  // namespace tensegrone::world

@@ -48,6 +48,11 @@ struct RollingSettings {
   double goal_bias = 0.1;           ///< Alg. 7 addition: share of samples drawn at the goal
   double stage2_random = 0.2;       ///< Alg. 10: share of random (not greedy) control choices
   double stage2_ellipse_slack = 1.0;  ///< Alg. 10: information ellipse, |F1F2| + 2 (tol + slack)
+  int shortcut_window = 10;             ///< post-pass: rolls per re-planned window (0 = off)
+  double shortcut_radius = 0.3;         ///< post-pass: a window ends within this of the old path
+  double shortcut_resolution_m = 0.05;  ///< post-pass: the window search's state merging
+  double shortcut_resolution_deg = 5.0;
+  int shortcut_max_expansions = 3000;  ///< post-pass: per window search
   template <class F>
   void visit(F&& f) {
     f("planner", planner);
@@ -68,6 +73,11 @@ struct RollingSettings {
     f("goal_bias", goal_bias);
     f("stage2_random", stage2_random);
     f("stage2_ellipse_slack", stage2_ellipse_slack);
+    f("shortcut_window", shortcut_window);
+    f("shortcut_radius", shortcut_radius);
+    f("shortcut_resolution_m", shortcut_resolution_m);
+    f("shortcut_resolution_deg", shortcut_resolution_deg);
+    f("shortcut_max_expansions", shortcut_max_expansions);
   }
 };
 

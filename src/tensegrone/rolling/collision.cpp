@@ -36,6 +36,8 @@ RollingCollision::RollingCollision(const world::World& world, const Tensegrity& 
     : world_(world), t_(tensegrity), surface_(surface), clearance_(clearance) {
   const world::Surface* s = world.surface(surface);
   height_ = s != nullptr ? s->height : world.groundHeight();
+  shapes_.reserve(world.obstacles().size());
+  for (const Obstacle& o : world.obstacles()) shapes_.emplace_back(o);
 }
 
 bool RollingCollision::supported(const Pose& pose) const {
@@ -50,20 +52,22 @@ bool RollingCollision::supported(const Pose& pose) const {
 // Lipschitz subdivision: the distance field changes by at most the distance moved, so a triangle
 // whose centroid is farther than need + its radius is clear, and a centroid closer than the
 // clearance is a body point in violation.
+// Midpoint subdivision makes four copies of the triangle at half the scale, so a child's radius
+// (largest centroid-vertex distance) is half its parent's.
 RollingCollision::Verdict RollingCollision::triangle(const Vec3& a, const Vec3& b, const Vec3& c,
-                                                     double need, int depth) const {
+                                                     double need, double r, int depth) const {
   const Vec3 g = (a + b + c) / 3.0;
-  const double r = std::max({(a - g).norm(), (b - g).norm(), (c - g).norm()});
   double d = std::numeric_limits<double>::infinity();
-  for (int k : near_) d = std::min(d, world::signedDistance(world_.obstacles()[k], g).distance);
+  for (const world::PreparedObstacle* o : near_) d = std::min(d, o->distance(g));
   if (d >= need + r) return Verdict::kClear;
   if (d < clearance_) return Verdict::kBlocked;
   if (depth >= kMaxTriangleDepth) return Verdict::kUnknown;
   const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
   Verdict out = Verdict::kClear;
+  const double half = 0.5 * r;
   for (const Verdict v :
-       {triangle(a, ab, ca, need, depth + 1), triangle(ab, b, bc, need, depth + 1),
-        triangle(ca, bc, c, need, depth + 1), triangle(ab, bc, ca, need, depth + 1)}) {
+       {triangle(a, ab, ca, need, half, depth + 1), triangle(ab, b, bc, need, half, depth + 1),
+        triangle(ca, bc, c, need, half, depth + 1), triangle(ab, bc, ca, need, half, depth + 1)}) {
     if (v == Verdict::kBlocked) return v;
     if (v == Verdict::kUnknown) out = v;
   }
@@ -97,16 +101,19 @@ RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w,
   const Aabb grown{box.min - Vec3::Constant(need), box.max + Vec3::Constant(need)};
   near_.clear();
   for (int k : world_.obstaclesInBox(grown))
-    if (surface_ == kGround || world_.surfaceOfObstacle(k) != surface_) near_.push_back(k);
+    if (surface_ == kGround || world_.surfaceOfObstacle(k) != surface_)
+      near_.push_back(&shapes_[k]);
   // Faces cover the edges (sphere tracing along an edge beside an obstacle would crawl).
   for (const FaceNodes& f : t_.faces()) {
-    const Verdict v = triangle(w[f[0]], w[f[1]], w[f[2]], need, 0);
+    const Vec3 g = (w[f[0]] + w[f[1]] + w[f[2]]) / 3.0;
+    const double r = std::max({(w[f[0]] - g).norm(), (w[f[1]] - g).norm(), (w[f[2]] - g).norm()});
+    const Verdict v = triangle(w[f[0]], w[f[1]], w[f[2]], need, r, 0);
     if (v == Verdict::kBlocked) return v;
     unknown = unknown || v == Verdict::kUnknown;
   }
   // An obstacle wholly inside the hull touches no face: its point nearest the centre is inside.
-  for (int k : near_) {
-    const world::DistanceResult d = world::signedDistance(world_.obstacles()[k], centre);
+  for (const world::PreparedObstacle* o : near_) {
+    const world::DistanceResult d = o->signedDistance(centre);
     if (d.distance < 0.0 || insideHull(w, centre, t_, d.closest)) return Verdict::kBlocked;
   }
   return unknown ? Verdict::kUnknown : Verdict::kClear;

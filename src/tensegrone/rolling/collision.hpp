@@ -3,8 +3,11 @@
 // nodes; it keeps `clearance` from every obstacle except its support, stays inside the bounds, and
 // on a top its contact face's nodes stay in the top's footprint. Rolls are checked through their
 // whole swept rotation, not only at the end poses.
+#include <vector>
+
 #include "tensegrone/core/pose.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/world/shapes.hpp"
 
 namespace tensegrone::world {
 class World;
@@ -38,7 +41,8 @@ class RollingCollision {
   /// Clear when every body point keeps clearance + extra; blocked when some body point (of this
   /// exact pose) is closer than the clearance; unknown in between.
   Verdict check(const std::array<Vec3, 12>& w, const Vec3& centre, double extra) const;
-  Verdict triangle(const Vec3& a, const Vec3& b, const Vec3& c, double need, int depth) const;
+  Verdict triangle(const Vec3& a, const Vec3& b, const Vec3& c, double need, double r,
+                   int depth) const;
   bool sweepClear(const Pose& pose, int to_face, double f0, double f1, double reach,
                   double angle) const;
 
@@ -48,7 +52,8 @@ class RollingCollision {
   double height_ = 0.0;
   double clearance_ = 0.05;
   mutable long checks_ = 0;
-  mutable std::vector<int> near_;  ///< obstacles near the body in the current check
+  std::vector<world::PreparedObstacle> shapes_;               ///< per obstacle of the world
+  mutable std::vector<const world::PreparedObstacle*> near_;  ///< near the body in this check
 };
 
 }  // namespace tensegrone::rolling

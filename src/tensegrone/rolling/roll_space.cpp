@@ -1,6 +1,7 @@
 #include "tensegrone/rolling/roll_space.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <limits>
 
@@ -77,38 +78,71 @@ int RollBound::rolls(double distance) const {
 }
 
 namespace {
-double bestContinuation(const PrimitiveLibrary& lib, const PlanarState& s, int prev_face, int rolls,
+
+/// A planar state with the cos and sin of its yaw, advanced by whole controls in closed form.
+struct Frame {
+  PlanarState state;
+  double c = 1.0, s = 0.0;
+};
+
+Frame advance(const Frame& f, const Control& u) {
+  const Vec2& d = u.displacement;
+  Frame out;
+  out.state.xy = f.state.xy + Vec2(f.c * d.x() - f.s * d.y(), f.s * d.x() + f.c * d.y());
+  out.state.yaw = wrapAngle(f.state.yaw + u.heading_change);
+  out.state.face = u.faces.back();
+  out.c = f.c * u.cos_heading - f.s * u.sin_heading;
+  out.s = f.s * u.cos_heading + f.c * u.sin_heading;
+  return out;
+}
+
+int faceBefore(const Control& u, int from) {
+  return u.faces.size() > 1 ? u.faces[u.faces.size() - 2] : from;
+}
+
+double bestContinuation(const PrimitiveLibrary& lib, const Frame& f, int prev_face, int rolls,
                         int horizon, const std::function<double(const PlanarState&, int)>& score) {
-  double best = score(s, rolls);
-  for (const Control& c : lib.controls(s.face)) {
-    const int n = rolls + static_cast<int>(c.faces.size());
-    if (n > horizon || c.faces[0] == prev_face) continue;
-    const int before = c.faces.size() > 1 ? c.faces[c.faces.size() - 2] : s.face;
-    best = std::min(best, bestContinuation(lib, lib.apply(s, c), before, n, horizon, score));
+  double best = score(f.state, rolls);
+  for (const Control& u : lib.controls(f.state.face)) {
+    const int n = rolls + static_cast<int>(u.faces.size());
+    if (n > horizon || u.faces[0] == prev_face) continue;
+    best = std::min(
+        best, bestContinuation(lib, advance(f, u), faceBefore(u, f.state.face), n, horizon, score));
   }
   return best;
 }
+
 }  // namespace
+
+std::vector<double> lookaheadScores(const PrimitiveLibrary& lib, const PlanarState& s,
+                                    int prev_face, int horizon,
+                                    const std::function<double(const PlanarState&, int)>& score) {
+  const auto& controls = lib.controls(s.face);
+  std::vector<double> out(controls.size(), std::numeric_limits<double>::infinity());
+  const Frame f{s, std::cos(s.yaw), std::sin(s.yaw)};
+  for (std::size_t i = 0; i < controls.size(); ++i) {
+    const Control& u = controls[i];
+    if (u.faces[0] == prev_face) continue;
+    const int n = static_cast<int>(u.faces.size());
+    out[i] =
+        bestContinuation(lib, advance(f, u), faceBefore(u, s.face), n, std::max(horizon, n), score);
+  }
+  return out;
+}
+
+int bestControl(const std::vector<double>& scores, const std::vector<bool>& excluded) {
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(scores.size()); ++i)
+    if (!excluded[i] && scores[i] < std::numeric_limits<double>::infinity() &&
+        (best < 0 || scores[i] < scores[best]))
+      best = i;
+  return best;
+}
 
 int lookahead(const PrimitiveLibrary& lib, const PlanarState& s, int prev_face, int horizon,
               const std::vector<bool>& excluded,
               const std::function<double(const PlanarState&, int)>& score) {
-  const auto& controls = lib.controls(s.face);
-  int best = -1;
-  double best_score = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < static_cast<int>(controls.size()); ++i) {
-    const Control& c = controls[i];
-    if (excluded[i] || c.faces[0] == prev_face) continue;
-    const int n = static_cast<int>(c.faces.size());
-    const int before = n > 1 ? c.faces[n - 2] : s.face;
-    const double sc =
-        bestContinuation(lib, lib.apply(s, c), before, n, std::max(horizon, n), score);
-    if (sc < best_score) {
-      best_score = sc;
-      best = i;
-    }
-  }
-  return best;
+  return bestControl(lookaheadScores(lib, s, prev_face, horizon, score), excluded);
 }
 
 std::vector<int> faceDistances(const Tensegrity& t, const std::vector<int>& faces) {

@@ -65,10 +65,16 @@ class RollBound {
   std::vector<double> reach_;  ///< monotone envelope of dmax(0..K)
 };
 
-/// Receding-horizon primitive choice (the greedy StepDirec of Alg. 8 with a short look-ahead): of
-/// the controls from `s` not marked in `excluded` and not rolling straight back onto `prev_face`,
-/// the one that begins the control sequence of at most `horizon` rolls with the lowest
-/// score(state, rolls so far) at any control boundary. -1 when every control is excluded.
+/// Receding-horizon primitive choice (the greedy StepDirec of Alg. 8 with a short look-ahead): for
+/// each control from `s`, the lowest score(state, rolls so far) at any control boundary of the
+/// control sequences of at most `horizon` rolls it begins (+inf for a control rolling straight back
+/// onto `prev_face`). Controls compose in closed form (no trigonometry per step).
+std::vector<double> lookaheadScores(const PrimitiveLibrary& lib, const PlanarState& s,
+                                    int prev_face, int horizon,
+                                    const std::function<double(const PlanarState&, int)>& score);
+/// The control of lowest finite score not marked in `excluded` (ties: the first); -1 if none.
+int bestControl(const std::vector<double>& scores, const std::vector<bool>& excluded);
+/// bestControl(lookaheadScores(...), excluded).
 int lookahead(const PrimitiveLibrary& lib, const PlanarState& s, int prev_face, int horizon,
               const std::vector<bool>& excluded,
               const std::function<double(const PlanarState&, int)>& score);

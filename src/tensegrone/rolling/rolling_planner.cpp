@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "tensegrone/rolling/reference_search.hpp"
+#include "tensegrone/rolling/shortcut.hpp"
 #include "tensegrone/rolling/takeoff_search.hpp"
 #include "tensegrone/world/world.hpp"
 
@@ -133,7 +134,10 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
         takeoffSearch(space, p.states.back(), goal, m.settings, rng, termination);
     stage2_iterations += s2.iterations;
     if (s2.ok) {
-      finish(space, join(p, s2.path), req.surface, &r);
+      const ShortcutResult sc =
+          shortcut(space, m.bound, join(p, s2.path), goal, m.settings, termination);
+      finish(space, sc.path, req.surface, &r);
+      r.reference_expansions = sc.expansions;
       r.stage2_iterations = stage2_iterations;
       r.stopped_by = s1.stopped_by == StopReason::kNone ? StopReason::kBudget : s1.stopped_by;
       return r;
@@ -152,7 +156,10 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
         referenceSearch(space, m.bound, s1.paths[0].states.back(), goal, coarse, termination);
     r.reference_expansions = s.expansions;
     if (s.ok) {
-      finish(space, join(s1.paths[0], fromReference(m.t, s)), req.surface, &r);
+      const ShortcutResult sc = shortcut(space, m.bound, join(s1.paths[0], fromReference(m.t, s)),
+                                         goal, m.settings, termination);
+      finish(space, sc.path, req.surface, &r);
+      r.reference_expansions += sc.expansions;
       r.stage1_iterations = s1.iterations;
       r.stage2_iterations = stage2_iterations;
       return r;

@@ -199,8 +199,10 @@ class SstTree {
       if (d <= s_.delta_e) return -1e6 + rolls;
       return rolls == 0 ? 0.0 : (d - d0) / rolls;
     };
+    const std::vector<double> scores =
+        lookaheadScores(space_.library(), s, prev_face, kHorizon, score);
     for (;;) {
-      const int i = lookahead(space_.library(), s, prev_face, kHorizon, excluded, score);
+      const int i = bestControl(scores, excluded);
       if (i < 0) return nullptr;
       if (space_.apply(s, controls[i], states)) return &controls[i];
       excluded[i] = true;

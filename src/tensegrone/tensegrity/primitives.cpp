@@ -153,6 +153,8 @@ void PrimitiveLibrary::buildControls(const Tensegrity& t) {
           }
           c.displacement = x.xy;
           c.heading_change = x.yaw;
+          c.cos_heading = std::cos(x.yaw);
+          c.sin_heading = std::sin(x.yaw);
           controls_[f].push_back(c);
           return;
         }

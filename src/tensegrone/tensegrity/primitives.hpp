@@ -42,6 +42,8 @@ struct Control {
   std::vector<int> faces;            ///< the faces rolled onto, in order (the last is the end face)
   Vec2 displacement = Vec2::Zero();  ///< in the start face's frame
   double heading_change = 0.0;
+  double cos_heading = 1.0;  ///< cos and sin of heading_change (look-ahead searches compose them)
+  double sin_heading = 0.0;
   double duration_s = 0.0;
   double energy = 0.0;
   double travel = 0.0;  ///< sum of the centre's ground travel over the rolls

@@ -240,6 +240,42 @@ DistanceResult signedDistance(const Obstacle& o, const Vec3& p) {
   return detail::signedDistance(o, detail::Rotation2::of(o), p);
 }
 
+PreparedObstacle::PreparedObstacle(const Obstacle& o)
+    : o_(o), z0_(detail::zBottom(o)), z1_(detail::zTop(o)) {
+  const detail::Rotation2 r = detail::Rotation2::of(o);
+  c_ = r.c;
+  s_ = r.s;
+}
+
+DistanceResult PreparedObstacle::signedDistance(const Vec3& p) const {
+  return detail::signedDistance(o_, detail::Rotation2{c_, s_}, p);
+}
+
+// The branches of extrude() without the closest point: outside both the footprint and the z range
+// the distance is their hypotenuse, else the larger of the two.
+double PreparedObstacle::distance(const Vec3& p) const {
+  double f = 0.0;
+  switch (o_.type) {
+    case ShapeType::kSphere:
+      return (p - o_.center).norm() - o_.radius;
+    case ShapeType::kCylinder:
+      f = (p.head<2>() - o_.center.head<2>()).norm() - o_.radius;
+      break;
+    case ShapeType::kBox: {
+      const Vec2 d = p.head<2>() - o_.center.head<2>();
+      const Vec2 a = Vec2(c_ * d.x() + s_ * d.y(), -s_ * d.x() + c_ * d.y()).cwiseAbs() -
+                     0.5 * o_.size.head<2>();
+      f = (a.x() > 0.0 || a.y() > 0.0) ? a.cwiseMax(0.0).norm() : std::max(a.x(), a.y());
+      break;
+    }
+    case ShapeType::kPrism:
+      f = detail::polygonSignedDistance(o_.polygon, p.head<2>()).distance;
+      break;
+  }
+  const double dz = std::max(z0_ - p.z(), p.z() - z1_);
+  return (f > 0.0 && dz > 0.0) ? std::hypot(f, dz) : std::max(f, dz);
+}
+
 Aabb boundingBox(const Obstacle& o) {
   Aabb b;
   b.min.z() = detail::zBottom(o);

@@ -57,6 +57,7 @@ World::World(WorldSpec spec) : impl_(std::make_unique<Impl>()) {
   for (const Obstacle& o : w.spec.obstacles) {
     boxes.push_back(boundingBox(o));
     w.rotation.push_back(detail::Rotation2::of(o));
+    w.prepared.emplace_back(o);
   }
   w.index = detail::SpatialIndex(boxes, indexExtent(w.spec, boxes));
   detail::labelSurfaces(w);
@@ -144,7 +145,7 @@ double nearestObstacle(const detail::WorldState& w, const Vec3& p, double best, 
       while (!cand.empty() && cand.minBound() < std::min(ring, best)) {
         const auto [lb, k] = cand.popMin();
         if (lb >= best) continue;
-        const double d = detail::signedDistance(w.spec.obstacles[k], w.rotation[k], p).distance;
+        const double d = w.prepared[k].distance(p);
         if (d < best || (d == best && k < best_k)) {
           best = d;
           best_k = k;

@@ -14,6 +14,7 @@ namespace detail {
 struct WorldState {
   WorldSpec spec;
   std::vector<detail::Rotation2> rotation;  ///< per obstacle
+  std::vector<PreparedObstacle> prepared;   ///< per obstacle, for distance queries
   detail::SpatialIndex index;
   std::vector<Surface> surfaces;
   std::vector<SurfaceId> component;  ///< per obstacle: its top's component, or kAir

@@ -1,0 +1,154 @@
+// The shortening post-pass and the closed-form look-ahead against independent oracles: the exact
+// reference search's optimum (no valid path can beat it), every roll re-checked by the collision
+// model, and a brute-force look-ahead through the library's trigonometric apply().
+#include "tensegrone/rolling/shortcut.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <limits>
+
+#include "rolling_test_worlds.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::rolling {
+namespace {
+
+using testing::cylinder;
+
+/// The optimal face sequence with a detour (a roll onto another neighbour and back) before every
+/// fourth roll: a valid but wasteful path into the goal region (detours that collide are left out).
+RolledPath wastefulPath(const RollSpace& space, const SearchResult& optimum) {
+  RolledPath p;
+  p.states.push_back(optimum.states[0]);
+  const auto roll = [&](int face) {
+    PlanarState next;
+    if (!space.step(p.states.back(), face, &next)) return false;
+    p.states.push_back(next);
+    p.primitives.push_back(
+        toString(space.tensegrity().findRoll(p.states[p.states.size() - 2].face, face)->kind));
+    return true;
+  };
+  for (std::size_t i = 1; i < optimum.states.size(); ++i) {
+    const int from = p.states.back().face;
+    if (i % 4 == 1)
+      for (const Neighbour& nb : space.tensegrity().neighbours(from)) {
+        if (nb.face == optimum.states[i].face) continue;
+        if (roll(nb.face)) {
+          if (!roll(from)) return {};
+          break;
+        }
+      }
+    if (!roll(optimum.states[i].face)) return {};
+  }
+  return p;
+}
+
+void expectValidPath(const RollSpace& space, const RolledPath& p, const RollGoal& goal) {
+  ASSERT_EQ(p.primitives.size() + 1, p.states.size());
+  for (std::size_t i = 1; i < p.states.size(); ++i) {
+    const PlanarState& a = p.states[i - 1];
+    const PlanarState exact = space.library().apply(a, p.states[i].face);
+    EXPECT_LT((exact.xy - p.states[i].xy).norm(), 1e-12) << i;
+    EXPECT_EQ(exact.yaw, p.states[i].yaw) << i;
+    EXPECT_TRUE(space.collision().rollValid(space.pose(a), p.states[i].face)) << i;
+    const Roll* r = space.tensegrity().findRoll(a.face, p.states[i].face);
+    ASSERT_NE(r, nullptr) << i;
+    EXPECT_EQ(p.primitives[i - 1], toString(r->kind)) << i;
+  }
+  EXPECT_TRUE(goal.reached(p.states.back()));
+}
+
+TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(14, 8, 4)};
+  spec.obstacles = {cylinder(5, 4.3, 0.6), cylinder(8, 3.2, 0.5)};
+  const world::World w(spec);
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, ts);
+  const RollingCollision collision(w, t, kGround, ts.clearance);
+  const RollSpace space(t, lib, collision);
+  const RollBound bound(t, lib);
+  RollGoal goal;
+  goal.xy = Vec2(11, 4);
+  goal.tolerance = 0.5;
+  for (const FaceNodes& f : t.takeoffFaces(ts)) goal.faces.push_back(t.faceIndex(f));
+  std::sort(goal.faces.begin(), goal.faces.end());
+  const PlanarState start =
+      planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
+  RollingSettings s;
+  const SearchResult optimum = referenceSearch(space, bound, start, goal, s, Termination());
+  ASSERT_TRUE(optimum.ok);
+  const int best = static_cast<int>(optimum.states.size()) - 1;
+  const RolledPath input = wastefulPath(space, optimum);
+  ASSERT_TRUE(goal.reached(input.states.back()));
+  ASSERT_GT(input.rolls(), best + 5);  // there is something to gain
+
+  const ShortcutResult r = shortcut(space, bound, input, goal, s, Termination());
+  EXPECT_TRUE(r.improved);
+  EXPECT_LT(r.path.rolls(), input.rolls());
+  EXPECT_GE(r.path.rolls(), best);
+  EXPECT_LE(r.path.rolls(), best + 3) << "input " << input.rolls();
+  expectValidPath(space, r.path, goal);
+  EXPECT_EQ(r.path.states[0].xy, start.xy);
+
+  // Off: the input comes back unchanged.
+  s.shortcut_window = 0;
+  const ShortcutResult off = shortcut(space, bound, input, goal, s, Termination());
+  EXPECT_FALSE(off.improved);
+  EXPECT_EQ(off.path.rolls(), input.rolls());
+}
+
+TEST(Lookahead, ClosedFormMatchesTrigonometricBruteForce) {
+  const Tensegrity t(0.8, 45.0);
+  const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, TensegritySpec());
+  const Vec2 target(1.3, -0.7);
+  const auto score = [&](const PlanarState& x, int rolls) {
+    return (x.xy - target).norm() + 0.01 * rolls + 0.001 * x.face;
+  };
+  // Brute force: every control sequence through apply(state, face), roll by roll.
+  std::function<double(const PlanarState&, int, int, int)> brute =
+      [&](const PlanarState& x, int prev, int rolls, int horizon) {
+        double best = score(x, rolls);
+        for (const Control& c : lib.controls(x.face)) {
+          const int n = rolls + static_cast<int>(c.faces.size());
+          if (n > horizon || c.faces[0] == prev) continue;
+          PlanarState y = x;
+          for (int f : c.faces) y = lib.apply(y, f);
+          const int before = c.faces.size() > 1 ? c.faces[c.faces.size() - 2] : x.face;
+          best = std::min(best, brute(y, before, n, horizon));
+        }
+        return best;
+      };
+  Rng rng(3);
+  for (int trial = 0; trial < 40; ++trial) {
+    const PlanarState s{Vec2(rng.uniform(-1, 1), rng.uniform(-1, 1)), rng.uniform(-kPi, kPi),
+                        static_cast<int>(rng.uniformInt(Tensegrity::kFaces))};
+    const int prev = t.neighbours(s.face)[rng.uniformInt(3)].face;
+    const std::vector<double> got = lookaheadScores(lib, s, prev, 4, score);
+    const auto& controls = lib.controls(s.face);
+    ASSERT_EQ(got.size(), controls.size());
+    for (std::size_t i = 0; i < controls.size(); ++i) {
+      if (controls[i].faces[0] == prev) {
+        EXPECT_EQ(got[i], std::numeric_limits<double>::infinity());
+        continue;
+      }
+      PlanarState y = s;
+      for (int f : controls[i].faces) y = lib.apply(y, f);
+      const int n = static_cast<int>(controls[i].faces.size());
+      const int before = n > 1 ? controls[i].faces[n - 2] : s.face;
+      EXPECT_NEAR(got[i], brute(y, before, n, std::max(4, n)), 1e-9) << trial << " " << i;
+    }
+    std::vector<bool> excluded(controls.size(), false);
+    const int b = bestControl(got, excluded);
+    ASSERT_GE(b, 0);
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_LE(got[b], got[i]);
+    excluded[b] = true;
+    const int second = bestControl(got, excluded);
+    EXPECT_NE(second, b);
+  }
+}
+
+}  // namespace
+}  // namespace tensegrone::rolling
