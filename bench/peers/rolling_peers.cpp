@@ -13,7 +13,8 @@
 //    its end-point error and success.
 // Prints one markdown table: per world and leg, success %, median/p95 plan time (thread CPU and
 // wall), rolls, rolls / ours, and the lattice's end-point error.
-// Run: peer_rolling [time_limit_s = 1] [seeds = 20] [lattice step / L = mean roll travel]
+// Run: peer_rolling_peers [time_limit_s = 1] [seeds = 20] [lattice step / L, 0 = the mean roll
+// travel] [nosst = skip the SST peer]
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/DiscreteStateSpace.h>
@@ -610,12 +611,13 @@ struct Column {
 void printRow(const char* world, int length, const Column& col, const std::vector<Run>& ours,
               bool lattice) {
   std::vector<double> cpu, wall, rolls, ratio, error;
-  int solved = 0, planned = 0, swept_valid = 0;
+  int solved = 0, planned = 0, swept_valid = 0, only_peer = 0;
   for (std::size_t i = 0; i < col.runs.size(); ++i) {
     const Run& r = col.runs[i];
     cpu.push_back(r.cpu_ms);
     wall.push_back(r.wall_ms);
     solved += r.ok ? 1 : 0;
+    only_peer += r.ok && !ours[i].ok ? 1 : 0;
     swept_valid += r.swept_valid ? 1 : 0;
     if (!r.planned) continue;
     ++planned;
@@ -625,9 +627,10 @@ void printRow(const char* world, int length, const Column& col, const std::vecto
   }
   const double n = static_cast<double>(col.runs.size());
   const auto pct = [n](int k) { return n > 0 ? 100.0 * k / n : 0.0; };
-  std::printf("| %s %d m | %s | %zu | %.0f %% | %.1f / %.1f | %.1f / %.1f | %.0f | ", world, length,
-              col.name, col.runs.size(), pct(solved), percentile(cpu, 0.5), percentile(cpu, 0.95),
-              percentile(wall, 0.5), percentile(wall, 0.95), percentile(rolls, 0.5));
+  std::printf("| %s %d m | %s | %zu | %.0f %% (%d) | %.1f / %.1f | %.1f / %.1f | %.0f | ", world,
+              length, col.name, col.runs.size(), pct(solved), only_peer, percentile(cpu, 0.5),
+              percentile(cpu, 0.95), percentile(wall, 0.5), percentile(wall, 0.95),
+              percentile(rolls, 0.5));
   if (ratio.empty())
     std::printf("— |");
   else
@@ -644,6 +647,7 @@ struct Options {
   double time_limit_s = 1.0;
   int seeds = 20;
   double lattice_step_over_l = 0.0;  ///< 0 = the mean roll travel
+  bool sst = true;                   ///< false: ours and the lattice only ("nosst")
 };
 
 double latticeStep(const Tensegrity& t, const Options& opt) {
@@ -667,16 +671,20 @@ void runRow(bool city, int length, const Options& opt) {
     c.goal.tolerance = kTolerance;
     c.goal.faces = t.takeoffFaceIndices(spec);
     ours.push_back(runOurs(c, s));
-    SstPeer sst(c);
-    first.runs.emplace_back();
-    budget.runs.emplace_back();
-    sst.run(opt.time_limit_s, &first.runs.back(), &budget.runs.back());
+    if (opt.sst) {
+      SstPeer sst(c);
+      first.runs.emplace_back();
+      budget.runs.emplace_back();
+      sst.run(opt.time_limit_s, &first.runs.back(), &budget.runs.back());
+    }
     lattice.runs.push_back(runLattice(c, step));
   }
   const char* name = city ? "city" : "forest";
   printRow(name, length, Column{"ours (RollingPlanner)", ours}, ours, false);
-  printRow(name, length, first, ours, false);
-  printRow(name, length, budget, ours, false);
+  if (opt.sst) {
+    printRow(name, length, first, ours, false);
+    printRow(name, length, budget, ours, false);
+  }
   printRow(name, length, lattice, ours, true);
   std::fflush(stdout);
 }
@@ -689,6 +697,7 @@ int main(int argc, char** argv) {
   if (argc > 1) opt.time_limit_s = std::atof(argv[1]);
   if (argc > 2) opt.seeds = std::atoi(argv[2]);
   if (argc > 3) opt.lattice_step_over_l = std::atof(argv[3]);
+  if (argc > 4) opt.sst = std::string(argv[4]) != "nosst";
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(1);
   const tensegrone::Tensegrity t(0.8, 45.0);
@@ -697,7 +706,8 @@ int main(int argc, char** argv) {
       "Rolling peers: time limit %.3f s, seeds 1-%d, tolerance %.1f m, rod 0.8 m, apex 45°, "
       "lattice "
       "step %.4f m (%.4f L). success = the plan holds in the exact model; times: thread CPU and "
-      "wall ms over all legs; rolls (median) and rolls / ours (median (p95)) over the legs both "
+      "wall ms over all legs; (k) = legs solved that ours did not solve; rolls (median) and rolls "
+      "/ ours (median (p95)) over the legs both "
       "planned (the lattice: its lattice plan); lattice end-point error m, median / p95 over its "
       "plans\n",
       opt.time_limit_s, opt.seeds, tensegrone::bench::kTolerance, step, step / t.rodLength());
