@@ -14,7 +14,8 @@
 // Prints one markdown table: per world and leg, success %, median/p95 plan time (thread CPU and
 // wall), rolls, rolls / ours, and the lattice's end-point error.
 // Run: peer_rolling_peers [time_limit_s = 1] [seeds = 20] [lattice step / L, 0 = the mean roll
-// travel] [nosst = skip the SST peer]
+// travel] [nosst = skip the SST peer]. PEER_DEBUG=1 prints SST's tree size and the lattice's
+// error after its first rolls to stderr. Figures: docs/benchmarks.md "## Rolling peers".
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/DiscreteStateSpace.h>
