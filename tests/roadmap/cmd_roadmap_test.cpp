@@ -1,5 +1,6 @@
 // The `tensegrone roadmap` command, run as a process (TENSEGRONE_CLI).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -33,7 +34,9 @@ std::string wallScenario(const std::string& modes) {
 
 class CmdRoadmap : public ::testing::Test {
  protected:
-  fs::path dir = fs::temp_directory_path() / "tensegrone_cmd_roadmap_test";
+  // One folder per process: ctest runs these tests in parallel processes.
+  fs::path dir =
+      fs::temp_directory_path() / ("tensegrone_cmd_roadmap_test-" + std::to_string(::getpid()));
   void SetUp() override { fs::create_directories(dir); }
   void TearDown() override { fs::remove_all(dir); }
   int run(const std::string& scenario_text, const fs::path& out) {
