@@ -64,6 +64,7 @@ void runFamily(benchmark::State& state, const std::string& family) {
   state.counters["edges"] = static_cast<double>(r.edges.size());
   state.counters["paths"] = static_cast<double>(r.guide_paths.size());
   state.counters["solved"] = r.guide_paths.empty() ? 0 : 1;
+  state.counters["draws"] = r.samples;
   state.counters["search_ms"] = r.search_ms;
   state.counters["obstacles"] = static_cast<double>(c.scenario.world.obstacles.size());
 }

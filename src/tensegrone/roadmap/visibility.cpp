@@ -13,6 +13,19 @@ constexpr double kSameHeight = 1e-9;
 constexpr double kMarginReach = 2.0;
 /// The climb corridor's top lies this far above support + body radius + aerial clearance (m).
 constexpr double kCorridorSlack = 1e-3;
+/// The distance-bound grid: cell size (m), how far its exact distances look (m), and its size cap
+/// (cells; ~8 MB of floats), beyond which its cells grow.
+constexpr double kBoundCell = 0.5;
+constexpr double kBoundReach = 4.0;
+constexpr std::size_t kBoundCells = std::size_t{1} << 21;
+/// A cached bound is used for a sphere-tracing step when it frees at least this much (m); below,
+/// the exact distance is asked (it steps farther near obstacles).
+constexpr double kMinBoundStep = 0.1;
+/// Smallest sphere-tracing step (m), as World::segmentClear's.
+constexpr double kMinStep = 1e-4;
+/// Footprint checks along a roll segment try one enlarged disk over a run of check points only
+/// while the run is at most this long (m): a larger disk meets too many footprints to pay off.
+constexpr double kMaxDiskRun = 2.0;
 
 double rises(const Polyline& polyline) {
   double rise = 0.0;
@@ -49,7 +62,10 @@ Link reversed(const Link& link) {
 }
 
 ModeVisibility::ModeVisibility(const world::World& world, const RoadmapQuery& query)
-    : world_(world), query_(query), highest_surface_(world.groundHeight()) {
+    : world_(world),
+      query_(query),
+      highest_surface_(world.groundHeight()),
+      distance_bounds_(world, kBoundCell, kBoundReach, kBoundCells) {
   for (const world::Surface& s : world.surfaces())
     highest_surface_ = std::max(highest_surface_, s.height);
 }
@@ -70,40 +86,78 @@ bool ModeVisibility::horizontallyInBounds(const Vec3& p) const {
 bool ModeVisibility::airFree(const Vec3& p) const {
   const double r = airRadius();
   if (!horizontallyInBounds(p) || p.z() < world_.groundHeight() + r) return false;
-  return world_.signedDistanceUpTo(p, r, kAir) >= r;
+  return distance_bounds_.lowerBound(p) >= r || world_.signedDistanceUpTo(p, r, kAir) >= r;
 }
 
 bool ModeVisibility::surfaceFree(SurfaceId surface, const Vec3& p) const {
   if (!horizontallyInBounds(p)) return false;
   if (!world_.diskOnSurface(surface, p.head<2>(), query_.footprint_radius)) return false;
   const double r = query_.body_radius + query_.rolling_clearance;
-  return world_.signedDistanceUpTo(p, r, surface) >= r;
+  return distance_bounds_.lowerBound(p) >= r || world_.signedDistanceUpTo(p, r, surface) >= r;
 }
 
 bool ModeVisibility::free(const Vec3& p, SurfaceId label) const {
   return label == kAir ? airFree(p) : surfaceFree(label, p);
 }
 
+double ModeVisibility::corridorTop(SurfaceId support) const {
+  const double support_z = restingZ(support) - query_.centre_height;
+  return support_z + airRadius() + kCorridorSlack;
+}
+
 bool ModeVisibility::rollVisible(SurfaceId surface, const Vec3& a, const Vec3& b) const {
-  if (std::abs(a.z() - b.z()) > kSameHeight) return false;
-  if (!world_.segmentClear(a, b, query_.body_radius + query_.rolling_clearance, surface)) {
-    return false;
-  }
+  if (!segmentClear(a, b, query_.body_radius + query_.rolling_clearance, surface)) return false;
   // The footprint disk stays supported along the segment: checked at steps of at most half the
   // footprint radius (the endpoints are supported already).
   const double step = std::max(0.5 * query_.footprint_radius, 1e-3);
   const int n = static_cast<int>(std::ceil((b - a).norm() / step));
-  for (int i = 1; i < n; ++i) {
-    const Vec3 p = a + (b - a) * (static_cast<double>(i) / n);
-    if (!world_.diskOnSurface(surface, p.head<2>(), query_.footprint_radius)) return false;
+  return footprintsSupported(surface, a, (b - a) / n, 1, n - 1);
+}
+
+// The footprint disks at check points a + i * step, lo <= i <= hi, all lie on the surface. A disk
+// enlarged by half the run, at the run's middle, holds them all when it lies on the surface
+// itself; otherwise the run is halved, down to single points (the same answer as testing each).
+bool ModeVisibility::footprintsSupported(SurfaceId surface, const Vec3& a, const Vec3& step, int lo,
+                                         int hi) const {
+  if (lo > hi) return true;
+  const double half_run = 0.5 * (hi - lo) * step.norm();
+  if (half_run <= kMaxDiskRun) {
+    const Vec3 middle = a + step * (0.5 * (lo + hi));
+    if (world_.diskOnSurface(surface, middle.head<2>(), query_.footprint_radius + half_run)) {
+      return true;
+    }
+    if (lo == hi) return false;
   }
-  return true;
+  const int m = lo + (hi - lo) / 2;
+  return footprintsSupported(surface, a, step, lo, m) &&
+         footprintsSupported(surface, a, step, m + 1, hi);
+}
+
+// Sphere tracing (as World::segmentClear): a ball around a clear point, of radius its distance
+// minus the clearance, is clear; the next point is that far along. The cached lower bound gives
+// such a ball without an exact query wherever it is large enough.
+bool ModeVisibility::segmentClear(const Vec3& a, const Vec3& b, double clearance,
+                                  SurfaceId ignore) const {
+  const double length = (b - a).norm();
+  const Vec3 dir = length > 0.0 ? Vec3((b - a) / length) : Vec3::Zero();
+  double t = 0.0;
+  for (;;) {
+    const Vec3 p = a + t * dir;
+    double free = distance_bounds_.lowerBound(p) - clearance;
+    if (free < kMinBoundStep) {
+      const double d = world_.signedDistanceUpTo(p, clearance + (length - t), ignore);
+      if (d < clearance) return false;
+      free = std::max(d - clearance, kMinStep);
+    }
+    if (t + free >= length) return true;
+    t += free;
+  }
 }
 
 bool ModeVisibility::airSegmentClear(const Vec3& a, const Vec3& b) const {
   const double r = airRadius();
   if (std::min(a.z(), b.z()) < world_.groundHeight() + r) return false;
-  return world_.segmentClear(a, b, r, kAir);
+  return segmentClear(a, b, r, kAir);
 }
 
 // A takeoff link: a vertical climb above the resting point (the sphere may touch only its support
@@ -111,40 +165,63 @@ bool ModeVisibility::airSegmentClear(const Vec3& a, const Vec3& b) const {
 // Above the support's footprint its nearest point is straight below, so the climb ignores it: the
 // climb keeps the clearance from it by rising. The corridor ends kCorridorSlack above that height,
 // so that the flight from there is clear of the support by more than the clearance, not just equal.
-std::optional<Link> ModeVisibility::takeoff(const Vec3& s, SurfaceId support,
-                                            const Vec3& air) const {
-  const double support_z = restingZ(support) - query_.centre_height;
-  const double corridor_top = support_z + airRadius() + kCorridorSlack;
-  const Vec3 climbed(s.x(), s.y(), std::max(air.z(), corridor_top));
+std::optional<Link> ModeVisibility::takeoffShape(const Vec3& s, SurfaceId support,
+                                                 const Vec3& air) const {
+  const Vec3 climbed(s.x(), s.y(), std::max(air.z(), corridorTop(support)));
   if (climbed.z() > world_.bounds().max.z() - query_.body_radius) return std::nullopt;
-  const Vec3 lifted(s.x(), s.y(), corridor_top);
-  if (!world_.segmentClear(s, lifted, query_.body_radius, support)) return std::nullopt;
-  if (climbed.z() > lifted.z() && !world_.segmentClear(lifted, climbed, airRadius(), support)) {
-    return std::nullopt;
-  }
   Link link{LinkKind::kTakeoff, {s, climbed}};
-  if ((air - climbed).norm() > kSameHeight) {
-    if (!airSegmentClear(climbed, air)) return std::nullopt;
-    link.polyline.push_back(air);
-  }
+  if ((air - climbed).norm() > kSameHeight) link.polyline.push_back(air);
   return link;
+}
+
+// The flight is tested first: it is the longest part and the likeliest to be blocked.
+bool ModeVisibility::takeoffClear(const Link& shape, SurfaceId support) const {
+  const Vec3& s = shape.polyline[0];
+  const Vec3& climbed = shape.polyline[1];
+  if (shape.polyline.size() > 2 && !airSegmentClear(climbed, shape.polyline[2])) return false;
+  const Vec3 lifted(s.x(), s.y(), corridorTop(support));
+  if (!segmentClear(s, lifted, query_.body_radius, support)) return false;
+  return climbed.z() <= lifted.z() || segmentClear(lifted, climbed, airRadius(), support);
+}
+
+std::optional<Link> ModeVisibility::linkShape(const Vec3& a, SurfaceId la, const Vec3& b,
+                                              SurfaceId lb) const {
+  if (la == kAir && lb == kAir) {
+    if (!query_.can_fly) return std::nullopt;
+    return Link{LinkKind::kFly, {a, b}};
+  }
+  if (la != kAir && lb != kAir) {
+    if (!query_.can_roll || la != lb || std::abs(a.z() - b.z()) > kSameHeight) return std::nullopt;
+    return Link{LinkKind::kRoll, {a, b}};
+  }
+  if (!query_.can_fly) return std::nullopt;
+  if (lb == kAir) return takeoffShape(a, la, b);
+  const auto up = takeoffShape(b, lb, a);
+  if (!up) return std::nullopt;
+  return reversed(*up);
+}
+
+bool ModeVisibility::clear(const Link& shape, SurfaceId la, SurfaceId lb) const {
+  const Vec3& a = shape.polyline.front();
+  const Vec3& b = shape.polyline.back();
+  switch (shape.kind) {
+    case LinkKind::kFly:
+      return airSegmentClear(a, b);
+    case LinkKind::kRoll:
+      return rollVisible(la, a, b);
+    case LinkKind::kTakeoff:
+      return takeoffClear(shape, la);
+    case LinkKind::kLanding:
+      return takeoffClear(reversed(shape), lb);
+  }
+  return false;
 }
 
 std::optional<Link> ModeVisibility::link(const Vec3& a, SurfaceId la, const Vec3& b,
                                          SurfaceId lb) const {
-  if (la == kAir && lb == kAir) {
-    if (!query_.can_fly || !airSegmentClear(a, b)) return std::nullopt;
-    return Link{LinkKind::kFly, {a, b}};
-  }
-  if (la != kAir && lb != kAir) {
-    if (!query_.can_roll || la != lb || !rollVisible(la, a, b)) return std::nullopt;
-    return Link{LinkKind::kRoll, {a, b}};
-  }
-  if (!query_.can_fly) return std::nullopt;
-  if (lb == kAir) return takeoff(a, la, b);
-  const auto up = takeoff(b, lb, a);
-  if (!up) return std::nullopt;
-  return reversed(*up);
+  auto shape = linkShape(a, la, b, lb);
+  if (!shape || !clear(*shape, la, lb)) return std::nullopt;
+  return shape;
 }
 
 double ModeVisibility::deformationMargin(const Vec3& p) const {
@@ -152,6 +229,10 @@ double ModeVisibility::deformationMargin(const Vec3& p) const {
   const double to_bounds = std::min((p - b.min).minCoeff(), (b.max - p).minCoeff());
   if (to_bounds < 0.0) return -1.0;
   const double r = query_.body_radius;
+  // Clear of every obstacle by the cached bound: free whatever lies below, and so is every point
+  // within the bound's excess over the radius.
+  const double bound = distance_bounds_.lowerBound(p) - r;
+  if (bound >= kMinBoundStep) return std::min(bound, to_bounds);
   const double look = r + kMarginReach;
   const SurfaceId below =
       world_.surfaceAt(Vec3(p.x(), p.y(), p.z() - 0.5 * airRadius()), 0.5 * airRadius());

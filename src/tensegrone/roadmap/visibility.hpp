@@ -6,6 +6,7 @@
 
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/roadmap/distance_bounds.hpp"
 #include "tensegrone/roadmap/roadmap.hpp"
 
 namespace tensegrone::roadmap {
@@ -44,6 +45,11 @@ class ModeVisibility {
   bool free(const Vec3& p, SurfaceId label) const;
   /// The link from (a, la) to (b, lb) when the robot can travel it, else nothing.
   std::optional<Link> link(const Vec3& a, SurfaceId la, const Vec3& b, SurfaceId lb) const;
+  /// The shape the link from (a, la) to (b, lb) would have (kind and polyline), when the robot's
+  /// modes and the labels allow one, without any clearance test: link() is this plus clear().
+  std::optional<Link> linkShape(const Vec3& a, SurfaceId la, const Vec3& b, SurfaceId lb) const;
+  /// The clearance tests of a shape from linkShape() between (a, la) and (b, lb).
+  bool clear(const Link& shape, SurfaceId la, SurfaceId lb) const;
   /// The point test of the UVD check lines (Alg. 4), looser than a link: the body sphere inside the
   /// bounds and clear of obstacles, ignoring a surface right below it (within the climb corridor).
   /// A free-space margin as uvdDeformable wants it (negative when not free).
@@ -55,13 +61,22 @@ class ModeVisibility {
 
  private:
   bool horizontallyInBounds(const Vec3& p) const;
+  /// Top of the climb corridor above a resting point on `support`.
+  double corridorTop(SurfaceId support) const;
   bool rollVisible(SurfaceId surface, const Vec3& a, const Vec3& b) const;
+  bool footprintsSupported(SurfaceId surface, const Vec3& a, const Vec3& step, int lo,
+                           int hi) const;
   bool airSegmentClear(const Vec3& a, const Vec3& b) const;
-  std::optional<Link> takeoff(const Vec3& s, SurfaceId support, const Vec3& air) const;
+  /// The test of World::segmentClear (sphere tracing, exact up to 1e-4 m of the clearance), with
+  /// the cached lower bounds taking the steps wherever they suffice.
+  bool segmentClear(const Vec3& a, const Vec3& b, double clearance, SurfaceId ignore) const;
+  std::optional<Link> takeoffShape(const Vec3& s, SurfaceId support, const Vec3& air) const;
+  bool takeoffClear(const Link& shape, SurfaceId support) const;
 
   const world::World& world_;
   const RoadmapQuery& query_;
   double highest_surface_ = 0.0;  ///< no surface lies higher
+  DistanceBounds distance_bounds_;
 };
 
 }  // namespace tensegrone::roadmap

@@ -1,16 +1,19 @@
 #include "tensegrone/roadmap/visibility_roadmap.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <nanoflann.hpp>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
 
 #include "tensegrone/roadmap/sampler.hpp"
 #include "tensegrone/roadmap/uvd.hpp"
+#include "tensegrone/world/world.hpp"
 
 namespace tensegrone::roadmap {
 namespace {
@@ -65,6 +68,27 @@ class GuardIndex {
   std::size_t indexed_ = 0;
 };
 
+/// Connected components of the roadmap (guards joined through bridges), by union-find.
+class Components {
+ public:
+  void add() { parent_.push_back(static_cast<int>(parent_.size())); }
+  int find(int n) {
+    while (parent_[n] != n) n = parent_[n] = parent_[parent_[n]];
+    return n;
+  }
+  /// Joins the components of a and b; true when they were apart.
+  bool join(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return false;
+    parent_[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+
+ private:
+  std::vector<int> parent_;
+};
+
 /// A guard the sample sees, with the link from the sample to it.
 struct VisibleGuard {
   int node = 0;
@@ -97,22 +121,43 @@ class RoadmapBuilder {
   void addGuard(const Vec3& position, SurfaceId label) {
     guards_.push_back(addNode(position, label, NodeKind::kGuard));
     index_.add(position);
+    progressed_ = true;
   }
 
+  /// True when a guard was added or two components were joined since the last call (the
+  /// stopping rule's notion of progress).
+  bool progressed() { return std::exchange(progressed_, false); }
+  /// The start (node 0) and the goal (node 1) lie in one component.
+  bool startMeetsGoal() { return components_.find(0) == components_.find(1); }
+
   // Alg. 2 (visual node determination) for one sample, then Alg. 3 for a bridge candidate.
+  // Links are tested lazily, with the same outcome as testing every guard first: the nearest
+  // same-space guard the sample sees is found first (none: the sample is a guard, whatever else it
+  // sees); then each other guard in reach, nearest first, is offered as a bridge partner, and its
+  // link is tested only when the bridge update would keep the candidate.
   void process(const LabeledSample& q) {
-    const std::vector<VisibleGuard> visible = visibleGuards(q);
-    const auto same = std::find_if(visible.begin(), visible.end(), [&](const VisibleGuard& g) {
-      return nodes_[g.node].label == q.label;
-    });
-    if (same == visible.end()) {
+    const auto near = index_.within(q.position, settings_.visibility_radius);
+    std::optional<VisibleGuard> same;
+    for (const auto& [i, d2] : near) {
+      const RoadmapNode& g = nodes_[guards_[i]];
+      if (g.label != q.label) continue;
+      auto link = visibility_.link(q.position, q.label, g.position, g.label);
+      if (!link) continue;
+      same = VisibleGuard{guards_[i], std::sqrt(d2), std::move(*link)};
+      break;
+    }
+    if (!same) {
       addGuard(q.position, q.label);
       return;
     }
-    if (visible.size() < 2) return;
     int q_node = -1;
-    for (const VisibleGuard& other : visible) {
-      if (other.node != same->node) updateBridge(q, *same, other, q_node);
+    for (const auto& [i, d2] : near) {
+      const int node = guards_[i];
+      if (node == same->node) continue;
+      const RoadmapNode& g = nodes_[node];
+      auto shape = visibility_.linkShape(q.position, q.label, g.position, g.label);
+      if (shape)
+        updateBridge(q, *same, VisibleGuard{node, std::sqrt(d2), std::move(*shape)}, q_node);
     }
   }
 
@@ -121,23 +166,17 @@ class RoadmapBuilder {
  private:
   int addNode(const Vec3& position, SurfaceId label, NodeKind kind) {
     nodes_.push_back({position, label, kind});
+    components_.add();
     return static_cast<int>(nodes_.size() - 1);
   }
 
-  // Guards within the visibility radius that the sample can travel to, nearest first.
-  std::vector<VisibleGuard> visibleGuards(const LabeledSample& q) const {
-    std::vector<VisibleGuard> visible;
-    for (const auto& [i, d2] : index_.within(q.position, settings_.visibility_radius)) {
-      const int node = guards_[i];
-      auto link = visibility_.link(q.position, q.label, nodes_[node].position, nodes_[node].label);
-      if (link) visible.push_back({node, std::sqrt(d2), std::move(*link)});
-    }
-    return visible;
-  }
-
-  // Alg. 3 (bridge node update) for the pair (nearest same-space guard, other guard).
+  // Alg. 3 (bridge node update) for the pair (nearest same-space guard, other guard); `other`
+  // holds the shape of the link to the other guard, tested only when the candidate is kept.
   void updateBridge(const LabeledSample& q, const VisibleGuard& same, const VisibleGuard& other,
                     int& q_node) {
+    const auto seen = [&] {
+      return visibility_.clear(other.link, q.label, nodes_[other.node].label);
+    };
     BridgeRecord candidate;
     candidate.a = std::min(same.node, other.node);
     candidate.b = std::max(same.node, other.node);
@@ -152,13 +191,15 @@ class RoadmapBuilder {
       BridgeRecord& existing = records_[r];
       if (nodes_[existing.node].label != q.label) continue;  // Alg. 4, line 2: not the same type
       if (!deformable(candidate.path, existing.path)) continue;
-      if (candidate.length < existing.length) {  // Alg. 3, lines 10-11: keep the shorter bridge
+      if (candidate.length < existing.length && seen()) {  // Alg. 3, l. 10-11: the shorter stays
         candidate.node = nodeOf(q, q_node);
         existing = candidate;
       }
       return;
     }
+    if (!seen()) return;
     candidate.node = nodeOf(q, q_node);
+    if (components_.join(candidate.a, candidate.b)) progressed_ = true;
     shared.push_back(static_cast<int>(records_.size()));
     records_.push_back(std::move(candidate));
   }
@@ -180,6 +221,8 @@ class RoadmapBuilder {
   std::vector<int> guards_;  ///< node index of each point of cloud_
   std::vector<BridgeRecord> records_;
   std::map<std::pair<int, int>, std::vector<int>> bridges_by_pair_;
+  Components components_;
+  bool progressed_ = false;
 };
 
 RoadmapEdge makeEdge(int a, int b, const Link& link, const EnergyModel& energy) {
@@ -222,7 +265,22 @@ const char* stoppedBy(StopReason reason) {
   return reason == StopReason::kStopRequested ? "stop" : "deadline";
 }
 
+/// The stopping rule of visibility PRMs (Simeon et al.): M = stall_draws consecutive draws that
+/// added no guard and joined no two components say the spaces are covered and connected about as
+/// well as more draws would make them; it applies after min_samples draws.
+bool stalls(const RoadmapSettings& settings, int draws, int stalled) {
+  return settings.stall_draws > 0 && draws >= settings.min_samples &&
+         stalled >= settings.stall_draws;
+}
+
 }  // namespace
+
+int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds) {
+  const double volume = (bounds.max - bounds.min).prod();
+  const double scaled = std::ceil(std::max(0.0, settings.samples_per_m3) * volume);
+  const double wanted = std::max(static_cast<double>(settings.min_samples), scaled);
+  return static_cast<int>(std::min(wanted, static_cast<double>(settings.max_samples)));
+}
 
 // Alg. 5 (probabilistic roadmap), sampling by Alg. 1.
 Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSettings& settings,
@@ -233,17 +291,24 @@ Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSe
   builder.addGuard(query.goal, query.goal_surface);
   const Termination t_max = Termination::afterSeconds(settings.max_time_s);
   const LabeledSampler sampler(visibility, settings.theta_local);
+  const int budget = sampleBudget(settings, visibility.world().bounds());
   std::vector<LabeledSample> samples;
   int draws = 0;
+  int stalled = 0;  // consecutive draws without progress
   std::string stopped_by = "budget";
-  for (; draws < settings.max_samples; ++draws) {
+  for (; draws < budget; ++draws) {
     if (termination.expired() || t_max.expired()) {
       stopped_by = stoppedBy(termination.expired() ? termination.reason() : t_max.reason());
+      break;
+    }
+    if (stalls(settings, draws, stalled) && builder.startMeetsGoal()) {
+      stopped_by = "stall";
       break;
     }
     samples.clear();
     sampler.draw(rng, samples);
     for (const LabeledSample& q : samples) builder.process(q);
+    stalled = builder.progressed() ? 0 : stalled + 1;
   }
   Roadmap roadmap = builder.finish();
   roadmap.samples = draws;
