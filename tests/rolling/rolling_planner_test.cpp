@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "rolling_test_worlds.hpp"
 #include "tensegrone/rolling/collision.hpp"
 #include "tensegrone/world/world.hpp"
@@ -136,6 +138,46 @@ TEST(RollingPlanner, EnclosedGoalAndReferenceByName) {
   settings.planner = "nonsense";
   const RollResult bad = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
   EXPECT_FALSE(bad.ok);
+}
+
+// A wall of posts across the leg with one gap off the straight line: with a stage 1 too short to
+// get through, the windowed search along the guide (which goes through the gap) still plans the
+// leg; without the fallback, or with a guide that ignores the gap, the plan fails.
+TEST(RollingPlanner, GuideFallbackThroughAGap) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(12, 12, 4)};
+  for (double y = 0.4; y < 12.0; y += 0.8)
+    if (std::abs(y - 9.2) > 1.0) spec.obstacles.push_back(cylinder(6.0, y, 0.4));
+  const world::World w(spec);
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  RollingSettings settings;
+  settings.sst_iterations = 2;
+  RollRequest req;
+  req.start = t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(3, 4), 0.0);
+  req.goal = Vec2(9, 4);
+  req.final_faces = t.takeoffFaces(ts);
+  req.guide = {Vec3(5.0, 9.2, 0), Vec3(7.0, 9.2, 0)};
+  Rng rng(5);
+  const RollResult r = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
+  ASSERT_TRUE(r.ok) << r.reason;
+  expectValidSteps(w, t, r, ts.clearance);
+  const Pose& end = r.steps.back().pose;
+  EXPECT_LE((end.center.head<2>() - req.goal).norm(), req.tolerance);
+  EXPECT_TRUE(end.face == (FaceNodes{0, 9, 10}) || end.face == (FaceNodes{7, 9, 11}));
+  bool through_gap = false;
+  for (const RolledStep& st : r.steps)
+    through_gap = through_gap || (std::abs(st.pose.center.x() - 6.0) < 0.3 &&
+                                  std::abs(st.pose.center.y() - 9.2) < 1.2);
+  EXPECT_TRUE(through_gap);
+
+  RollRequest straight = req;
+  straight.guide.clear();
+  EXPECT_FALSE(RollingPlanner(w, t, ts, settings).plan(straight, rng, Termination()).ok);
+  settings.guide_fallback_spacing = 0.0;
+  const RollResult off = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
+  EXPECT_FALSE(off.ok);
+  EXPECT_EQ(off.reason, "goal enclosed");
 }
 
 }  // namespace

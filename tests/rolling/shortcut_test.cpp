@@ -150,5 +150,16 @@ TEST(Lookahead, ClosedFormMatchesTrigonometricBruteForce) {
   }
 }
 
+TEST(Shortcut, WaypointsAlongAPolyline) {
+  const std::vector<Vec2> l{Vec2(0, 0), Vec2(3, 0), Vec2(3, 2)};
+  const std::vector<Vec2> w = waypointsAlong(l, 1.0);
+  const std::vector<Vec2> expected{Vec2(1, 0), Vec2(2, 0), Vec2(3, 0), Vec2(3, 1)};
+  ASSERT_EQ(w.size(), expected.size());
+  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_LT((w[i] - expected[i]).norm(), 1e-12) << i;
+  // A last waypoint within half a spacing of the end is dropped (the goal follows).
+  EXPECT_EQ(waypointsAlong(l, 1.2).size(), 3u);  // 1.2, 2.4, 3.6; 4.8 is 0.2 from the end
+  EXPECT_TRUE(waypointsAlong({Vec2(0, 0), Vec2(0.5, 0)}, 1.0).empty());
+}
+
 }  // namespace
 }  // namespace tensegrone::rolling

@@ -122,8 +122,20 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   const SstResult s1 = sst(space, start, region, guide, box, m.settings, rng, termination);
   r.stage1_iterations = s1.iterations;
   if (!s1.ok) {
+    // Fallback (an addition to the paper): windowed exact search along the guide.
+    if (m.settings.guide_fallback_spacing > 0.0 && s1.stopped_by == StopReason::kBudget) {
+      const WindowedResult w = windowedSearch(
+          space, m.bound, start, waypointsAlong(guide, m.settings.guide_fallback_spacing),
+          m.settings.guide_fallback_radius, goal, m.settings, termination, 2);
+      r.reference_expansions = w.expansions;
+      if (w.ok) {
+        finish(space, w.path, req.surface, &r);
+        return r;
+      }
+    }
     RollResult f = fail("goal enclosed", s1.stopped_by);
     f.stage1_iterations = s1.iterations;
+    f.reference_expansions = r.reference_expansions;
     return f;
   }
   // Stage 2 from stage 1's cheapest ends, in order, until one reaches a required face.

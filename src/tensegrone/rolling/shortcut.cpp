@@ -13,6 +13,41 @@ void append(const Tensegrity& t, const std::vector<PlanarState>& states, RolledP
 
 }  // namespace
 
+WindowedResult windowedSearch(const RollSpace& space, const RollBound& bound,
+                              const PlanarState& start, const std::vector<Vec2>& waypoints,
+                              double radius, const RollGoal& goal, const RollingSettings& settings,
+                              const Termination& termination, int max_skips, int max_rolls) {
+  WindowedResult r;
+  RollingSettings s = settings;
+  s.reference_resolution_m = settings.shortcut_resolution_m;
+  s.reference_resolution_deg = settings.shortcut_resolution_deg;
+  s.reference_max_expansions = settings.shortcut_max_expansions;
+  r.path.states.push_back(start);
+  int skipped = 0;
+  for (std::size_t k = 0; k <= waypoints.size(); ++k) {
+    const bool last = k == waypoints.size();
+    RollGoal sub = goal;
+    if (!last) {
+      sub.xy = waypoints[k];
+      sub.tolerance = radius;
+      sub.faces.clear();
+    }
+    const SearchResult w = referenceSearch(space, bound, r.path.states.back(), sub, s, termination);
+    r.expansions += w.expansions;
+    if (!w.ok) {
+      if (last || ++skipped > max_skips || w.stopped_by == StopReason::kDeadline ||
+          w.stopped_by == StopReason::kStopRequested)
+        return r;
+      continue;
+    }
+    skipped = 0;
+    append(space.tensegrity(), w.states, &r.path);
+    if (max_rolls > 0 && r.path.rolls() >= max_rolls) return r;
+  }
+  r.ok = true;
+  return r;
+}
+
 ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const RolledPath& path,
                         const RollGoal& goal, const RollingSettings& settings,
                         const Termination& termination) {
@@ -21,30 +56,33 @@ ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const Ro
   const int n = path.rolls();
   const int window = settings.shortcut_window;
   if (window <= 0 || n <= 1) return r;
-  RollingSettings s = settings;
-  s.reference_resolution_m = settings.shortcut_resolution_m;
-  s.reference_resolution_deg = settings.shortcut_resolution_deg;
-  s.reference_max_expansions = settings.shortcut_max_expansions;
-  RolledPath out;
-  out.states.push_back(path.states[0]);
-  for (int end = window;; end += window) {
-    const bool last = end >= n;
-    RollGoal sub = goal;
-    if (!last) {
-      sub.xy = path.states[end].xy;
-      sub.tolerance = settings.shortcut_radius;
-      sub.faces.clear();
-    }
-    const SearchResult w = referenceSearch(space, bound, out.states.back(), sub, s, termination);
-    r.expansions += w.expansions;
-    if (!w.ok) return r;
-    append(space.tensegrity(), w.states, &out);
-    if (out.rolls() >= n) return r;  // no shorter already
-    if (last) break;
+  std::vector<Vec2> waypoints;
+  for (int end = window; end < n; end += window) waypoints.push_back(path.states[end].xy);
+  const WindowedResult w =
+      windowedSearch(space, bound, path.states[0], waypoints, settings.shortcut_radius, goal,
+                     settings, termination, 0, n);
+  r.expansions = w.expansions;
+  if (w.ok && w.path.rolls() < n) {
+    r.improved = true;
+    r.path = w.path;
   }
-  r.improved = true;
-  r.path = std::move(out);
   return r;
+}
+
+std::vector<Vec2> waypointsAlong(const std::vector<Vec2>& polyline, double spacing) {
+  std::vector<Vec2> out;
+  double next = spacing;  // arc length of the next waypoint
+  double at = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    const Vec2 d = polyline[i] - polyline[i - 1];
+    const double len = d.norm();
+    for (; next < at + len; next += spacing)
+      out.push_back(polyline[i - 1] + d * ((next - at) / len));
+    at += len;
+  }
+  // The last waypoint too close to the polyline's end adds nothing: the goal follows.
+  if (!out.empty() && (out.back() - polyline.back()).norm() < 0.5 * spacing) out.pop_back();
+  return out;
 }
 
 }  // namespace tensegrone::rolling

@@ -1,9 +1,11 @@
 #pragma once
-// A post-pass that shortens a rolled path (an addition to the paper's two stages): the path is cut
-// into windows of `shortcut_window` rolls, and the exact best-first search (reference_search.hpp)
-// re-plans each window from where the new path stands to within `shortcut_radius` of the old
-// path's window end (the last window: to the goal, on a required face). Every roll of the new path
-// is checked like any other; the new path replaces the old one only when it has fewer rolls.
+// Windowed exact re-planning (an addition to the paper's two stages): the exact best-first search
+// (reference_search.hpp) plans from waypoint to waypoint, each time to within a radius of the next
+// one and at the end into the goal (on a required face). Two uses: the post-pass that shortens a
+// rolled path (waypoints every `shortcut_window` rolls of it; the result replaces the path only
+// when it has fewer rolls), and the fallback along the guide polyline when stage 1 finds nothing.
+#include <vector>
+
 #include "tensegrone/core/settings.hpp"
 #include "tensegrone/core/termination.hpp"
 #include "tensegrone/rolling/reference_search.hpp"
@@ -11,16 +13,34 @@
 
 namespace tensegrone::rolling {
 
-struct ShortcutResult {
-  RolledPath path;  ///< the shorter path, or the input when no shorter one was found
-  bool improved = false;
+struct WindowedResult {
+  bool ok = false;
+  RolledPath path;
   long expansions = 0;  ///< of all window searches
 };
 
-/// @pre path starts at a valid state and ends in `goal`. Within each window search's
-/// settings.shortcut_max_expansions; stops (keeping the input) when `termination` expires.
+/// From `start` through the waypoints (each reached within `radius`; an unreachable waypoint is
+/// skipped, at most `max_skips` in a row) into `goal`. Each window search merges states at
+/// settings.shortcut_resolution_m x shortcut_resolution_deg within
+/// settings.shortcut_max_expansions; `max_rolls` > 0 gives up once the path has that many rolls.
+WindowedResult windowedSearch(const RollSpace& space, const RollBound& bound,
+                              const PlanarState& start, const std::vector<Vec2>& waypoints,
+                              double radius, const RollGoal& goal, const RollingSettings& settings,
+                              const Termination& termination, int max_skips = 0, int max_rolls = 0);
+
+struct ShortcutResult {
+  RolledPath path;  ///< the shorter path, or the input when no shorter one was found
+  bool improved = false;
+  long expansions = 0;
+};
+
+/// The post-pass. @pre path starts at a valid state and ends in `goal`.
 ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const RolledPath& path,
                         const RollGoal& goal, const RollingSettings& settings,
                         const Termination& termination);
+
+/// Waypoints every `spacing` m of arc length along the polyline (its first point excluded, its last
+/// point excluded: the goal follows).
+std::vector<Vec2> waypointsAlong(const std::vector<Vec2>& polyline, double spacing);
 
 }  // namespace tensegrone::rolling
