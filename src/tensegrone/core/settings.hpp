@@ -8,7 +8,10 @@ namespace tensegrone {
 
 /// Roadmap (paper Sec. 3, Alg. 1-5).
 struct RoadmapSettings {
-  int max_samples = 1500;           ///< N_max: samples drawn at most
+  int max_samples = 60000;       ///< N_max: the explicit cap on sampler draws
+  double samples_per_m3 = 0.12;  ///< budget: draws per m^3 of the bounds (at most N_max)
+  int min_samples = 600;         ///< draws made at least (budget floor; before the stall rule)
+  int stall_draws = 60;  ///< M: stop after M draws without a new guard or joined components
   double max_time_s = 0.5;          ///< t_max: safety net on top of the sample budget
   double visibility_radius = 12.0;  ///< delta: guards farther than this are not seen
   double theta_local = 1.0;         ///< a sample this close to a rollable top is projected onto it
@@ -18,6 +21,9 @@ struct RoadmapSettings {
   template <class F>
   void visit(F&& f) {
     f("max_samples", max_samples);
+    f("samples_per_m3", samples_per_m3);
+    f("min_samples", min_samples);
+    f("stall_draws", stall_draws);
     f("max_time_s", max_time_s);
     f("visibility_radius", visibility_radius);
     f("theta_local", theta_local);
