@@ -133,7 +133,9 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
         return r;
       }
     }
-    RollResult f = fail("goal enclosed", s1.stopped_by);
+    // The deadline may have run out during the fallback.
+    RollResult f =
+        fail("goal enclosed", termination.expired() ? termination.reason() : s1.stopped_by);
     f.stage1_iterations = s1.iterations;
     f.reference_expansions = r.reference_expansions;
     return f;
