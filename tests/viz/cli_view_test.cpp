@@ -27,7 +27,9 @@ class ViewCommand : public ::testing::Test {
   void SetUp() override {
     if (!fs::exists(TENSEGRONE_CLI))
       GTEST_SKIP() << "the CLI " << TENSEGRONE_CLI << " is not built (build target tensegrone_cli)";
-    dir_ = fs::path(TENSEGRONE_CLI).parent_path().parent_path() / "viz-artifacts" / "cli";
+    // One folder per test: ctest runs the tests of this fixture in parallel processes.
+    dir_ = fs::path(TENSEGRONE_CLI).parent_path().parent_path() / "viz-artifacts" / "cli" /
+           testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
