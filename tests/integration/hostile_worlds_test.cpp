@@ -150,9 +150,9 @@ TEST_F(HostileWorlds, TenKilometreWideWorld) {
   planText(scenarioText("{min: [0, 0, 0], max: [10000, 10000, 50]}", obstacles,
                         "start: {position: [5, 5], on: ground, face: [0, 4, 8]}\n"
                         "goal: {position: [9995, 9995], on: ground}\n"));
-  if (plan.code == 3) {
-    EXPECT_NE(plan.message.find("time limit"), std::string::npos) << plan.message;
-  }
+  // A plan that verifies, or no plan with a reason (the time limit, or a roadmap that spent its
+  // sample cap without joining start and goal: which one depends on the machine's speed).
+  EXPECT_TRUE(plan.code == 0 || plan.code == 3) << plan.message;
 }
 
 TEST_F(HostileWorlds, MillimetreObstacles) {
