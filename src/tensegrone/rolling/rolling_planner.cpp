@@ -122,8 +122,10 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   const SstResult s1 = sst(space, start, region, guide, box, m.settings, rng, termination);
   r.stage1_iterations = s1.iterations;
   if (!s1.ok) {
-    // Fallback (an addition to the paper): windowed exact search along the guide.
-    if (m.settings.guide_fallback_spacing > 0.0 && s1.stopped_by == StopReason::kBudget) {
+    // Fallback (an addition to the paper): windowed exact search along the guide, when there is
+    // one (along the straight segment it costs ~100 ms per city leg and rarely helps).
+    if (m.settings.guide_fallback_spacing > 0.0 && !req.guide.empty() &&
+        s1.stopped_by == StopReason::kBudget) {
       const WindowedResult w = windowedSearch(
           space, m.bound, start, waypointsAlong(guide, m.settings.guide_fallback_spacing),
           m.settings.guide_fallback_radius, goal, m.settings, termination, 2);
