@@ -9,6 +9,7 @@
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/roadmap/query.hpp"
 #include "tensegrone/roadmap/visibility.hpp"
+#include "tensegrone/roadmap/visibility_roadmap.hpp"
 #include "worlds.hpp"
 
 namespace tensegrone::roadmap {
@@ -311,6 +312,36 @@ TEST_F(Wall, ABudgetOfZeroSamplesStopsAtOnceAndAnExpiredDeadlineSaysSo) {
   const Roadmap cut = buildRoadmap(world, query, RoadmapSettings{}, rng, expired);
   EXPECT_EQ(cut.samples, 0);
   EXPECT_EQ(cut.stopped_by, "deadline");
+}
+
+// The budget: samples_per_m3 per cubic metre of the bounds, between min_samples and max_samples.
+TEST(SampleBudget, GrowsWithTheBoundsVolumeBetweenTheFloorAndTheCap) {
+  RoadmapSettings s;
+  const auto boxOf = [](double x, double y, double z) { return Aabb{Vec3::Zero(), Vec3(x, y, z)}; };
+  EXPECT_EQ(sampleBudget(s, boxOf(40, 40, 8)), 1536);  // ceil(0.12 * 12800)
+  EXPECT_EQ(sampleBudget(s, boxOf(10, 10, 5)), s.min_samples);
+  EXPECT_EQ(sampleBudget(s, boxOf(1000, 1000, 100)), s.max_samples);
+  s.max_samples = 0;
+  EXPECT_EQ(sampleBudget(s, boxOf(40, 40, 8)), 0);
+}
+
+// The stopping rule ends sampling before the budget once start and goal are connected and M draws
+// made no progress (after min_samples draws); without it the whole budget is drawn.
+TEST_F(Wall, TheStallRuleStopsEarlyWithAConnectedRoadmap) {
+  RoadmapSettings s;
+  s.min_samples = 200;  // the budget here: ceil(0.12 * 4800) = 576 draws
+  Rng rng(3);
+  const Roadmap stalled = buildRoadmap(world, query, s, rng, Termination{});
+  EXPECT_EQ(stalled.stopped_by, "stall");
+  EXPECT_GE(stalled.samples, s.min_samples);
+  EXPECT_LT(stalled.samples, sampleBudget(s, world.bounds()));
+  EXPECT_FALSE(pathsOf(stalled, "joint").empty());
+  s.stall_draws = 0;
+  Rng again(3);
+  const Roadmap full = buildRoadmap(world, query, s, again, Termination{});
+  EXPECT_EQ(full.stopped_by, "budget");
+  EXPECT_EQ(full.samples, sampleBudget(s, world.bounds()));
+  EXPECT_GT(full.nodes.size(), stalled.nodes.size());
 }
 
 }  // namespace
