@@ -330,18 +330,33 @@ TEST(SampleBudget, GrowsWithTheBoundsVolumeBetweenTheFloorAndTheCap) {
 TEST_F(Wall, TheStallRuleStopsEarlyWithAConnectedRoadmap) {
   RoadmapSettings s;
   s.min_samples = 200;  // the budget here: ceil(0.12 * 4800) = 576 draws
+  RoadmapQuery flying = query;
+  flying.can_roll = false;  // connected through the air: nothing more to wait for
   Rng rng(3);
-  const Roadmap stalled = buildRoadmap(world, query, s, rng, Termination{});
+  const Roadmap stalled = buildRoadmap(world, flying, s, rng, Termination{});
   EXPECT_EQ(stalled.stopped_by, "stall");
   EXPECT_GE(stalled.samples, s.min_samples);
   EXPECT_LT(stalled.samples, sampleBudget(s, world.bounds()));
-  EXPECT_FALSE(pathsOf(stalled, "joint").empty());
+  EXPECT_FALSE(pathsOf(stalled, "air").empty());
   s.stall_draws = 0;
   Rng again(3);
-  const Roadmap full = buildRoadmap(world, query, s, again, Termination{});
+  const Roadmap full = buildRoadmap(world, flying, s, again, Termination{});
   EXPECT_EQ(full.stopped_by, "budget");
   EXPECT_EQ(full.samples, sampleBudget(s, world.bounds()));
-  EXPECT_GT(full.nodes.size(), stalled.nodes.size());
+  EXPECT_GE(full.nodes.size(), stalled.nodes.size());  // the air was already covered
+}
+
+// A rolling robot keeps sampling while the terrestrial graph does not join start and goal (here:
+// never, the wall has no gap), even though the joint graph connected them through the air.
+TEST_F(Wall, TheStallRuleWaitsForTheTerrestrialGraphOfARollingRobot) {
+  RoadmapSettings s;
+  s.min_samples = 200;
+  Rng rng(3);
+  const Roadmap r = buildRoadmap(world, query, s, rng, Termination{});
+  EXPECT_EQ(r.stopped_by, "budget");
+  EXPECT_EQ(r.samples, sampleBudget(s, world.bounds()));
+  EXPECT_FALSE(pathsOf(r, "joint").empty());
+  EXPECT_TRUE(pathsOf(r, "ground").empty());
 }
 
 }  // namespace

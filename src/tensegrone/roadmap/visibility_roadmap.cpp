@@ -127,8 +127,15 @@ class RoadmapBuilder {
   /// True when a guard was added or two components were joined since the last call (the
   /// stopping rule's notion of progress).
   bool progressed() { return std::exchange(progressed_, false); }
-  /// The start (node 0) and the goal (node 1) lie in one component.
-  bool startMeetsGoal() { return components_.find(0) == components_.find(1); }
+  /// The start (node 0) and the goal (node 1) lie in one component of every graph the robot
+  /// uses: the joint one, and for a rolling robot between two surfaces the terrestrial one too
+  /// (else a flight found early would stop sampling before the cheaper roll is found).
+  bool startMeetsGoal(const RoadmapQuery& q) {
+    if (components_.find(0) != components_.find(1)) return false;
+    const bool rolls_between_surfaces =
+        q.can_roll && q.start_surface != kAir && q.goal_surface != kAir;
+    return !rolls_between_surfaces || ground_components_.find(0) == ground_components_.find(1);
+  }
 
   // Alg. 2 (visual node determination) for one sample, then Alg. 3 for a bridge candidate.
   // Links are tested lazily, with the same outcome as testing every guard first: the nearest
@@ -167,6 +174,7 @@ class RoadmapBuilder {
   int addNode(const Vec3& position, SurfaceId label, NodeKind kind) {
     nodes_.push_back({position, label, kind});
     components_.add();
+    ground_components_.add();
     return static_cast<int>(nodes_.size() - 1);
   }
 
@@ -200,6 +208,9 @@ class RoadmapBuilder {
     if (!seen()) return;
     candidate.node = nodeOf(q, q_node);
     if (components_.join(candidate.a, candidate.b)) progressed_ = true;
+    const bool rolled = q.label != kAir && nodes_[candidate.a].label != kAir &&
+                        nodes_[candidate.b].label != kAir;  // surface links are roll links
+    if (rolled && ground_components_.join(candidate.a, candidate.b)) progressed_ = true;
     shared.push_back(static_cast<int>(records_.size()));
     records_.push_back(std::move(candidate));
   }
@@ -222,6 +233,7 @@ class RoadmapBuilder {
   std::vector<BridgeRecord> records_;
   std::map<std::pair<int, int>, std::vector<int>> bridges_by_pair_;
   Components components_;
+  Components ground_components_;  ///< joined by roll links only (the terrestrial graph)
   bool progressed_ = false;
 };
 
@@ -301,7 +313,7 @@ Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSe
       stopped_by = stoppedBy(termination.expired() ? termination.reason() : t_max.reason());
       break;
     }
-    if (stalls(settings, draws, stalled) && builder.startMeetsGoal()) {
+    if (stalls(settings, draws, stalled) && builder.startMeetsGoal(query)) {
       stopped_by = "stall";
       break;
     }
