@@ -82,8 +82,9 @@ Row runOne(const std::string& suite, int seed, double time_limit) {
   sc.planner.time_limit_s = time_limit;
   row.lower_bound = energyLowerBound(sc);
   const auto t0 = std::chrono::steady_clock::now();
+  const Termination limit = Termination::afterSeconds(time_limit);  // the world build counts too
   planner::JointPlanner jp(sc);
-  const planner::PlanOutcome out = jp.plan(Termination::afterSeconds(time_limit));
+  const planner::PlanOutcome out = jp.plan(limit);
   row.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   row.t = out.plan.timing;

@@ -88,8 +88,10 @@ int runPlan(const PlanArgs& args) {
   Scenario sc = loadCheckedScenario(args.scenario);
   if (args.seed) sc.planner.seed = *args.seed;
   if (args.time_limit) sc.planner.time_limit_s = *args.time_limit;
+  // The limit covers building the world too (the JointPlanner's constructor).
+  const Termination limit = Termination::afterSeconds(sc.planner.time_limit_s);
   planner::JointPlanner jp(sc);
-  const planner::PlanOutcome out = jp.plan(Termination::afterSeconds(sc.planner.time_limit_s));
+  const planner::PlanOutcome out = jp.plan(limit);
   if (args.verbose) {
     std::cerr << "roadmap: " << out.roadmap.nodes.size() << " nodes, " << out.roadmap.edges.size()
               << " edges, " << out.roadmap.guide_paths.size() << " guide paths\n";
