@@ -346,15 +346,17 @@ TEST_F(Wall, TheStallRuleStopsEarlyWithAConnectedRoadmap) {
   EXPECT_GE(full.nodes.size(), stalled.nodes.size());  // the air was already covered
 }
 
-// A rolling robot keeps sampling while the terrestrial graph does not join start and goal (here:
-// never, the wall has no gap), even though the joint graph connected them through the air.
+// A rolling robot keeps sampling 4x longer while the terrestrial graph does not join start and
+// goal (here: never, the wall has no gap), though the joint graph joined them through the air.
 TEST_F(Wall, TheStallRuleWaitsForTheTerrestrialGraphOfARollingRobot) {
   RoadmapSettings s;
-  s.min_samples = 200;
+  s.min_samples = 0;
+  s.stall_draws = 30;
+  s.samples_per_m3 = 1.0;  // a budget of 4800 draws: the rule, not the budget, stops it
   Rng rng(3);
   const Roadmap r = buildRoadmap(world, query, s, rng, Termination{});
-  EXPECT_EQ(r.stopped_by, "budget");
-  EXPECT_EQ(r.samples, sampleBudget(s, world.bounds()));
+  EXPECT_EQ(r.stopped_by, "stall");
+  EXPECT_GE(r.samples, 4 * s.stall_draws);
   EXPECT_FALSE(pathsOf(r, "joint").empty());
   EXPECT_TRUE(pathsOf(r, "ground").empty());
 }

@@ -127,11 +127,10 @@ class RoadmapBuilder {
   /// True when a guard was added or two components were joined since the last call (the
   /// stopping rule's notion of progress).
   bool progressed() { return std::exchange(progressed_, false); }
-  /// The start (node 0) and the goal (node 1) lie in one component of every graph the robot
-  /// uses: the joint one, and for a rolling robot between two surfaces the terrestrial one too
-  /// (else a flight found early would stop sampling before the cheaper roll is found).
-  bool startMeetsGoal(const RoadmapQuery& q) {
-    if (components_.find(0) != components_.find(1)) return false;
+  /// The start (node 0) and the goal (node 1) lie in one component of the joint graph.
+  bool startMeetsGoal() { return components_.find(0) == components_.find(1); }
+  /// For a rolling robot between two surfaces: the terrestrial graph joins them too.
+  bool terrestrialMeets(const RoadmapQuery& q) {
     const bool rolls_between_surfaces =
         q.can_roll && q.start_surface != kAir && q.goal_surface != kAir;
     return !rolls_between_surfaces || ground_components_.find(0) == ground_components_.find(1);
@@ -285,6 +284,11 @@ bool stalls(const RoadmapSettings& settings, int draws, int stalled) {
          stalled >= settings.stall_draws;
 }
 
+/// A rolling robot whose terrestrial graph does not yet join start and goal waits this many times
+/// longer: a flight found early must not stop sampling before a cheaper roll through a narrow
+/// passage is found, yet ground that never connects (a wall) must not cost the whole budget.
+constexpr int kTerrestrialWait = 4;
+
 }  // namespace
 
 int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds) {
@@ -313,7 +317,10 @@ Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSe
       stopped_by = stoppedBy(termination.expired() ? termination.reason() : t_max.reason());
       break;
     }
-    if (stalls(settings, draws, stalled) && builder.startMeetsGoal(query)) {
+    const bool covered = builder.terrestrialMeets(query)
+                             ? stalls(settings, draws, stalled)
+                             : stalls(settings, draws, stalled / kTerrestrialWait);
+    if (covered && builder.startMeetsGoal()) {
       stopped_by = "stall";
       break;
     }
