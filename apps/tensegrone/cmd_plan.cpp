@@ -85,6 +85,7 @@ void writeCsv(const Plan& plan, const std::string& dir) {
 }
 
 int runPlan(const PlanArgs& args) {
+  refuseToOverwriteInputs({args.output, args.roadmap}, {args.scenario});
   Scenario sc = loadCheckedScenario(args.scenario);
   if (args.seed) sc.planner.seed = *args.seed;
   if (args.time_limit) sc.planner.time_limit_s = *args.time_limit;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "scenario_loading.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/roadmap_json.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
@@ -47,6 +48,7 @@ roadmap::BodyFigures bodyFigures(const Scenario& s) {
 }
 
 int runRoadmap(const RoadmapArgs& a, bool seed_given, bool time_given) {
+  cli::refuseToOverwriteInputs({a.output}, {a.scenario});
   Scenario scenario = io::readScenarioFile(a.scenario);
   if (seed_given) scenario.planner.seed = a.seed;
   if (time_given) scenario.planner.time_limit_s = a.time_limit_s;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "scenario_loading.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/plan_json.hpp"
@@ -23,6 +24,7 @@ struct ViewArgs {
 };
 
 int runView(const ViewArgs& a, bool esdf_z_given) {
+  cli::refuseToOverwriteInputs({a.html, a.svg}, {a.scenario, a.plan, a.roadmap});
   const Scenario scenario = io::readScenarioFile(a.scenario);
   const world::World world(scenario.world);
   const viz::RobotDrawing robot = viz::robotDrawing(scenario.robot.tensegrity);

@@ -117,4 +117,19 @@ TEST_F(Cli, SameSeedSameBytesTimingsAside) {
   EXPECT_EQ(strip(slurp(a)), strip(slurp(b)));
 }
 
+TEST_F(Cli, AnInputFileIsNeverWritten) {
+  const fs::path sc = dir / "s.yaml";
+  fs::copy_file(scenario("plateau"), sc);
+  const std::string before = slurp(sc);
+  const CliRun r = run("plan " + sc.string() + " -o " + sc.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("refusing to overwrite an input"), std::string::npos) << r.output;
+  EXPECT_EQ(run("roadmap " + sc.string() + " -o " + sc.string()).code, 2);
+  EXPECT_EQ(run("view " + sc.string() + " -o " + sc.string()).code, 2);
+  EXPECT_EQ(slurp(sc), before);
+  // A real run leaves its input as it was too.
+  EXPECT_EQ(run("plan " + sc.string() + " -o " + (dir / "p.json").string()).code, 0);
+  EXPECT_EQ(slurp(sc), before);
+}
+
 }  // namespace
