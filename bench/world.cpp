@@ -2,6 +2,7 @@
 // world must cost at most 3x the 10-obstacle one). City density: 30 obstacles on 40 x 40 m.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -101,25 +102,43 @@ void BM_SignedDistanceWalk(benchmark::State& state) {
 }
 BENCHMARK(BM_SignedDistanceWalk)->Arg(10)->Arg(100)->Arg(1000);
 
+/// The sphere tracing World::segmentClear did before its exact test (kept here as the reference
+/// of the "old" rows): steps of the exact distance minus the clearance, at least 1e-4 m.
+bool tracedSegmentClear(const tensegrone::world::World& world, const Vec3& a, const Vec3& b,
+                        double clearance) {
+  const double length = (b - a).norm();
+  const Vec3 dir = length > 0.0 ? Vec3((b - a) / length) : Vec3::Zero();
+  for (double t = 0.0;;) {
+    const double d = world.signedDistanceUpTo(a + t * dir, clearance + (length - t));
+    if (d < clearance) return false;
+    if (d >= clearance + (length - t) || t >= length) return true;
+    t = std::min(length, t + std::max(d - clearance, 1e-4));
+  }
+}
+
+/// Segments of range(1) m in random horizontal directions with the aerial clearance (0.2 m),
+/// tested exactly (range(2) = 0) or by the old sphere tracing (1).
 void BM_SegmentClear(benchmark::State& state) {
-  // 2 m segments with the aerial clearance.
   const WorldSpec spec = cityLike(static_cast<int>(state.range(0)), 1);
   const tensegrone::world::World world(spec);
   const std::vector<Vec3> pts = queryPoints(spec, 4096);
+  const double length = static_cast<double>(state.range(1));
+  const bool traced = state.range(2) == 1;
   Rng rng(7);
   std::vector<Vec3> ends;
   for (const Vec3& p : pts) {
     const double a = rng.uniform(0, 2 * tensegrone::kPi);
-    ends.push_back(p + 2.0 * Vec3(std::cos(a), std::sin(a), 0.0));
+    ends.push_back(p + length * Vec3(std::cos(a), std::sin(a), 0.0));
   }
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ & 4095;
-    benchmark::DoNotOptimize(world.segmentClear(pts[k], ends[k], 0.2));
+    benchmark::DoNotOptimize(traced ? tracedSegmentClear(world, pts[k], ends[k], 0.2)
+                                    : world.segmentClear(pts[k], ends[k], 0.2));
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SegmentClear)->Arg(10)->Arg(100)->Arg(1000);
+BENCHMARK(BM_SegmentClear)->ArgsProduct({{10, 100, 1000}, {2, 12}, {0, 1}});
 
 void BM_BuildWorld(benchmark::State& state) {
   const WorldSpec spec = cityLike(static_cast<int>(state.range(0)), 1);

@@ -50,29 +50,39 @@ Vec3 pointAtFraction(const Polyline& polyline, double s) {
   return polyline.back();
 }
 
-// Alg. 4 (UVD Able), lines 6-13.
-bool uvdDeformable(const Polyline& path1, const Polyline& path2, const FreeMargin& free,
-                   double delta_t, double delta_c) {
-  const int nt = stepsOf(delta_t);
+bool sampledLineFree(const Vec3& a, const Vec3& b, const FreeMargin& free, double delta_c) {
   const int nc = stepsOf(delta_c);
+  const double step = (b - a).norm() / nc;  // distance between consecutive points of the line
+  for (int j = 0; j <= nc;) {
+    const double margin = free(a + (b - a) * (static_cast<double>(j) / nc));
+    if (margin < 0.0) return false;
+    if (step <= 0.0) break;  // the check line is a single point
+    j += 1 + static_cast<int>(std::min(margin / step, static_cast<double>(nc)));
+  }
+  return true;
+}
+
+// Alg. 4 (UVD Able), lines 6-13.
+bool uvdDeformableByLines(const Polyline& path1, const Polyline& path2, const CheckLine& line_free,
+                          double delta_t) {
+  const int nt = stepsOf(delta_t);
   const ArcLength arc1(path1);
   const ArcLength arc2(path2);
   // The check lines in the middle of the paths are the likeliest to be blocked: test them first
   // (the answer does not depend on the order).
   for (int k = 0; k <= nt; ++k) {
-    const int i = (nt / 2 + k) % (nt + 1);
-    const double t = static_cast<double>(i) / nt;
-    const Vec3 a = arc1.pointAt(t);
-    const Vec3 b = arc2.pointAt(t);
-    const double step = (b - a).norm() / nc;  // distance between consecutive points of the line
-    for (int j = 0; j <= nc;) {
-      const double margin = free(a + (b - a) * (static_cast<double>(j) / nc));
-      if (margin < 0.0) return false;
-      if (step <= 0.0) break;  // the check line is a single point
-      j += 1 + static_cast<int>(std::min(margin / step, static_cast<double>(nc)));
-    }
+    const double t = static_cast<double>((nt / 2 + k) % (nt + 1)) / nt;
+    if (!line_free(arc1.pointAt(t), arc2.pointAt(t))) return false;
   }
   return true;
+}
+
+bool uvdDeformable(const Polyline& path1, const Polyline& path2, const FreeMargin& free,
+                   double delta_t, double delta_c) {
+  const auto line_free = [&](const Vec3& a, const Vec3& b) {
+    return sampledLineFree(a, b, free, delta_c);
+  };
+  return uvdDeformableByLines(path1, path2, line_free, delta_t);
 }
 
 }  // namespace tensegrone::roadmap

@@ -25,4 +25,14 @@ using FreeMargin = std::function<double(const Vec3&)>;
 bool uvdDeformable(const Polyline& path1, const Polyline& path2, const FreeMargin& free,
                    double delta_t, double delta_c);
 
+/// The test of one whole check line from a to b (true: free).
+using CheckLine = std::function<bool(const Vec3&, const Vec3&)>;
+/// Alg. 4, lines 6-13 with each check line decided by `line_free` (uvdDeformable is this with
+/// sampledLineFree). @pre delta_t > 0, neither path empty
+bool uvdDeformableByLines(const Polyline& path1, const Polyline& path2, const CheckLine& line_free,
+                          double delta_t);
+/// One check line tested at t_c = 0, delta_c, ..., 1, skipping points within a tested point's
+/// margin. @pre delta_c > 0
+bool sampledLineFree(const Vec3& a, const Vec3& b, const FreeMargin& free, double delta_c);
+
 }  // namespace tensegrone::roadmap

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tensegrone/roadmap/uvd.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::roadmap {
@@ -21,8 +22,6 @@ constexpr std::size_t kBoundCells = std::size_t{1} << 21;
 /// A cached bound is used for a sphere-tracing step when it frees at least this much (m); below,
 /// the exact distance is asked (it steps farther near obstacles).
 constexpr double kMinBoundStep = 0.1;
-/// Smallest sphere-tracing step (m), as World::segmentClear's.
-constexpr double kMinStep = 1e-4;
 /// Footprint checks along a roll segment try one enlarged disk over a run of check points only
 /// while the run is at most this long (m): a larger disk meets too many footprints to pay off.
 constexpr double kMaxDiskRun = 2.0;
@@ -133,25 +132,9 @@ bool ModeVisibility::footprintsSupported(SurfaceId surface, const Vec3& a, const
          footprintsSupported(surface, a, step, m + 1, hi);
 }
 
-// Sphere tracing (as World::segmentClear): a ball around a clear point, of radius its distance
-// minus the clearance, is clear; the next point is that far along. The cached lower bound gives
-// such a ball without an exact query wherever it is large enough.
 bool ModeVisibility::segmentClear(const Vec3& a, const Vec3& b, double clearance,
                                   SurfaceId ignore) const {
-  const double length = (b - a).norm();
-  const Vec3 dir = length > 0.0 ? Vec3((b - a) / length) : Vec3::Zero();
-  double t = 0.0;
-  for (;;) {
-    const Vec3 p = a + t * dir;
-    double free = distance_bounds_.lowerBound(p) - clearance;
-    if (free < kMinBoundStep) {
-      const double d = world_.signedDistanceUpTo(p, clearance + (length - t), ignore);
-      if (d < clearance) return false;
-      free = std::max(d - clearance, kMinStep);
-    }
-    if (t + free >= length) return true;
-    t += free;
-  }
+  return world_.segmentClear(a, b, clearance, ignore);
 }
 
 bool ModeVisibility::airSegmentClear(const Vec3& a, const Vec3& b) const {
@@ -241,6 +224,28 @@ double ModeVisibility::deformationMargin(const Vec3& p) const {
   // Beyond p the support ignored may change (only the ground's, which ignores nothing, may not).
   if (below != kAir && below != kGround) return 0.0;
   return std::min({margin, to_bounds, kMarginReach});
+}
+
+bool ModeVisibility::surfaceMayBeBelow(const Vec3& a, const Vec3& b) const {
+  const double low = std::min(a.z(), b.z()) - airRadius(), high = std::max(a.z(), b.z());
+  const Vec2 lo = a.head<2>().cwiseMin(b.head<2>()), hi = a.head<2>().cwiseMax(b.head<2>());
+  for (const world::Surface& s : world_.surfaces()) {
+    if (s.id == kGround || s.height < low || s.height > high) continue;
+    if ((s.box.min.head<2>().array() <= hi.array()).all() &&
+        (s.box.max.head<2>().array() >= lo.array()).all()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ModeVisibility::deformationLineFree(const Vec3& a, const Vec3& b, double delta_c) const {
+  const Aabb& box = world_.bounds();
+  if (!box.contains(a) || !box.contains(b)) return false;  // the bounds are convex
+  if (world_.segmentClear(a, b, query_.body_radius, kAir)) return true;
+  if (!surfaceMayBeBelow(a, b)) return false;
+  const auto free = [this](const Vec3& p) { return deformationMargin(p); };
+  return sampledLineFree(a, b, free, delta_c);
 }
 
 }  // namespace tensegrone::roadmap

@@ -54,6 +54,12 @@ class ModeVisibility {
   /// bounds and clear of obstacles, ignoring a surface right below it (within the climb corridor).
   /// A free-space margin as uvdDeformable wants it (negative when not free).
   double deformationMargin(const Vec3& p) const;
+  /// A whole UVD check line from a to b: free when deformationMargin is non-negative at its points
+  /// t_c = 0, delta_c, ..., 1. Decided by one exact segment test (the body sphere clear of every
+  /// obstacle along the whole line: then every point is free) when that test passes, or when no
+  /// surface but the ground can lie below the line (then the exact test's "blocked" stands, a
+  /// stricter verdict than the samples'); otherwise point by point.
+  bool deformationLineFree(const Vec3& a, const Vec3& b, double delta_c) const;
 
   double airRadius() const { return query_.body_radius + query_.aerial_clearance; }
   const RoadmapQuery& query() const { return query_; }
@@ -61,6 +67,9 @@ class ModeVisibility {
 
  private:
   bool horizontallyInBounds(const Vec3& p) const;
+  /// A surface other than the ground may lie below some point of segment ab within the air
+  /// radius (deformationMargin's `below`).
+  bool surfaceMayBeBelow(const Vec3& a, const Vec3& b) const;
   /// Top of the climb corridor above a resting point on `support`.
   double corridorTop(SurfaceId support) const;
   bool rollVisible(SurfaceId surface, const Vec3& a, const Vec3& b) const;

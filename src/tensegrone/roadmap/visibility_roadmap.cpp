@@ -215,8 +215,10 @@ class RoadmapBuilder {
   }
 
   bool deformable(const Polyline& p1, const Polyline& p2) const {
-    const auto free = [this](const Vec3& p) { return visibility_.deformationMargin(p); };
-    return uvdDeformable(p1, p2, free, settings_.uvd_delta_t, settings_.uvd_delta_c);
+    const auto line_free = [this](const Vec3& a, const Vec3& b) {
+      return visibility_.deformationLineFree(a, b, settings_.uvd_delta_c);
+    };
+    return uvdDeformableByLines(p1, p2, line_free, settings_.uvd_delta_t);
   }
 
   int nodeOf(const LabeledSample& q, int& q_node) {

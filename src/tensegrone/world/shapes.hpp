@@ -26,6 +26,12 @@ class PreparedObstacle {
   /// The signed distance alone, without the closest point: equal to signedDistance(p).distance.
   double distance(const Vec3& p) const;
   const Obstacle& obstacle() const { return o_; }
+  /// cos and sin of a box's yaw (1 and 0 for the other shapes).
+  double cosYaw() const { return c_; }
+  double sinYaw() const { return s_; }
+  /// The obstacle's vertical extent.
+  double zBottom() const { return z0_; }
+  double zTop() const { return z1_; }
 
  private:
   Obstacle o_;

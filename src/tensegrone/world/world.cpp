@@ -1,20 +1,18 @@
 // The world's obstacle queries: a uniform xy grid of bounding boxes (spatial_index.hpp) searched
-// ring by ring, best first by box lower bounds, and sphere tracing for segments.
+// ring by ring, best first by box lower bounds, and exact segment tests (segment.hpp).
 #include "tensegrone/world/world.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "tensegrone/world/segment.hpp"
 #include "tensegrone/world/world_impl.hpp"
 
 namespace tensegrone::world {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// Smallest sphere-tracing step (m): segmentClear is exact up to this much penetration of the
-/// clearance.
-constexpr double kMinStep = 1e-4;
 
 Aabb indexExtent(const WorldSpec& spec, const std::vector<Aabb>& boxes) {
   Aabb e = spec.bounds;
@@ -168,19 +166,31 @@ double World::signedDistanceUpTo(const Vec3& p, double max_dist, SurfaceId ignor
   return nearestObstacle(*impl_, p, max_dist, ignore, nullptr);
 }
 
+// Candidates from the spatial index (the segment's xy box grown by the clearance), a slab test
+// against each one's bounding box grown by the clearance, then the exact test of segment.hpp.
 bool World::segmentClear(const Vec3& a, const Vec3& b, double clearance, SurfaceId ignore) const {
-  const double length = (b - a).norm();
-  const Vec3 dir = length > 0.0 ? Vec3((b - a) / length) : Vec3::Zero();
-  // Sphere tracing with the exact distance: a ball of radius d - clearance around a clear point is
-  // clear, so the next sample is that far along the segment (at least kMinStep).
-  double t = 0.0;
-  for (;;) {
-    const Vec3 p = a + t * dir;
-    const double d = signedDistanceUpTo(p, clearance + (length - t), ignore);
-    if (d < clearance) return false;
-    if (d >= clearance + (length - t) || t >= length) return true;
-    t = std::min(length, t + std::max(d - clearance, kMinStep));
+  const detail::WorldState& w = *impl_;
+  const int skip = w.slotOf(ignore);
+  const Vec2 lo = a.head<2>().cwiseMin(b.head<2>()).array() - clearance;
+  const Vec2 hi = a.head<2>().cwiseMax(b.head<2>()).array() + clearance;
+  const double z_lo = std::min(a.z(), b.z()) - clearance, z_hi = std::max(a.z(), b.z()) + clearance;
+  const detail::CellRange r = w.index.rangeOf(lo, hi);
+  for (int j = r.j0; j <= r.j1; ++j) {
+    for (int i = r.i0; i <= r.i1; ++i) {
+      for (const detail::CellEntry* e = w.index.begin(i, j); e != w.index.end(i, j); ++e) {
+        const Aabb& box = e->box;
+        if (box.min.z() > z_hi || box.max.z() < z_lo || box.min.x() > hi.x() ||
+            box.max.x() < lo.x() || box.min.y() > hi.y() || box.max.y() < lo.y()) {
+          continue;
+        }
+        if (!e->canonical(i, j, r.i0, r.j0)) continue;
+        if (detail::segmentMissesBox(a, b, box.min, box.max, clearance)) continue;
+        if (skip >= 0 && w.slotOf(e->k) == skip) continue;
+        if (!detail::segmentClearOf(w.prepared[e->k], a, b, clearance)) return false;
+      }
+    }
   }
+  return true;
 }
 
 std::vector<int> World::obstaclesInBox(const Aabb& box) const {

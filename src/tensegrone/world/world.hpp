@@ -8,8 +8,8 @@
 
 namespace tensegrone::world {
 
-/// A rollable surface: the ground, or a component of rollable tops at one height whose footprints touch
-/// or overlap (labeled by the smallest obstacle index, shared/spec/scenario.md).
+/// A rollable surface: the ground, or a component of rollable tops at one height whose footprints
+/// touch or overlap (labeled by the smallest obstacle index, shared/spec/scenario.md).
 struct Surface {
   SurfaceId id = kGround;
   double height = 0.0;
@@ -32,11 +32,15 @@ class World {
   const std::vector<Obstacle>& obstacles() const { return spec().obstacles; }
 
   /// Exact signed distance to the nearest obstacle (ground and bounds not included); +inf without
-  /// obstacles. Obstacles of `ignore` (a surface component) are skipped. `nearest` receives its index.
+  /// obstacles. Obstacles of `ignore` (a surface component) are skipped. `nearest` receives its
+  /// index.
   double signedDistance(const Vec3& p, SurfaceId ignore = kAir, int* nearest = nullptr) const;
   /// Like signedDistance but may stop early: the result is exact when < max_dist, else >= max_dist.
   double signedDistanceUpTo(const Vec3& p, double max_dist, SurfaceId ignore = kAir) const;
-  /// True when every point of segment ab keeps `clearance` from every obstacle (not `ignore`'s).
+  /// True when every point of segment ab keeps `clearance` (>= 0) from every obstacle (not
+  /// `ignore`'s) and lies outside it. Exact up to rounding for boxes, spheres and prisms; for
+  /// cylinders a segment may be called clear when its least distance is within 1e-10 m below the
+  /// clearance. With clearance 0 a segment touching an obstacle is not clear.
   bool segmentClear(const Vec3& a, const Vec3& b, double clearance, SurfaceId ignore = kAir) const;
   /// Obstacle indices whose bounding boxes meet `box` (ascending), from the spatial index.
   std::vector<int> obstaclesInBox(const Aabb& box) const;
@@ -50,9 +54,10 @@ class World {
   SurfaceId surfaceOfObstacle(int k) const;
   /// True when xy lies in the surface's footprint (ground: inside the bounds).
   bool onSurface(SurfaceId id, const Vec2& xy) const;
-  /// True when the whole disk of radius r at xy lies on the surface. Ground: inside the bounds and at
-  /// least r from every footprint standing on the ground; a top: inside the union of its footprints
-  /// (exact: no piece of the union's outline nearer than r; seams under 2e-6 m do not count).
+  /// True when the whole disk of radius r at xy lies on the surface. Ground: inside the bounds and
+  /// at least r from every footprint standing on the ground; a top: inside the union of its
+  /// footprints (exact: no piece of the union's outline nearer than r; seams under 2e-6 m do not
+  /// count).
   bool diskOnSurface(SurfaceId id, const Vec2& xy, double r) const;
   /// The surface a point rests on: within `tol` of its height and in its footprint; kAir otherwise.
   /// Tops win over the ground.
