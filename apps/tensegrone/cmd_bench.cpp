@@ -26,6 +26,7 @@ namespace {
 struct BenchArgs {
   std::string suite, seeds = "1-100", out_dir = "bench-results";
   double time_limit = 1.0;
+  int improve = PlannerSettings().improve_attempts;
 };
 
 struct Row {
@@ -75,11 +76,12 @@ double peakRssMiB() {
   return u.ru_maxrss / 1024.0;
 }
 
-Row runOne(const std::string& suite, int seed, double time_limit) {
+Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
   Row row;
   row.seed = seed;
   Scenario sc = generate::generateScenario(suite, static_cast<std::uint64_t>(seed)).scenario;
   sc.planner.time_limit_s = time_limit;
+  sc.planner.improve_attempts = improve;
   row.lower_bound = energyLowerBound(sc);
   const auto t0 = std::chrono::steady_clock::now();
   const Termination limit = Termination::afterSeconds(time_limit);  // the world build counts too
@@ -168,7 +170,7 @@ int runBench(const BenchArgs& args) {
                                    static_cast<std::uint64_t>(first));  // fails early on a bad name
   std::vector<Row> rows;
   for (int seed = first; seed <= last; ++seed) {
-    rows.push_back(runOne(args.suite, seed, args.time_limit));
+    rows.push_back(runOne(args.suite, seed, args.time_limit, args.improve));
     progress(seed - first + 1, last - first + 1);
   }
   std::filesystem::create_directories(args.out_dir);
@@ -190,6 +192,9 @@ const bool registered = registerCommand(
        sub.add_option("--time-limit", args->time_limit, "Seconds per plan (default 1)")
            ->check(CLI::PositiveNumber);
        sub.add_option("-o,--out-dir", args->out_dir, "Folder for SUITE.csv and SUITE.md");
+       sub.add_option("--improve", args->improve,
+                      "Anytime: further guide paths tried after the first plan (default 3)")
+           ->check(CLI::NonNegativeNumber);
        return [args]() { return runBench(*args); };
      }});
 

@@ -21,6 +21,7 @@ struct PlanArgs {
   std::string scenario, output, csv_dir, roadmap;
   std::optional<std::uint64_t> seed;
   std::optional<double> time_limit;
+  std::optional<int> improve;
   bool verbose = false;
 };
 
@@ -89,6 +90,7 @@ int runPlan(const PlanArgs& args) {
   Scenario sc = loadCheckedScenario(args.scenario);
   if (args.seed) sc.planner.seed = *args.seed;
   if (args.time_limit) sc.planner.time_limit_s = *args.time_limit;
+  if (args.improve) sc.planner.improve_attempts = *args.improve;
   // The limit covers building the world too (the JointPlanner's constructor).
   const Termination limit = Termination::afterSeconds(sc.planner.time_limit_s);
   planner::JointPlanner jp(sc);
@@ -129,6 +131,10 @@ const bool registered = registerCommand(
        sub.add_option("--seed", args->seed, "Overrides planner.seed");
        sub.add_option("--time-limit", args->time_limit, "Overrides planner.time_limit_s (seconds)")
            ->check(CLI::PositiveNumber);
+       sub.add_option("--improve", args->improve,
+                      "Anytime: further guide paths tried after the first plan (default 3; 0 = "
+                      "the first plan)")
+           ->check(CLI::NonNegativeNumber);
        sub.add_option("--roadmap", args->roadmap,
                       "Also write the roadmap the planner searched (JSON)");
        sub.add_option("--csv", args->csv_dir,

@@ -305,8 +305,8 @@ TEST(PlanFlight, ADeadlineStopsTheLegWithTimeLimit) {
 }
 
 //  Top view: a 200 x 200 m field, a 6 m wall across the diagonal; the leg's box would hold
-//  ~4e7 voxels at 0.2 m, so it flies with the guided collision term instead of an ESDF.
-TEST(PlanFlight, ALegTooLargeForAnEsdfUsesTheGuidedTerm) {
+//  ~4e7 voxels at 0.2 m, so it flies on the lazy exact field instead of an ESDF.
+TEST(PlanFlight, ALegTooLargeForAnEsdfUsesTheLazyField) {
   WorldSpec spec;
   spec.bounds = Aabb{Vec3(0, 0, 0), Vec3(200, 200, 8)};
   spec.obstacles.push_back(box(100, 100, 2, 60, 6, 45));
@@ -319,6 +319,7 @@ TEST(PlanFlight, ALegTooLargeForAnEsdfUsesTheGuidedTerm) {
   const AerialResult res = planFlight(w, req, robot, AerialSettings(), Termination());
   ASSERT_TRUE(res.ok) << res.reason;
   EXPECT_FALSE(res.used_esdf);
+  EXPECT_TRUE(res.used_lazy_field);
   expectValidFlight(w, req, res, "field");
   EXPECT_GT(res.climb_m, 6.0 + 0.64 - kRestHeight);  // over the wall with clearance
 }

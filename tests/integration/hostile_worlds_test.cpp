@@ -246,14 +246,29 @@ TEST_F(HostileWorlds, GoalOnATopARollingOnlyRobotCannotReach) {
   EXPECT_NE(plan.message.find("cannot fly"), std::string::npos) << plan.message;
 }
 
-/// A ring of 2 m walls around (5, 5), and a roof on it when asked.
-std::string ringAroundTheStart(bool roof) {
+/// A ring of 2 m walls around (x, y), and a roof on it when asked.
+std::string ringAround(double x, double y, bool roof) {
+  const auto at = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  const std::string X = at(x), Y = at(y), Xm = at(x - 1.5), Xp = at(x + 1.5), Ym = at(y - 1.5),
+                    Yp = at(y + 1.5);
   std::string obstacles;
-  for (const char* w : {"[5, 3.5, 1], size: [3.3, 0.2, 2]", "[5, 6.5, 1], size: [3.3, 0.2, 2]",
-                        "[3.5, 5, 1], size: [0.2, 3.3, 2]", "[6.5, 5, 1], size: [0.2, 3.3, 2]"})
-    obstacles += obstacleLine(std::string("type: box, center: ") + w);
-  if (roof) obstacles += obstacleLine("type: box, center: [5, 5, 2.1], size: [3.3, 3.3, 0.2]");
-  return scenarioText("{min: [0, 0, 0], max: [20, 20, 6]}", obstacles,
+  for (const std::string& w : {"[" + X + ", " + Ym + ", 1], size: [3.3, 0.2, 2]",
+                               "[" + X + ", " + Yp + ", 1], size: [3.3, 0.2, 2]",
+                               "[" + Xm + ", " + Y + ", 1], size: [0.2, 3.3, 2]",
+                               "[" + Xp + ", " + Y + ", 1], size: [0.2, 3.3, 2]"})
+    obstacles += obstacleLine("type: box, center: " + w);
+  if (roof)
+    obstacles +=
+        obstacleLine("type: box, center: [" + X + ", " + Y + ", 2.1], size: [3.3, 3.3, 0.2]");
+  return obstacles;
+}
+
+std::string ringAroundTheStart(bool roof) {
+  return scenarioText("{min: [0, 0, 0], max: [20, 20, 6]}", ringAround(5, 5, roof),
                       "start: {position: [5, 5], on: ground, face: [0, 4, 8]}\n"
                       "goal: {position: [18, 18], on: ground}\n");
 }
@@ -263,9 +278,19 @@ TEST_F(HostileWorlds, WallAroundTheStartOfAFlyingRobotIsHoppedOver) {
   EXPECT_EQ(plan.code, 0) << plan.message;
 }
 
+// The enclosed side is named: the start here, the goal below.
 TEST_F(HostileWorlds, WallAndRoofAroundTheStartIsNoPlanWithAReason) {
   planText(ringAroundTheStart(true));
   EXPECT_EQ(plan.code, 3) << plan.message;
+  EXPECT_EQ(plan.message.rfind("start enclosed on the ground", 0), 0u) << plan.message;
+}
+
+TEST_F(HostileWorlds, WallAndRoofAroundTheGoalIsNoPlanNamingTheGoal) {
+  planText(scenarioText("{min: [0, 0, 0], max: [20, 20, 6]}", ringAround(15, 15, true),
+                        "start: {position: [2, 2], on: ground, face: [0, 4, 8]}\n"
+                        "goal: {position: [15, 15], on: ground}\n"));
+  EXPECT_EQ(plan.code, 3) << plan.message;
+  EXPECT_EQ(plan.message.rfind("goal enclosed on the ground", 0), 0u) << plan.message;
 }
 
 TEST_F(HostileWorlds, BoundsLowerThanTheRobotAreRefused) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -43,10 +44,10 @@ class StageTimer {
 };
 
 constexpr double kCorridorXY = 0.01;  // plan.md: the climb stays this close to the resting centre
-/// Above this many voxels (5 bytes each) a leg's ESDF costs more time and memory than the rest of
-/// the leg: such a leg uses the guided collision term on the exact shapes instead, whose A* only
-/// looks at the voxels it expands.
-constexpr std::size_t kMaxEsdfVoxels = std::size_t{1} << 24;
+/// Above this many voxels (~70 ms to build) a leg's ESDF costs more than the rest of the leg: such
+/// a leg uses the lazy exact field instead (world::LazyDistanceField), which computes only the
+/// voxels that A* and the optimizer ask about, so a long leg pays for its path, not for its box.
+constexpr std::size_t kMaxEsdfVoxels = std::size_t{1} << 20;
 
 /// What every stage of one leg needs to know about the body and the world.
 struct LegFrame {
@@ -105,9 +106,14 @@ double boundaryDistance(const LegFrame& f, const Vec3& q, Vec3* grad) {
 /// in bounds.
 class FreeSpace {
  public:
-  FreeSpace(const world::World& world, const world::Esdf* esdf, const VoxelGrid& grid,
-            const LegFrame& f)
-      : world_(world), esdf_(esdf), grid_(grid), f_(f), band_(std::sqrt(3.0) * grid.resolution) {}
+  FreeSpace(const world::World& world, const world::Esdf* esdf,
+            const world::LazyDistanceField* lazy, const VoxelGrid& grid, const LegFrame& f)
+      : world_(world),
+        esdf_(esdf),
+        lazy_(lazy),
+        grid_(grid),
+        f_(f),
+        band_(std::sqrt(3.0) * grid.resolution) {}
   bool operator()(const Voxel& v) const {
     const auto [it, inserted] = cache_.try_emplace(grid_.index(v), false);
     if (inserted) it->second = decide(v);
@@ -123,6 +129,7 @@ class FreeSpace {
   bool decide(const Voxel& v) const {
     const Vec3 c = grid_.centerOf(v);
     if (boundaryDistance(f_, c, nullptr) <= 0.0) return false;
+    if (lazy_) return lazy_->voxelDistance(v) > f_.R;  // exact at the centre (cap > R)
     if (esdf_) {
       const double d = esdf_->voxelDistance(v);
       if (d > f_.R + band_) return true;
@@ -132,6 +139,7 @@ class FreeSpace {
   }
   const world::World& world_;
   const world::Esdf* esdf_;
+  const world::LazyDistanceField* lazy_;
   const VoxelGrid& grid_;
   const LegFrame& f_;
   mutable std::unordered_map<std::size_t, bool> cache_;  // looked up, never iterated
@@ -255,10 +263,13 @@ void addGuideAnchors(const world::World& world, const LegFrame& f, const std::ve
                    [](const GuideAnchor& a, const GuideAnchor& b) { return a.index < b.index; });
 }
 
+/// Signed distance to the obstacles with its gradient.
+using DistanceField = std::function<double(const Vec3&, Vec3*)>;
+
 /// Everything the back end (Sec. 4.1.3) works on.
 struct BackEnd {
   const world::World& world;
-  const world::Esdf* esdf;
+  DistanceField field;  ///< the ESDF or the lazy exact field; empty for collision "guided"
   const LegFrame& frame;
   const AerialRobot& robot;
   const AerialSettings& settings;
@@ -291,13 +302,12 @@ std::vector<Vec3> optimizeOnce(const BackEnd& be, std::vector<Vec3> q, int first
   const OptimizerWeights w{be.settings.lambda_s, e.lambda_c, be.settings.lambda_d,
                            be.robot.limits.max_vel, be.robot.limits.max_acc};
   const int iters = be.settings.optimizer_iterations;
-  if (be.esdf) {
-    const world::Esdf& esdf = *be.esdf;
+  if (be.field) {
+    const DistanceField& field = be.field;
     const double R = be.frame.R;
-    const PointCollisionCost c =
-        sumOf(boundaryCost(be.frame, d_min),
-              esdfCollisionCost(
-                  [&esdf, R](const Vec3& p, Vec3* g) { return esdf.distance(p, g) - R; }, d_min));
+    const PointCollisionCost c = sumOf(
+        boundaryCost(be.frame, d_min),
+        esdfCollisionCost([&field, R](const Vec3& p, Vec3* g) { return field(p, g) - R; }, d_min));
     return optimizeTrajectory(q, first, last, dt, w, c, iters, be.stop).control_points;
   }
   std::vector<GuideAnchor> anchors;
@@ -348,7 +358,7 @@ Trajectory backEnd(const BackEnd& be, const InitialControlPoints& init, int midd
     t.check = checkFlight(be.world, be.frame, UniformBspline(t.q, t.dt, 3));
     if (t.check.ok || be.stop.expired()) return t;
     e.lambda_c *= 10.0;  // ESDF: a wider margin; guided: more anchor rounds
-    if (be.esdf) e.d_min += be.settings.resolution;
+    if (be.field) e.d_min += be.settings.resolution;
     e.rounds *= 2;
   }
   t.q = init.points;
@@ -399,18 +409,25 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
 
   const StageTimer esdf_timer;
   std::unique_ptr<world::Esdf> esdf;
+  std::unique_ptr<world::LazyDistanceField> lazy;
   VoxelGrid grid = gridOver(box, settings.resolution);
   out.used_esdf = settings.collision == "esdf" && grid.size() <= kMaxEsdfVoxels;
+  out.used_lazy_field = settings.collision == "esdf" && !out.used_esdf;
   if (out.used_esdf) {
     esdf = std::make_unique<world::Esdf>(world, box, settings.resolution, stop);
     grid = VoxelGrid{esdf->origin(), esdf->resolution(), esdf->dims()};
+  } else if (out.used_lazy_field) {
+    // Exact up to every margin the back end asks for (d_min grows by 2 resolutions in retries).
+    const double cap = frame.R + settings.d_min + 4.0 * settings.resolution;
+    lazy = std::make_unique<world::LazyDistanceField>(world, grid.origin, grid.resolution,
+                                                      grid.dims, cap);
   }
   esdf_timer.stop(out.esdf_ms, out.esdf_cpu_ms);
   if ((esdf && !esdf->complete()) || stop.expired()) {
     out.reason = "time limit";
     return out;
   }
-  const FreeSpace space(world, esdf.get(), grid, frame);
+  const FreeSpace space(world, esdf.get(), lazy.get(), grid, frame);
   const FreeVoxel free = [&space](const Voxel& v) { return space(v); };
 
   const StageTimer astar_timer;
@@ -441,7 +458,17 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   const double dt0 = settings.control_point_spacing / robot.limits.max_vel;
   const InitialControlPoints init =
       initialControlPoints(pieces, dt0, robot.limits.max_vel, robot.limits.max_acc);
-  const BackEnd be{world, esdf.get(), frame, robot, settings, stop, out.astar_path};
+  // The back end only ever lengthens the knot interval (time reallocation), so the initial curve's
+  // duration bounds the flight's from below: a leg that cannot fit skips the optimization.
+  if ((static_cast<double>(init.points.size()) - 3.0) * dt0 > robot.limits.max_flight_s) {
+    optimize_timer.stop(out.optimize_ms, out.optimize_cpu_ms);
+    out.reason = "flight exceeds max_flight_s";
+    return out;
+  }
+  DistanceField field;
+  if (esdf) field = [&esdf](const Vec3& p, Vec3* g) { return esdf->distance(p, g); };
+  if (lazy) field = [&lazy](const Vec3& p, Vec3* g) { return lazy->distance(p, g); };
+  const BackEnd be{world, field, frame, robot, settings, stop, out.astar_path};
   const Trajectory t = backEnd(be, init, 1, dt0);
   optimize_timer.stop(out.optimize_ms, out.optimize_cpu_ms);
   out.key_points = keys;

@@ -132,6 +132,9 @@ struct AerialSettings {
 struct PlannerSettings {
   std::uint64_t seed = 1;
   double time_limit_s = 1.0;
+  /// Anytime: after the first plan, follow at most this many further guide paths (those whose
+  /// roadmap cost lies below the best plan's energy) and keep the cheapest plan; 0 = first plan.
+  int improve_attempts = 3;
   RoadmapSettings roadmap;
   RollingSettings rolling;
   AerialSettings aerial;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "tensegrone/aerial/aerial_planner.hpp"
 #include "tensegrone/core/random.hpp"
@@ -104,6 +105,27 @@ JointPlanner::~JointPlanner() = default;
 
 const world::World& JointPlanner::world() const { return impl_->world; }
 
+namespace {
+
+std::string attemptName(std::size_t g, const GuidePath& guide) {
+  return "guide path " + std::to_string(g) + " (" + guide.graph + ", " +
+         std::to_string(guide.legs.size()) + " legs)";
+}
+
+std::string energyText(double e) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", e);
+  return buf;
+}
+
+}  // namespace
+
+/// Anytime search over the guide paths (cheapest roadmap cost first): the first plan found, then
+/// further guide paths while the Termination allows, planner.improve_attempts is not spent and the
+/// next guide path's roadmap cost lies below the best plan's energy; the cheapest plan wins. The
+/// roadmap cost prices the guide path with the plan's energy model, so the rule skips the guide
+/// paths unlikely to pay (a heuristic: a followed leg may cost less than its guide, e.g. a flight
+/// shortened by the optimizer).
 PlanOutcome JointPlanner::plan(const Termination& termination) const {
   const auto t0 = Clock::now();
   const Scenario& sc = impl_->scenario;
@@ -119,25 +141,29 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
   timing.world = impl_->world_ms;
   timing.roadmap = roadmap_ms;
   std::vector<std::string> attempts;
+  int further = 0;  // guide paths tried after the first plan
   for (std::size_t g = 0; g < out.roadmap.guide_paths.size(); ++g) {
+    const GuidePath& guide = out.roadmap.guide_paths[g];
+    if (out.solved && !worthTrying(guide, out.plan.cost.energy, further, g, attempts)) break;
     if (termination.expired()) {
       attempts.push_back("time limit reached before guide path " + std::to_string(g));
       break;
     }
-    const GuidePath& guide = out.roadmap.guide_paths[g];
+    if (out.solved) ++further;
     Rng rng(sc.planner.seed, 100 + g);
     Attempt attempt = followGuidePath(ctx, guide, start, rng);
     timing.rolling += attempt.rolling_ms;
     timing.aerial += attempt.aerial_ms;
     if (!attempt.ok) {
-      attempts.push_back("guide path " + std::to_string(g) + " (" + guide.graph + ", " +
-                         std::to_string(guide.legs.size()) + " legs): " + attempt.reason);
+      attempts.push_back(attemptName(g, guide) + ": " + attempt.reason);
       continue;
     }
+    Plan plan = assemblePlan(ctx, std::move(attempt), guide);
+    const bool better = !out.solved || plan.cost.energy < out.plan.cost.energy;
+    attempts.push_back(attemptName(g, guide) + ": plan with energy " +
+                       energyText(plan.cost.energy) + (better ? ", the best so far" : ""));
+    if (better) out.plan = std::move(plan);
     out.solved = true;
-    out.plan = assemblePlan(ctx, std::move(attempt), guide);
-    out.plan.attempts = attempts;
-    break;
   }
   timing.total = impl_->world_ms + msSince(t0);
   if (!out.solved) {
@@ -146,11 +172,29 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
                      : "no guide path could be followed: " + attempts.back();
     if (termination.reason() != StopReason::kNone) out.reason = stoppedReason(termination, out);
     if (out.roadmap.guide_paths.empty()) attempts.push_back(out.reason);
-    out.plan.attempts = attempts;
   }
+  out.plan.attempts = attempts;
   out.plan.timing = timing;
   out.plan.stopped_by = termination.reason() == StopReason::kNone ? "budget" : "deadline";
   return out;
+}
+
+/// Whether a guide path may still beat the best plan (see plan()); records why not.
+bool JointPlanner::worthTrying(const GuidePath& guide, double best_energy, int further,
+                               std::size_t g, std::vector<std::string>& attempts) const {
+  const int allowed = impl_->scenario.planner.improve_attempts;
+  if (further >= allowed) {
+    attempts.push_back("stopped before guide path " + std::to_string(g) + ": " +
+                       std::to_string(allowed) + " further guide paths tried (improve_attempts)");
+    return false;
+  }
+  if (guide.cost >= best_energy) {
+    attempts.push_back("stopped before guide path " + std::to_string(g) + ": its roadmap cost " +
+                       energyText(guide.cost) + " is not below the best plan's energy " +
+                       energyText(best_energy));
+    return false;
+  }
+  return true;
 }
 
 }  // namespace tensegrone::planner

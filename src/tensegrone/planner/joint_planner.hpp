@@ -2,8 +2,10 @@
 // The joint planner (paper Fig. 2): world -> roadmap guide paths -> for each guide path, leg by
 // leg, rolling legs (two-stage: SST, then a search that ends on a takeoff face before a flight) and
 // aerial legs (A* -> pruning -> B-spline optimization) from where the previous leg really ended.
+#include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tensegrone/core/guide_path.hpp"
 #include "tensegrone/core/plan.hpp"
@@ -33,13 +35,18 @@ class JointPlanner {
   ~JointPlanner();
 
   /// Plans under `termination` (the scenario's time limit is the caller's to turn into one). The
-  /// same scenario and seed give the same plan as long as `termination` does not expire.
+  /// same scenario and seed give the same plan as long as `termination` does not expire. Anytime:
+  /// after the first plan it follows up to planner.improve_attempts further guide paths whose
+  /// roadmap cost lies below the best plan's energy, and returns the cheapest plan; every guide
+  /// path tried (and why the search stopped) is in plan.attempts.
   PlanOutcome plan(const Termination& termination) const;
 
   const world::World& world() const;
 
  private:
   Roadmap roadmapWithGuidePaths(const Pose& start, const Termination& termination) const;
+  bool worthTrying(const GuidePath& guide, double best_energy, int further, std::size_t g,
+                   std::vector<std::string>& attempts) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -244,8 +244,11 @@ class LegRunner {
         bool supported = true;
         for (int i : cand.face)
           supported = supported && ctx_.world.onSurface(s, nodes[i].head<2>());
+        // The contact nodes lie on the support up to rounding (a yawed pose puts them at ~1e-17
+        // below a ground at height 0): the bounds hold them within 1e-9 m.
         const Aabb& b = ctx_.world.bounds();
-        for (const auto& q : nodes) supported = supported && b.contains(q);
+        const Aabb grown{(b.min.array() - 1e-9).matrix(), (b.max.array() + 1e-9).matrix()};
+        for (const auto& q : nodes) supported = supported && grown.contains(q);
         if (supported) {
           *out = cand;
           return true;
@@ -343,21 +346,70 @@ Plan assemblePlan(const LegContext& ctx, Attempt a, const GuidePath& guide) {
   return plan;
 }
 
+namespace {
+
+struct Components {
+  std::size_t start = 0, goal = 0;  ///< nodes in the start's and in the goal's component
+  bool joined = false;              ///< one component holds both
+};
+
+/// The components holding roadmap nodes 0 (the start) and 1 (the goal), edges taken both ways.
+Components startAndGoalComponents(const Roadmap& roadmap) {
+  std::vector<int> parent(roadmap.nodes.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  const auto find = [&parent](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const RoadmapEdge& e : roadmap.edges) parent[find(e.a)] = find(e.b);
+  Components c;
+  if (parent.size() < 2) return c;
+  const int rs = find(0), rg = find(1);
+  for (std::size_t i = 0; i < parent.size(); ++i) {
+    const int r = find(static_cast<int>(i));
+    c.start += r == rs;
+    c.goal += r == rg;
+  }
+  c.joined = rs == rg;
+  return c;
+}
+
+std::string placeName(SurfaceId on) {
+  return on == kAir      ? "in the air"
+         : on == kGround ? "on the ground"
+                         : "on surface " + std::to_string(on);
+}
+
+}  // namespace
+
+/// The enclosed side is the one whose roadmap component is the smaller: sampling spreads over the
+/// open side, while an enclosure holds the few nodes that fit inside it.
 std::string noGuidePathReason(const LegContext& ctx, const Roadmap& roadmap) {
   const auto& sc = ctx.scenario;
   std::string modes = sc.robot.can_roll && sc.robot.can_fly
                           ? "joint"
                           : (sc.robot.can_roll ? "terrestrial" : "aerial");
-  const std::string where = sc.goal.on == kAir      ? "in the air"
-                            : sc.goal.on == kGround ? "on the ground"
-                                                    : "on surface " + std::to_string(sc.goal.on);
   if (!sc.robot.can_fly && sc.goal.on != sc.start.on) {
-    return "the goal lies " + where +
+    return "the goal lies " + placeName(sc.goal.on) +
            ", another surface than the start's, and this robot cannot fly";
   }
-  return "goal enclosed " + where + ": the " + modes + " roadmap (" +
-         std::to_string(roadmap.nodes.size()) + " nodes from " + std::to_string(roadmap.samples) +
-         " samples) connects no path from the start";
+  const Components c = startAndGoalComponents(roadmap);
+  const std::size_t start_nodes = c.start, goal_nodes = c.goal;
+  std::string what;
+  if (c.joined) {
+    what = "no guide path between start and goal";
+  } else if (start_nodes < goal_nodes) {
+    what = "start enclosed " + placeName(sc.start.on);
+  } else if (goal_nodes < start_nodes) {
+    what = "goal enclosed " + placeName(sc.goal.on);
+  } else {
+    what = "start (" + placeName(sc.start.on) + ") and goal (" + placeName(sc.goal.on) +
+           ") both enclosed";
+  }
+  return what + ": the " + modes + " roadmap (" + std::to_string(roadmap.nodes.size()) +
+         " nodes from " + std::to_string(roadmap.samples) + " samples; " +
+         std::to_string(start_nodes) + " reach the start, " + std::to_string(goal_nodes) +
+         " the goal) connects no path from the start";
 }
 
 }  // namespace tensegrone::planner

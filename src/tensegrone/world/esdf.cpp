@@ -15,6 +15,51 @@ namespace {
 
 constexpr float kFar = std::numeric_limits<float>::infinity();
 
+/// Trilinear interpolation of voxel-centre values between the 8 centres around p, clamped to the
+/// grid (the gradient is 0 along a clamped axis); next to an infinite value it returns that value
+/// with a zero gradient.
+template <class VoxelValue>
+double trilinear(const Vec3& origin, double res, const Eigen::Vector3i& dims,
+                 const VoxelValue& value, const Vec3& p, Vec3* gradient) {
+  Eigen::Vector3i i0;
+  Vec3 t, dt;  // weights along each axis and d(weight)/dp
+  for (int a = 0; a < 3; ++a) {
+    const double u = (p[a] - origin[a]) / res - 0.5;
+    const double uc = std::clamp(u, 0.0, dims[a] - 1.0);
+    i0[a] = std::min(static_cast<int>(std::floor(uc)), std::max(dims[a] - 2, 0));
+    t[a] = dims[a] > 1 ? uc - i0[a] : 0.0;
+    dt[a] = (u == uc && dims[a] > 1) ? 1.0 / res : 0.0;
+  }
+  double c[2][2][2];
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const Eigen::Vector3i v =
+            (i0 + Eigen::Vector3i(dx, dy, dz)).cwiseMin(dims - Eigen::Vector3i::Ones());
+        c[dz][dy][dx] = value(v);
+        if (std::isinf(c[dz][dy][dx])) {  // no site in the region: no finite field to interpolate
+          if (gradient) gradient->setZero();
+          return c[dz][dy][dx];
+        }
+      }
+  auto lerp = [](double a, double b, double w) { return a + (b - a) * w; };
+  double cy[2][2], cz[2];
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy) cy[dz][dy] = lerp(c[dz][dy][0], c[dz][dy][1], t.x());
+  for (int dz = 0; dz < 2; ++dz) cz[dz] = lerp(cy[dz][0], cy[dz][1], t.y());
+  const double d = lerp(cz[0], cz[1], t.z());
+  if (gradient) {
+    double gx[2], gy[2];
+    for (int dz = 0; dz < 2; ++dz) {
+      gx[dz] = lerp(c[dz][0][1] - c[dz][0][0], c[dz][1][1] - c[dz][1][0], t.y());
+      gy[dz] = cy[dz][1] - cy[dz][0];
+    }
+    *gradient = Vec3(lerp(gx[0], gx[1], t.z()) * dt.x(), lerp(gy[0], gy[1], t.z()) * dt.y(),
+                     (cz[1] - cz[0]) * dt.z());
+  }
+  return d;
+}
+
 /// Scratch buffers of one 1-D transform.
 struct Envelope {
   std::vector<int> v;     ///< parabola apexes of the lower envelope
@@ -237,44 +282,31 @@ Vec3 Esdf::centerOf(const Eigen::Vector3i& v) const {
 }
 
 double Esdf::distance(const Vec3& p, Vec3* gradient) const {
-  // Trilinear interpolation between the 8 surrounding centres, clamped to the grid.
-  Eigen::Vector3i i0;
-  Vec3 t, dt;  // weights along each axis and d(weight)/dp
-  for (int a = 0; a < 3; ++a) {
-    const double u = (p[a] - origin_[a]) / res_ - 0.5;
-    const double uc = std::clamp(u, 0.0, dims_[a] - 1.0);
-    i0[a] = std::min(static_cast<int>(std::floor(uc)), std::max(dims_[a] - 2, 0));
-    t[a] = dims_[a] > 1 ? uc - i0[a] : 0.0;
-    dt[a] = (u == uc && dims_[a] > 1) ? 1.0 / res_ : 0.0;
+  return trilinear(
+      origin_, res_, dims_, [this](const Eigen::Vector3i& v) { return voxelDistance(v); }, p,
+      gradient);
+}
+
+LazyDistanceField::LazyDistanceField(const World& world, const Vec3& origin, double resolution,
+                                     const Eigen::Vector3i& dims, double cap)
+    : world_(&world), origin_(origin), res_(resolution), dims_(dims), cap_(cap) {}
+
+double LazyDistanceField::voxelDistance(const Eigen::Vector3i& v) const {
+  // A key for any voxel, inside the grid or not (21 bits per axis, offset so negatives fit).
+  const auto key = [](int a) { return static_cast<std::size_t>(a + (1 << 20)) & 0x1fffff; };
+  const std::size_t k = (key(v.z()) << 42) | (key(v.y()) << 21) | key(v.x());
+  const auto [it, inserted] = cache_.try_emplace(k, 0.0);
+  if (inserted) {
+    const Vec3 c = origin_ + (v.cast<double>().array() + 0.5).matrix() * res_;
+    it->second = std::min(world_->signedDistanceUpTo(c, cap_), cap_);
   }
-  double c[2][2][2];
-  for (int dz = 0; dz < 2; ++dz)
-    for (int dy = 0; dy < 2; ++dy)
-      for (int dx = 0; dx < 2; ++dx) {
-        const Eigen::Vector3i v =
-            (i0 + Eigen::Vector3i(dx, dy, dz)).cwiseMin(dims_ - Eigen::Vector3i::Ones());
-        c[dz][dy][dx] = dist_[index(v.x(), v.y(), v.z())];
-        if (std::isinf(c[dz][dy][dx])) {  // no site in the region: no finite field to interpolate
-          if (gradient) gradient->setZero();
-          return c[dz][dy][dx];
-        }
-      }
-  auto lerp = [](double a, double b, double w) { return a + (b - a) * w; };
-  double cy[2][2], cz[2];
-  for (int dz = 0; dz < 2; ++dz)
-    for (int dy = 0; dy < 2; ++dy) cy[dz][dy] = lerp(c[dz][dy][0], c[dz][dy][1], t.x());
-  for (int dz = 0; dz < 2; ++dz) cz[dz] = lerp(cy[dz][0], cy[dz][1], t.y());
-  const double d = lerp(cz[0], cz[1], t.z());
-  if (gradient) {
-    double gx[2], gy[2];
-    for (int dz = 0; dz < 2; ++dz) {
-      gx[dz] = lerp(c[dz][0][1] - c[dz][0][0], c[dz][1][1] - c[dz][1][0], t.y());
-      gy[dz] = cy[dz][1] - cy[dz][0];
-    }
-    *gradient = Vec3(lerp(gx[0], gx[1], t.z()) * dt.x(), lerp(gy[0], gy[1], t.z()) * dt.y(),
-                     (cz[1] - cz[0]) * dt.z());
-  }
-  return d;
+  return it->second;
+}
+
+double LazyDistanceField::distance(const Vec3& p, Vec3* gradient) const {
+  return trilinear(
+      origin_, res_, dims_, [this](const Eigen::Vector3i& v) { return voxelDistance(v); }, p,
+      gradient);
 }
 
 }  // namespace tensegrone::world

@@ -2,6 +2,7 @@
 // Voxel occupancy rasterized from the exact shapes, and an exact Euclidean signed distance field by
 // the separable linear-time transform of Felzenszwalb and Huttenlocher.
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "tensegrone/core/math.hpp"
@@ -62,6 +63,36 @@ class Esdf {
   std::vector<std::uint8_t> occ_;
   std::vector<float> dist_;
   bool complete_ = true;
+};
+
+/// The exact signed distance from voxel centres to the obstacles (World::signedDistanceUpTo, so
+/// ground and bounds are not obstacles here either), each computed on its first query and capped
+/// at `cap`: min(distance, cap). No build cost and memory only for the voxels asked about, for
+/// boxes too large for an Esdf (a long leg asks about the voxels near its path only). Interpolated
+/// like Esdf::distance. Queries fill a cache: not for concurrent use.
+class LazyDistanceField {
+ public:
+  /// @pre resolution > 0, every dims > 0, cap > 0
+  LazyDistanceField(const World& world, const Vec3& origin, double resolution,
+                    const Eigen::Vector3i& dims, double cap);
+  const Eigen::Vector3i& dims() const { return dims_; }
+  const Vec3& origin() const { return origin_; }
+  double resolution() const { return res_; }
+  double cap() const { return cap_; }
+  /// Voxels computed so far.
+  std::size_t computed() const { return cache_.size(); }
+  /// min(signed distance at the voxel's centre, cap); v may lie outside dims.
+  double voxelDistance(const Eigen::Vector3i& v) const;
+  /// Trilinear interpolation between voxel centres (clamped to the grid) and its gradient.
+  double distance(const Vec3& p, Vec3* gradient = nullptr) const;
+
+ private:
+  const World* world_;
+  Vec3 origin_;
+  double res_;
+  Eigen::Vector3i dims_;
+  double cap_;
+  mutable std::unordered_map<std::size_t, double> cache_;  // looked up, never iterated
 };
 
 }  // namespace tensegrone::world
