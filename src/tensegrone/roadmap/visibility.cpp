@@ -14,14 +14,6 @@ constexpr double kSameHeight = 1e-9;
 constexpr double kMarginReach = 2.0;
 /// The climb corridor's top lies this far above support + body radius + aerial clearance (m).
 constexpr double kCorridorSlack = 1e-3;
-/// The distance-bound grid: cell size (m), how far its exact distances look (m), and its size cap
-/// (cells; ~8 MB of floats), beyond which its cells grow.
-constexpr double kBoundCell = 0.5;
-constexpr double kBoundReach = 4.0;
-constexpr std::size_t kBoundCells = std::size_t{1} << 21;
-/// A cached bound is used for a sphere-tracing step when it frees at least this much (m); below,
-/// the exact distance is asked (it steps farther near obstacles).
-constexpr double kMinBoundStep = 0.1;
 /// Footprint checks along a roll segment try one enlarged disk over a run of check points only
 /// while the run is at most this long (m): a larger disk meets too many footprints to pay off.
 constexpr double kMaxDiskRun = 2.0;
@@ -61,10 +53,7 @@ Link reversed(const Link& link) {
 }
 
 ModeVisibility::ModeVisibility(const world::World& world, const RoadmapQuery& query)
-    : world_(world),
-      query_(query),
-      highest_surface_(world.groundHeight()),
-      distance_bounds_(world, kBoundCell, kBoundReach, kBoundCells) {
+    : world_(world), query_(query), highest_surface_(world.groundHeight()) {
   for (const world::Surface& s : world.surfaces())
     highest_surface_ = std::max(highest_surface_, s.height);
 }
@@ -85,14 +74,14 @@ bool ModeVisibility::horizontallyInBounds(const Vec3& p) const {
 bool ModeVisibility::airFree(const Vec3& p) const {
   const double r = airRadius();
   if (!horizontallyInBounds(p) || p.z() < world_.groundHeight() + r) return false;
-  return distance_bounds_.lowerBound(p) >= r || world_.signedDistanceUpTo(p, r, kAir) >= r;
+  return world_.signedDistanceUpTo(p, r, kAir) >= r;
 }
 
 bool ModeVisibility::surfaceFree(SurfaceId surface, const Vec3& p) const {
   if (!horizontallyInBounds(p)) return false;
   if (!world_.diskOnSurface(surface, p.head<2>(), query_.footprint_radius)) return false;
   const double r = query_.body_radius + query_.rolling_clearance;
-  return distance_bounds_.lowerBound(p) >= r || world_.signedDistanceUpTo(p, r, surface) >= r;
+  return world_.signedDistanceUpTo(p, r, surface) >= r;
 }
 
 bool ModeVisibility::free(const Vec3& p, SurfaceId label) const {
@@ -212,10 +201,6 @@ double ModeVisibility::deformationMargin(const Vec3& p) const {
   const double to_bounds = std::min((p - b.min).minCoeff(), (b.max - p).minCoeff());
   if (to_bounds < 0.0) return -1.0;
   const double r = query_.body_radius;
-  // Clear of every obstacle by the cached bound: free whatever lies below, and so is every point
-  // within the bound's excess over the radius.
-  const double bound = distance_bounds_.lowerBound(p) - r;
-  if (bound >= kMinBoundStep) return std::min(bound, to_bounds);
   const double look = r + kMarginReach;
   const SurfaceId below =
       world_.surfaceAt(Vec3(p.x(), p.y(), p.z() - 0.5 * airRadius()), 0.5 * airRadius());

@@ -6,7 +6,6 @@
 
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/scenario.hpp"
-#include "tensegrone/roadmap/distance_bounds.hpp"
 #include "tensegrone/roadmap/roadmap.hpp"
 
 namespace tensegrone::roadmap {
@@ -76,8 +75,7 @@ class ModeVisibility {
   bool footprintsSupported(SurfaceId surface, const Vec3& a, const Vec3& step, int lo,
                            int hi) const;
   bool airSegmentClear(const Vec3& a, const Vec3& b) const;
-  /// The test of World::segmentClear (sphere tracing, exact up to 1e-4 m of the clearance), with
-  /// the cached lower bounds taking the steps wherever they suffice.
+  /// World::segmentClear (exact).
   bool segmentClear(const Vec3& a, const Vec3& b, double clearance, SurfaceId ignore) const;
   std::optional<Link> takeoffShape(const Vec3& s, SurfaceId support, const Vec3& air) const;
   bool takeoffClear(const Link& shape, SurfaceId support) const;
@@ -85,7 +83,6 @@ class ModeVisibility {
   const world::World& world_;
   const RoadmapQuery& query_;
   double highest_surface_ = 0.0;  ///< no surface lies higher
-  DistanceBounds distance_bounds_;
 };
 
 }  // namespace tensegrone::roadmap
