@@ -6,11 +6,13 @@
 // lower bound of geodesic / (0.2934 L)) and over the reference search's rolls.
 //
 // Environment: TENSEGRONE_BENCH_TIME_S = the planner's safety-net deadline (default 1 s wall);
-// TENSEGRONE_BENCH_SETTINGS = "name=value;..." overrides RollingSettings fields (parameter sweeps).
+// TENSEGRONE_BENCH_SETTINGS = "name=value;..." overrides RollingSettings fields (parameter sweeps);
+// TENSEGRONE_BENCH_JUDGE=0 leaves failed legs unjudged (success then counts over all legs).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <limits>
@@ -20,6 +22,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "peers/rolling_legs.hpp"
+#include "tensegrone/rolling/geodesic.hpp"
 #include "tensegrone/rolling/rolling_planner.hpp"
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
@@ -27,56 +31,16 @@
 namespace tensegrone {
 namespace {
 
-WorldSpec makeWorld(bool city, std::uint64_t seed) {
-  Rng rng(seed, 77);
-  WorldSpec spec;
-  spec.bounds = {Vec3(0, 0, 0), Vec3(40, 40, city ? 8 : 5)};
-  const int n = city ? 30 : 60;
-  for (int i = 0; i < n; ++i) {
-    Obstacle o;
-    if (city) {
-      o.type = ShapeType::kBox;
-      o.size = Vec3(rng.uniform(1, 8), rng.uniform(1, 8), rng.uniform(0.5, 6));
-      o.center = Vec3(rng.uniform(2, 38), rng.uniform(2, 38), o.size.z() / 2);
-      o.yaw_deg = rng.uniform(0, 90);
-    } else {
-      o.type = ShapeType::kCylinder;
-      o.radius = rng.uniform(0.3, 1.0);
-      o.center = Vec3(rng.uniform(1, 39), rng.uniform(1, 39), 0);
-      o.z_min = 0;
-      o.z_max = 5;
-    }
-    spec.obstacles.push_back(o);
-  }
-  return spec;
-}
-
-struct Leg {
-  Pose start;
-  Vec2 goal;
-};
-
-/// A start and goal `d` apart with room around both (start pose valid, goal 1 m from obstacles).
-bool makeLeg(const world::World& w, const Tensegrity& t, double d, Rng& rng, Leg* leg) {
-  for (int attempt = 0; attempt < 1000; ++attempt) {
-    const Vec2 a(rng.uniform(2, 38), rng.uniform(2, 38));
-    const double th = rng.uniform(-kPi, kPi);
-    const Vec2 b = a + d * Vec2(std::cos(th), std::sin(th));
-    if ((b.array() < 2).any() || (b.array() > 38).any()) continue;
-    if (w.signedDistance(Vec3(a.x(), a.y(), 0.3)) < 1.0 ||
-        w.signedDistance(Vec3(b.x(), b.y(), 0.3)) < 1.0)
-      continue;
-    leg->start = t.restingPose(kGround, 0.0, {0, 9, 10}, a, rng.uniform(-kPi, kPi));
-    leg->goal = b;
-    return true;
-  }
-  return false;
-}
-
 /// The planner's safety-net deadline: TENSEGRONE_BENCH_TIME_S, default 1 s.
 double timeLimit() {
   const char* v = std::getenv("TENSEGRONE_BENCH_TIME_S");
   return v != nullptr ? std::atof(v) : 1.0;
+}
+
+/// TENSEGRONE_BENCH_JUDGE=0 skips the oracle on failed legs (quick parameter sweeps).
+bool judge() {
+  const char* v = std::getenv("TENSEGRONE_BENCH_JUDGE");
+  return v == nullptr || std::string(v) != "0";
 }
 
 /// Default settings with TENSEGRONE_BENCH_SETTINGS ("delta_bn=0.8;delta_s=0.3") applied.
@@ -117,128 +81,26 @@ double percentile(std::vector<double> v, double p) {
                     static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
 }
 
-/// A grid over the ground at the body centre's resting height, 8-connected: the free cells for a
-/// centre keeping `radius` from every obstacle (tested at the cell centre, less `slack`).
-class CentreGrid {
- public:
-  static constexpr double kCell = 0.2;
-  CentreGrid(const world::World& w, double z, double radius, double slack) {
-    const Aabb& b = w.bounds();
-    origin_ = b.min.head<2>();
-    nx_ = static_cast<int>((b.max.x() - b.min.x()) / kCell);
-    ny_ = static_cast<int>((b.max.y() - b.min.y()) / kCell);
-    free_.resize(static_cast<std::size_t>(nx_ * ny_));
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const Vec2 c = centre(i + nx_ * j);
-        free_[i + nx_ * j] = w.signedDistanceUpTo(Vec3(c.x(), c.y(), z), radius) >= radius - slack;
-      }
-  }
-  int cellOf(const Vec2& p) const {
-    const int i = std::clamp(static_cast<int>((p.x() - origin_.x()) / kCell), 0, nx_ - 1);
-    const int j = std::clamp(static_cast<int>((p.y() - origin_.y()) / kCell), 0, ny_ - 1);
-    return i + nx_ * j;
-  }
-  Vec2 centre(int c) const {
-    return origin_ + kCell * Vec2(c % nx_ + 0.5, static_cast<double>(c / nx_) + 0.5);
-  }
-  bool isFree(int c) const { return free_[c] != 0; }
-  /// Dijkstra over free cells from `from` (8-connected); distance per cell, +inf if unreached.
-  std::vector<double> distances(int from, std::vector<int>* parent) const {
-    std::vector<double> d(free_.size(), std::numeric_limits<double>::infinity());
-    parent->assign(free_.size(), -1);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-    d[from] = 0;
-    open.push({0.0, from});
-    while (!open.empty()) {
-      const auto [dc, c] = open.top();
-      open.pop();
-      if (dc > d[c]) continue;
-      const int i = c % nx_, j = c / nx_;
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) {
-          const int a = i + di, b = j + dj;
-          if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
-          const int n = a + nx_ * b;
-          const double nd = dc + kCell * std::hypot(di, dj);
-          if (!isFree(n) || nd >= d[n]) continue;
-          d[n] = nd;
-          (*parent)[n] = c;
-          open.push({nd, n});
-        }
-    }
-    return d;
-  }
-
- private:
-  Vec2 origin_;
-  int nx_ = 0, ny_ = 0;
-  std::vector<char> free_;
-};
-
-/// Distance from the centre to the nearest hull face plane: the body contains this ball.
-double inRadius(const Tensegrity& t) {
-  double r = std::numeric_limits<double>::infinity();
-  for (const FaceNodes& f : t.faces()) {
-    const Vec3& a = t.nodesBody()[f[0]];
-    const Vec3 n = (t.nodesBody()[f[1]] - a).cross(t.nodesBody()[f[2]] - a).normalized();
-    r = std::min(r, std::abs(n.dot(a)));
-  }
-  return r;
-}
-
-/// Proof of unsolvability (a conservative flood fill): every valid pose keeps the body's inner
-/// ball (radius inRadius) `clearance` from the obstacles, and every obstacle here stands on the
-/// ground taller than the bounding radius, so the centre's ground projection keeps inRadius +
-/// clearance from every footprint. A cell holding such a point passes the test at its centre less
-/// half its diagonal, so the free cells over-approximate the centre's reachable set: when none
-/// within the tolerance of the goal is reached from the start, no plan exists.
+/// Proof of unsolvability: the conservative flood fill (rolling::GeodesicField at the inner radius
+/// + clearance, obstacles reaching the bounding radius) covers every valid centre position, so
+/// when the start's cell does not reach the goal disc, no plan exists.
 bool provablyEnclosed(const world::World& w, const Tensegrity& t, double clearance,
-                      const Vec2& start, const Vec2& goal, double tolerance, double z) {
-  for (const Obstacle& o : w.obstacles())
-    if (world::boundingBox(o).min.z() > w.groundHeight() ||
-        world::boundingBox(o).max.z() < t.boundingRadius())
-      return false;  // the argument needs obstacles the body cannot pass over or under
-  const CentreGrid g(w, z, inRadius(t) + clearance, CentreGrid::kCell * std::sqrt(0.5));
-  std::vector<int> parent;
-  const std::vector<double> d = g.distances(g.cellOf(start), &parent);
-  const double reach = tolerance + CentreGrid::kCell;
-  for (std::size_t c = 0; c < d.size(); ++c)
-    if (d[c] < std::numeric_limits<double>::infinity() &&
-        (g.centre(static_cast<int>(c)) - goal).norm() <= reach)
-      return false;
-  return true;
+                      const Vec2& start, const Vec2& goal, double tolerance) {
+  const rolling::GeodesicField cover(w, rolling::innerRadius(t) + clearance, t.boundingRadius(),
+                                     0.1, goal, tolerance);
+  return !cover.reaches(start);
 }
 
-/// A guide polyline: the shortest 8-connected grid path for a centre keeping the bounding radius
-/// + clearance (relaxed to the inner radius near tight spots), string-pulled along free cells.
+/// A guide polyline: the shortest 8-connected path on a 0.2 m grid for a centre keeping the
+/// bounding radius + clearance (else the inner radius + clearance), string-pulled.
 std::vector<Vec3> guidePath(const world::World& w, const Tensegrity& t, double clearance,
                             const Vec2& start, const Vec2& goal, double z) {
-  for (const double radius : {t.boundingRadius() + clearance, inRadius(t) + clearance}) {
-    const CentreGrid g(w, z, radius, 0.0);
-    std::vector<int> parent;
-    const int s = g.cellOf(start), e = g.cellOf(goal);
-    if (!g.isFree(s) || !g.isFree(e)) continue;
-    const std::vector<double> d = g.distances(s, &parent);
-    if (!(d[e] < std::numeric_limits<double>::infinity())) continue;
-    std::vector<int> cells;
-    for (int c = e; c >= 0; c = parent[c]) cells.push_back(c);
-    std::reverse(cells.begin(), cells.end());
-    const auto visible = [&](const Vec2& a, const Vec2& b) {
-      const int n = static_cast<int>((b - a).norm() / (0.5 * CentreGrid::kCell)) + 1;
-      for (int k = 0; k <= n; ++k)
-        if (!g.isFree(g.cellOf(a + (b - a) * (static_cast<double>(k) / n)))) return false;
-      return true;
-    };
+  for (const double radius : {t.boundingRadius(), rolling::innerRadius(t)}) {
+    const rolling::GeodesicField g(w, radius + clearance, t.boundingRadius(), 0.2, goal, 0.0);
+    const std::vector<Vec2> path = g.searchPath(start);
+    if (path.empty() && !g.reaches(start)) continue;
     std::vector<Vec3> out;
-    Vec2 anchor = start;
-    for (std::size_t k = 1; k < cells.size(); ++k) {
-      if (!visible(anchor, g.centre(cells[k]))) {
-        anchor = g.centre(cells[k - 1]);
-        out.emplace_back(anchor.x(), anchor.y(), z);
-      }
-    }
+    for (const Vec2& p : path) out.emplace_back(p.x(), p.y(), z);
     return out;  // interior points only: the planner adds the start and the goal
   }
   return {};
@@ -254,8 +116,7 @@ struct Row {
 /// counted as solvable).
 void judgeFailure(const world::World& w, const Tensegrity& t, const TensegritySpec& ts,
                   const rolling::RollRequest& req, Row* row) {
-  if (provablyEnclosed(w, t, ts.clearance, req.start.center.head<2>(), req.goal, req.tolerance,
-                       req.start.center.z())) {
+  if (provablyEnclosed(w, t, ts.clearance, req.start.center.head<2>(), req.goal, req.tolerance)) {
     ++row->enclosed;
     return;
   }
@@ -283,12 +144,11 @@ void rollingLegs(benchmark::State& state) {
   const RollingSettings settings = benchSettings();
   for (auto _ : state) {
     Row row;
-    int fail_stage1 = 0, fail_stage2 = 0, fail_time = 0;
+    int fail_stage1 = 0, fail_stage2 = 0, fail_time = 0, fallback_used = 0, fallback_solved = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
-      const world::World w(makeWorld(city, static_cast<std::uint64_t>(seed)));
-      Rng leg_rng(static_cast<std::uint64_t>(seed), 5);
-      Leg leg;
-      if (!makeLeg(w, t, d, leg_rng, &leg)) continue;
+      const world::World w(bench::rollingWorld(city, static_cast<std::uint64_t>(seed)));
+      bench::RollingLeg leg;
+      if (!bench::rollingLeg(w, t, d, static_cast<std::uint64_t>(seed), &leg)) continue;
       ++row.legs;
       rolling::RollRequest req;
       req.start = leg.start;
@@ -303,11 +163,17 @@ void rollingLegs(benchmark::State& state) {
       const double c0 = cpuMs();
       const rolling::RollResult r = planner.plan(req, rng, Termination::afterSeconds(timeLimit()));
       row.cpu_ms.push_back(cpuMs() - c0);
+      if (std::getenv("TENSEGRONE_BENCH_VERBOSE") != nullptr)
+        std::fprintf(stderr, "seed %d ok %d reason '%s' cpu %.1f ms s1 %d s2 %d exp %ld fb %d\n",
+                     seed, r.ok, r.reason.c_str(), row.cpu_ms.back(), r.stage1_iterations,
+                     r.stage2_iterations, r.reference_expansions, r.fallback_used);
+      fallback_used += r.fallback_used;
+      fallback_solved += r.fallback_used && r.ok;
       if (!r.ok) {
         ++(r.reason == "goal enclosed" ? fail_stage1
            : r.reason == "time limit"  ? fail_time
                                        : fail_stage2);
-        judgeFailure(w, t, ts, req, &row);
+        if (judge()) judgeFailure(w, t, ts, req, &row);
         continue;
       }
       ++row.solved;
@@ -332,6 +198,8 @@ void rollingLegs(benchmark::State& state) {
     state.counters["fail_stage1"] = fail_stage1;
     state.counters["fail_stage2"] = fail_stage2;
     state.counters["fail_time"] = fail_time;
+    state.counters["fallback_used"] = fallback_used;
+    state.counters["fallback_solved"] = fallback_solved;
     state.counters["success_pct"] = solvable > 0 ? 100.0 * row.solved / solvable : 0.0;
     state.counters["cpu_median_ms"] = percentile(row.cpu_ms, 0.5);
     state.counters["cpu_p95_ms"] = percentile(row.cpu_ms, 0.95);

@@ -26,24 +26,6 @@ world::World smallWorld() {
   return world::World(spec);
 }
 
-/// Fewest rolls to the goal over all sequences of at most max_depth rolls (-1 if none).
-int exhaustive(const RollSpace& space, const PlanarState& s, const RollGoal& goal, int max_depth) {
-  std::vector<PlanarState> level{s};
-  for (int d = 0; d <= max_depth; ++d) {
-    for (const PlanarState& x : level)
-      if (goal.reached(x)) return d;
-    if (d == max_depth) break;
-    std::vector<PlanarState> next;
-    for (const PlanarState& x : level)
-      for (const Neighbour& nb : space.tensegrity().neighbours(x.face)) {
-        PlanarState y;
-        if (space.step(x, nb.face, &y)) next.push_back(y);
-      }
-    level.swap(next);
-  }
-  return -1;
-}
-
 TEST(RollBound, MatchesTheDocumentsTableAndIsAdmissible) {
   const Tensegrity t(0.8, 45.0);
   const auto lib = PrimitiveLibrary::geometric(t);
@@ -82,7 +64,7 @@ TEST(ReferenceSearch, OptimalAgainstExhaustiveOnShortLegs) {
     goal.xy = start.xy + rng.uniform(0.5, 1.6) * Vec2(std::cos(a), std::sin(a));
     goal.tolerance = 0.25;
     if (cases % 2 == 0) goal.faces = t.takeoffFaceIndices(TensegritySpec());
-    const int best = exhaustive(space, start, goal, 7);
+    const int best = testing::exhaustive(space, start, goal, 7);
     const SearchResult r = referenceSearch(space, bound, start, goal, settings, Termination());
     if (best < 0) {
       EXPECT_TRUE(!r.ok || static_cast<int>(r.states.size()) - 1 > 7) << cases;
@@ -103,21 +85,7 @@ TEST(ReferenceSearch, OptimalAgainstExhaustiveOnShortLegs) {
 
 TEST(ReferenceSearch, EnclosedGoalExhausts) {
   // A goal inside a ring of boxes: the open list runs dry.
-  WorldSpec spec;
-  spec.bounds = {Vec3(0, 0, 0), Vec3(6, 6, 3)};
-  for (int i = 0; i < 4; ++i) {
-    Obstacle o;
-    o.type = ShapeType::kBox;
-    o.center = Vec3(3 + (i == 0   ? 1.2
-                         : i == 1 ? -1.2
-                                  : 0),
-                    3 + (i == 2   ? 1.2
-                         : i == 3 ? -1.2
-                                  : 0),
-                    0.5);
-    o.size = i < 2 ? Vec3(0.4, 2.8, 1) : Vec3(2.8, 0.4, 1);
-    spec.obstacles.push_back(o);
-  }
+  const WorldSpec spec = testing::ringWorld();
   const world::World w(spec);
   const Tensegrity t(0.8, 45.0);
   const auto lib = PrimitiveLibrary::geometric(t);

@@ -144,11 +144,7 @@ TEST(RollingPlanner, EnclosedGoalAndReferenceByName) {
 // get through, the windowed search along the guide (which goes through the gap) still plans the
 // leg; without the fallback, or with a guide that ignores the gap, the plan fails.
 TEST(RollingPlanner, GuideFallbackThroughAGap) {
-  WorldSpec spec;
-  spec.bounds = {Vec3(0, 0, 0), Vec3(12, 12, 4)};
-  for (double y = 0.4; y < 12.0; y += 0.8)
-    if (std::abs(y - 9.2) > 1.0) spec.obstacles.push_back(cylinder(6.0, y, 0.4));
-  const world::World w(spec);
+  const world::World w(testing::gapWorld());
   const Tensegrity t(0.8, 45.0);
   const TensegritySpec ts;
   RollingSettings settings;
@@ -171,13 +167,47 @@ TEST(RollingPlanner, GuideFallbackThroughAGap) {
                                   std::abs(st.pose.center.y() - 9.2) < 1.2);
   EXPECT_TRUE(through_gap);
 
+  // Without a guide: the geodesic guide (or the last-resort search) finds the gap too ...
   RollRequest straight = req;
   straight.guide.clear();
+  const RollResult own = RollingPlanner(w, t, ts, settings).plan(straight, rng, Termination());
+  ASSERT_TRUE(own.ok) << own.reason;
+  expectValidSteps(w, t, own, ts.clearance);
+  // ... and with none of the additions, SST's two iterations do not.
+  settings.geodesic_guide = 0;
+  settings.fallback_max_expansions = 0;
   EXPECT_FALSE(RollingPlanner(w, t, ts, settings).plan(straight, rng, Termination()).ok);
   settings.guide_fallback_spacing = 0.0;
   const RollResult off = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
   EXPECT_FALSE(off.ok);
   EXPECT_EQ(off.reason, "goal enclosed");
+}
+
+TEST(RollingPlanner, LastResortThroughAGapWithoutGuide) {
+  const world::World w(testing::gapWorld());
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  RollingSettings settings;
+  settings.sst_iterations = 2;
+  settings.geodesic_guide = 0;
+  RollRequest req;
+  req.start = t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(3, 4), 0.0);
+  req.goal = Vec2(9, 4);
+  req.final_faces = t.takeoffFaces(ts);
+  Rng rng(5);
+  const RollResult r = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_TRUE(r.fallback_used);
+  expectValidSteps(w, t, r, ts.clearance);
+  const Pose& end = r.steps.back().pose;
+  EXPECT_LE((end.center.head<2>() - req.goal).norm(), req.tolerance);
+  EXPECT_TRUE(end.face == (FaceNodes{0, 9, 10}) || end.face == (FaceNodes{7, 9, 11}));
+  // Same seed, same plan.
+  Rng again(5);
+  const RollResult r2 = RollingPlanner(w, t, ts, settings).plan(req, again, Termination());
+  ASSERT_EQ(r2.steps.size(), r.steps.size());
+  for (std::size_t i = 0; i < r.steps.size(); ++i)
+    EXPECT_EQ(r2.steps[i].pose.center, r.steps[i].pose.center);
 }
 
 }  // namespace

@@ -61,6 +61,12 @@ struct RollingSettings {
   int shortcut_max_expansions = 3000;  ///< post-pass: per window search
   double guide_fallback_spacing = 2.0;  ///< stage-1 fallback: waypoints along the guide (0 = off)
   double guide_fallback_radius = 0.5;   ///< stage-1 fallback: a waypoint is reached within this
+  double geodesic_cell = 0.1;           ///< flood-fill grid of the ground, m (0 = no field)
+  int geodesic_guide = 1;               ///< stage 1 without a guide: the geodesic path (0 = straight)
+  int fallback_max_expansions = 60000;  ///< last resort: weighted best-first search (0 = off)
+  double fallback_weight = 2.0;         ///< last resort: f = g + weight * h
+  double fallback_resolution_m = 0.05;  ///< last resort: state merging
+  double fallback_resolution_deg = 5.0;
   template <class F>
   void visit(F&& f) {
     f("planner", planner);
@@ -88,6 +94,12 @@ struct RollingSettings {
     f("shortcut_max_expansions", shortcut_max_expansions);
     f("guide_fallback_spacing", guide_fallback_spacing);
     f("guide_fallback_radius", guide_fallback_radius);
+    f("geodesic_cell", geodesic_cell);
+    f("geodesic_guide", geodesic_guide);
+    f("fallback_max_expansions", fallback_max_expansions);
+    f("fallback_weight", fallback_weight);
+    f("fallback_resolution_m", fallback_resolution_m);
+    f("fallback_resolution_deg", fallback_resolution_deg);
   }
 };
 

@@ -103,6 +103,10 @@ RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w,
   for (int k : world_.obstaclesInBox(grown))
     if (surface_ == kGround || world_.surfaceOfObstacle(k) != surface_)
       near_.push_back(&shapes_[k]);
+  // A node closer than the clearance is a violation: found before any face is subdivided.
+  for (const Vec3& p : w)
+    for (const world::PreparedObstacle* o : near_)
+      if (o->distance(p) < clearance_) return Verdict::kBlocked;
   // Faces cover the edges (sphere tracing along an edge beside an obstacle would crawl).
   for (const FaceNodes& f : t_.faces()) {
     const Vec3 g = (w[f[0]] + w[f[1]] + w[f[2]]) / 3.0;
@@ -147,7 +151,8 @@ bool RollingCollision::rollValid(const Pose& pose, int to_face) const {
   const int from = t_.faceIndex(pose.face);
   const Roll* r = t_.findRoll(from, to_face);
   if (r == nullptr) return false;
-  if (!supported(t_.roll(pose, to_face))) return false;
+  const Pose end = t_.roll(pose, to_face);
+  if (!supported(end)) return false;
   const Vec3& a = t_.nodesBody()[r->edge[0]];
   const Vec3& b = t_.nodesBody()[r->edge[1]];
   double reach = 0.0;
@@ -165,6 +170,8 @@ bool RollingCollision::rollValid(const Pose& pose, int to_face) const {
     ++checks_;
     if (world_.signedDistanceUpTo(mid.center, need + 1e-9, surface_) >= need) return true;
   }
+  // A blocked end pose rejects the roll before the sweep is subdivided toward it.
+  if (check(t_.worldNodes(end), end.center, 0.0) == Verdict::kBlocked) return false;
   return sweepClear(pose, to_face, 0.0, 1.0, reach, r->tip_angle);
 }
 

@@ -1,6 +1,7 @@
 #include "tensegrone/rolling/reference_search.hpp"
 
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <tuple>
 #include <unordered_map>
@@ -15,7 +16,8 @@ struct Node {
 };
 
 struct Open {
-  int f, h, id;
+  double f, h;
+  int id;
   bool operator>(const Open& o) const { return std::tie(f, h, id) > std::tie(o.f, o.h, o.id); }
 };
 
@@ -30,13 +32,37 @@ std::uint64_t cellKey(const PlanarState& s, double res_m, double res_rad) {
 
 }  // namespace
 
+double maxRollTravel(const PrimitiveLibrary& lib, const Tensegrity& t) {
+  double best = 0.0;
+  for (const Roll& r : t.rolls())
+    best = std::max(best, lib.outcome(r.from, r.to).displacement.norm());
+  return best;
+}
+
 SearchResult referenceSearch(const RollSpace& space, const RollBound& bound,
                              const PlanarState& start, const RollGoal& goal,
-                             const RollingSettings& settings, const Termination& termination) {
+                             const RollingSettings& settings, const Termination& termination,
+                             const SearchGuidance& guidance) {
   SearchResult out;
   const std::vector<int> face_dist = faceDistances(space.tensegrity(), goal.faces);
-  auto heuristic = [&](const PlanarState& s) {
-    return std::max(bound.rolls(goal.gap(s.xy)), face_dist[s.face]);
+  const GeodesicField* field = space.library().calibrated() ? nullptr : guidance.field;
+  const double travel = maxRollTravel(space.library(), space.tensegrity());
+  const bool exact = guidance.weight <= 1.0;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Exact: the largest of three lower bounds on the rolls left. Weighted: an estimate.
+  auto heuristic = [&](const PlanarState& s) -> double {
+    double h = face_dist[s.face];
+    if (field != nullptr && !field->reaches(s.xy)) return kInf;
+    if (!exact) {
+      const GeodesicField* e = guidance.estimate != nullptr && guidance.estimate->reaches(s.xy)
+                                   ? guidance.estimate
+                                   : field;
+      return guidance.weight * std::max(h, e != nullptr ? e->gridDistance(s.xy) / bound.perRoll()
+                                                        : bound.rolls(goal.gap(s.xy)));
+    }
+    h = std::max(h, static_cast<double>(bound.rolls(goal.gap(s.xy))));
+    if (field != nullptr) h = std::max(h, std::ceil(field->lowerBound(s.xy) / travel - 1e-9));
+    return h;
   };
   const double res_m = settings.reference_resolution_m;
   const double res_rad = deg2rad(settings.reference_resolution_deg);
@@ -44,7 +70,8 @@ SearchResult referenceSearch(const RollSpace& space, const RollBound& bound,
   std::unordered_map<std::uint64_t, int> best_g;  // cell -> lowest g reached
   best_g[cellKey(start, res_m, res_rad)] = 0;
   std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
-  open.push({heuristic(start), heuristic(start), 0});
+  const double h0 = heuristic(start);
+  if (h0 < kInf) open.push({h0, h0, 0});
   while (!open.empty()) {
     if (out.expansions >= settings.reference_max_expansions) return out;
     if ((out.expansions & 255) == 0 && termination.expired()) {
@@ -68,12 +95,14 @@ SearchResult referenceSearch(const RollSpace& space, const RollBound& bound,
       const std::uint64_t key = cellKey(next, res_m, res_rad);
       const auto it = best_g.find(key);
       if (it != best_g.end() && it->second <= cur.g + 1) continue;
+      // `next` equals the checked state: a state the field rules out is never checked.
+      const double h = heuristic(next);
+      if (!(h < kInf)) continue;
       PlanarState checked;
       if (!space.step(cur.state, nb.face, &checked)) continue;
       best_g[key] = cur.g + 1;
       const int id = static_cast<int>(nodes.size());
       nodes.push_back({checked, cur.g + 1, top.id});
-      const int h = heuristic(checked);
       open.push({cur.g + 1 + h, h, id});
     }
   }

@@ -1,11 +1,14 @@
 #pragma once
 // The exact reference search (issue 3, item 7): A* over (x, y, heading, face), one roll per edge,
 // cost = rolls, states merged at reference_resolution_m x reference_resolution_deg x face, with the
-// admissible heuristic max(RollBound::rolls(gap to the goal), face-graph distance to a goal face).
+// admissible heuristic max(RollBound::rolls(gap to the goal), face-graph distance to a goal face,
+// and with a geodesic field: its lower bound on the ground travel / the largest travel of one
+// roll).
 #include <vector>
 
 #include "tensegrone/core/settings.hpp"
 #include "tensegrone/core/termination.hpp"
+#include "tensegrone/rolling/geodesic.hpp"
 #include "tensegrone/rolling/roll_space.hpp"
 
 namespace tensegrone::rolling {
@@ -18,9 +21,27 @@ struct SearchResult {
   StopReason stopped_by = StopReason::kBudget;
 };
 
-/// Optimal in rolls up to the merging resolution, within settings.reference_max_expansions.
+/// How the search orders its states beyond the straight-line bound.
+struct SearchGuidance {
+  /// Built for this goal (radius = inner radius + clearance, min_top = bounding radius: the covered
+  /// set holds every valid centre), or nullptr. Used only with the geometric library (a calibrated
+  /// roll's end is not on the exact roll's straight ground track).
+  const GeodesicField* field = nullptr;
+  /// 1: exact (A*). Above 1: weighted best-first, f = g + weight * h with the estimate
+  /// h = max(face-graph distance, gridDistance / RollBound::perRoll()) of `estimate` where it
+  /// reaches the goal, else of `field`: fast, not optimal.
+  double weight = 1.0;
+  const GeodesicField* estimate = nullptr;
+};
+
+/// Optimal in rolls up to the merging resolution, within settings.reference_max_expansions (with
+/// guidance.weight 1). A state whose cell the field does not connect to the goal is never expanded.
 SearchResult referenceSearch(const RollSpace& space, const RollBound& bound,
                              const PlanarState& start, const RollGoal& goal,
-                             const RollingSettings& settings, const Termination& termination);
+                             const RollingSettings& settings, const Termination& termination,
+                             const SearchGuidance& guidance = {});
+
+/// The largest ground travel of one roll of the library (the field's bound's yardstick).
+double maxRollTravel(const PrimitiveLibrary& lib, const Tensegrity& t);
 
 }  // namespace tensegrone::rolling

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "tensegrone/rolling/geodesic.hpp"
 #include "tensegrone/rolling/reference_search.hpp"
 #include "tensegrone/rolling/shortcut.hpp"
 #include "tensegrone/rolling/takeoff_search.hpp"
@@ -74,6 +75,79 @@ RolledPath fromReference(const Tensegrity& t, const SearchResult& s) {
 
 }  // namespace
 
+/// The request's two flood fills of the ground, each built on first use (nullptr off the ground
+/// or with geodesic_cell 0): `cover` for a centre keeping the inner radius + clearance from the
+/// obstacles reaching the bounding radius (its free cells hold every valid centre: a bound),
+/// `body` for a centre keeping the bounding radius + clearance (where the body fits whatever its
+/// face and heading: the guide and the fallback's estimate).
+class LegFields {
+ public:
+  LegFields(const world::World& w, const Tensegrity& t, double clearance, SurfaceId surface,
+            double cell, const RollGoal& goal)
+      : w_(w), t_(t), clearance_(clearance), cell_(surface == kGround ? cell : 0.0), goal_(goal) {}
+  const GeodesicField* cover() { return get(innerRadius(t_), cell_, &cover_); }
+  const GeodesicField* body() { return get(t_.boundingRadius(), cell_, &body_); }
+  /// The body's geodesic path from `from` (the cover's when the body's does not connect); none
+  /// when the straight segment keeps the body clear (sampled every 5 cm at the centre's height).
+  std::vector<Vec2> guide(const Vec2& from, double z) {
+    if (cell_ <= 0.0 || straightClear(from, z)) return {};
+    std::vector<Vec2> path = body()->searchPath(from);
+    return path.empty() ? cover()->searchPath(from) : path;
+  }
+
+ private:
+  bool straightClear(const Vec2& from, double z) const {
+    const double need = t_.boundingRadius() + clearance_;
+    const int n = static_cast<int>((goal_.xy - from).norm() / 0.05) + 1;
+    for (int k = 0; k <= n; ++k) {
+      const Vec2 p = from + (goal_.xy - from) * (static_cast<double>(k) / n);
+      if (w_.signedDistanceUpTo(Vec3(p.x(), p.y(), z), need) < need) return false;
+    }
+    return true;
+  }
+  const GeodesicField* get(double radius, double cell, std::unique_ptr<GeodesicField>* f) {
+    if (cell_ <= 0.0) return nullptr;
+    if (*f == nullptr)
+      *f = std::make_unique<GeodesicField>(w_, radius + clearance_, t_.boundingRadius(), cell,
+                                           goal_.xy, goal_.tolerance);
+    return f->get();
+  }
+  const world::World& w_;
+  const Tensegrity& t_;
+  double clearance_, cell_;
+  RollGoal goal_;
+  std::unique_ptr<GeodesicField> cover_, body_;
+};
+
+/// The last resort (an addition to the paper): a weighted best-first search over single rolls
+/// from the start into the goal, ordered by the flood fill's geodesic distance; then the shortcut.
+bool RollingPlanner::fallback(const RollSpace& space, const PlanarState& start,
+                              const RollGoal& goal, SurfaceId surface, LegFields* fields,
+                              const Termination& termination, RollResult* r) const {
+  const Impl& m = *impl_;
+  if (m.settings.fallback_max_expansions <= 0 || termination.expired()) return false;
+  const GeodesicField* cover = fields->cover();
+  if (cover != nullptr && !cover->reaches(start.xy)) {
+    r->enclosed_proven = true;
+    return false;
+  }
+  RollingSettings coarse = m.settings;
+  coarse.reference_resolution_m = m.settings.fallback_resolution_m;
+  coarse.reference_resolution_deg = m.settings.fallback_resolution_deg;
+  coarse.reference_max_expansions = m.settings.fallback_max_expansions;
+  const SearchResult s =
+      referenceSearch(space, m.bound, start, goal, coarse, termination,
+                      {cover, std::max(1.0 + 1e-9, m.settings.fallback_weight), fields->body()});
+  r->reference_expansions += s.expansions;
+  r->fallback_used = true;
+  if (!s.ok) return false;
+  const ShortcutResult sc =
+      shortcut(space, m.bound, fromReference(m.t, s), goal, m.settings, termination);
+  r->reference_expansions += sc.expansions;
+  finish(space, sc.path, surface, r);
+  return true;
+}
+
 RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
                                 const Termination& termination) const {
   const Impl& m = *impl_;
@@ -93,8 +167,10 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     return fail("no takeoff face reachable in the region", StopReason::kBudget);
 
   RollResult r;
+  LegFields fields(m.world, m.t, m.spec.clearance, req.surface, m.settings.geodesic_cell, goal);
   if (m.settings.planner == "reference") {
-    const SearchResult s = referenceSearch(space, m.bound, start, goal, m.settings, termination);
+    const SearchResult s = referenceSearch(space, m.bound, start, goal, m.settings, termination,
+                                           {fields.cover(), 1.0});
     if (!s.ok) {
       r = fail(s.exhausted ? "goal enclosed" : "no plan within the reference search's budget",
                s.stopped_by);
@@ -114,8 +190,12 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     region.faces.clear();
     region.tolerance = std::max(goal.tolerance, m.settings.stage2_radius);
   }
+  // Without a guide, the body's geodesic path (an addition to Alg. 7: the straight segment into a
+  // city block's dead end starved SST).
   std::vector<Vec2> guide{start.xy};
   for (const Vec3& p : req.guide) guide.push_back(p.head<2>());
+  if (req.guide.empty() && m.settings.geodesic_guide != 0)
+    for (const Vec2& p : fields.guide(start.xy, req.start.center.z())) guide.push_back(p);
   guide.push_back(goal.xy);
   const world::Surface* surf = m.world.surface(req.surface);
   const Aabb box = surf != nullptr ? surf->box : m.world.bounds();
@@ -124,7 +204,7 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   if (!s1.ok) {
     // Fallback (an addition to the paper): windowed exact search along the guide, when there is
     // one (along the straight segment it costs ~100 ms per city leg and rarely helps).
-    if (m.settings.guide_fallback_spacing > 0.0 && !req.guide.empty() &&
+    if (m.settings.guide_fallback_spacing > 0.0 && guide.size() > 2 &&
         s1.stopped_by == StopReason::kBudget) {
       const WindowedResult w = windowedSearch(
           space, m.bound, start, waypointsAlong(guide, m.settings.guide_fallback_spacing),
@@ -135,11 +215,18 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
         return r;
       }
     }
-    // The deadline may have run out during the fallback.
+    if (s1.stopped_by == StopReason::kBudget &&
+        fallback(space, start, goal, req.surface, &fields, termination, &r)) {
+      r.stage1_iterations = s1.iterations;
+      return r;
+    }
+    // The deadline may have run out during the fallbacks.
     RollResult f =
         fail("goal enclosed", termination.expired() ? termination.reason() : s1.stopped_by);
     f.stage1_iterations = s1.iterations;
     f.reference_expansions = r.reference_expansions;
+    f.fallback_used = r.fallback_used;
+    f.enclosed_proven = r.enclosed_proven;
     return f;
   }
   // Stage 2 from stage 1's cheapest ends, in order, until one reaches a required face.
@@ -182,9 +269,18 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     }
     stopped = s.stopped_by == StopReason::kNone ? StopReason::kBudget : s.stopped_by;
   }
-  RollResult f = fail("no takeoff face reachable in the region", stopped);
+  if (stopped == StopReason::kBudget &&
+      fallback(space, start, goal, req.surface, &fields, termination, &r)) {
+    r.stage1_iterations = s1.iterations;
+    r.stage2_iterations = stage2_iterations;
+    return r;
+  }
+  RollResult f = fail("no takeoff face reachable in the region",
+                      termination.expired() ? termination.reason() : stopped);
   f.stage1_iterations = s1.iterations;
   f.stage2_iterations = stage2_iterations;
+  f.reference_expansions = r.reference_expansions;
+  f.fallback_used = r.fallback_used;
   return f;
 }
 

@@ -21,6 +21,10 @@ class World;
 
 namespace tensegrone::rolling {
 
+class RollSpace;
+class LegFields;
+struct RollGoal;
+
 struct RollRequest {
   SurfaceId surface = kGround;
   Pose start;
@@ -49,6 +53,8 @@ struct RollResult {
   int stage1_iterations = 0;
   int stage2_iterations = 0;
   long reference_expansions = 0;
+  bool fallback_used = false;    ///< the last-resort weighted search ran
+  bool enclosed_proven = false;  ///< the flood fill does not connect the start to the goal disc
 };
 
 class RollingPlanner {
@@ -69,6 +75,9 @@ class RollingPlanner {
   const PrimitiveLibrary& library() const;
 
  private:
+  bool fallback(const RollSpace& space, const PlanarState& start, const RollGoal& goal,
+                SurfaceId surface, LegFields* fields, const Termination& termination,
+                RollResult* r) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
