@@ -113,5 +113,62 @@ TEST(JointPlanner, WallAroundTheStartIsNoPlanWithAReason) {
   EXPECT_FALSE(out.reason.empty());
 }
 
+int countOf(const std::vector<std::string>& lines, const std::string& text) {
+  int n = 0;
+  for (const auto& l : lines) n += l.find(text) != std::string::npos;
+  return n;
+}
+
+/// The index N of the last "guide path N (...): plan with energy E, the best so far" line.
+int bestGuideIndex(const std::vector<std::string>& attempts) {
+  int best = -1;
+  for (const auto& l : attempts)
+    if (l.find("the best so far") != std::string::npos) best = std::stoi(l.substr(11));
+  return best;
+}
+
+// Anytime: on forest seed 36 the first guide path that can be followed gives a dearer plan than a
+// later one (found by `tensegrone bench forest --improve 0` against `--improve 3`). The energies
+// are the plan's own, checked by the verifier ("costs add up").
+TEST(JointPlanner, AnytimeKeepsTheCheaperPlanOfALaterGuidePath) {
+  Scenario sc = generate::generateScenario("forest", 36).scenario;
+  sc.planner.improve_attempts = 0;
+  const auto first = planScenario(sc);
+  sc.planner.improve_attempts = 3;
+  const auto best = planScenario(sc);
+  ASSERT_TRUE(first.solved) << first.reason;
+  ASSERT_TRUE(best.solved) << best.reason;
+  EXPECT_EQ(violations(sc, first.plan), "");
+  EXPECT_EQ(violations(sc, best.plan), "");
+  EXPECT_LT(best.plan.cost.energy, first.plan.cost.energy - 1e-6);
+  // A later guide path (cost order; two graphs may give paths of equal cost).
+  EXPECT_GT(bestGuideIndex(best.plan.attempts), bestGuideIndex(first.plan.attempts));
+  EXPECT_GE(best.plan.guide.cost, first.plan.guide.cost);
+  EXPECT_LT(best.plan.guide.cost, first.plan.cost.energy);  // the rule let it be tried
+  EXPECT_EQ(countOf(first.plan.attempts, "plan with energy"), 1);
+  EXPECT_GE(countOf(best.plan.attempts, "the best so far"), 2);
+  EXPECT_EQ(best.plan.stopped_by, "budget");
+  EXPECT_EQ(best.plan.attempts.back().rfind("stopped before guide path", 0), 0u)
+      << best.plan.attempts.back();
+  EXPECT_EQ(withoutTimings(best.plan), withoutTimings(planScenario(sc).plan));  // deterministic
+}
+
+// improve_attempts bounds the guide paths tried after the first plan.
+TEST(JointPlanner, AnytimeTriesAtMostImproveAttemptsFurtherGuidePaths) {
+  Scenario sc = generate::generateScenario("forest", 36).scenario;
+  for (int n : {0, 1, 2}) {
+    sc.planner.improve_attempts = n;
+    const auto out = planScenario(sc);
+    ASSERT_TRUE(out.solved) << out.reason;
+    const auto& a = out.plan.attempts;
+    std::size_t first = 0;
+    while (first < a.size() && a[first].find("plan with energy") == std::string::npos) ++first;
+    ASSERT_LT(first, a.size());
+    int tried = 0;
+    for (std::size_t i = first + 1; i < a.size(); ++i) tried += a[i].rfind("guide path ", 0) == 0;
+    EXPECT_LE(tried, n) << "improve_attempts " << n;
+  }
+}
+
 }  // namespace
 }  // namespace tensegrone

@@ -75,27 +75,16 @@ struct JointPlanner::Impl {
   }
 };
 
-namespace {
-constexpr int kRoadmapGrowths =
-    2;  ///< a roadmap without guide paths is rebuilt with 2x, then 4x the samples
-}  // namespace
-
-/// A sample budget fixed for a city covers a large world too thinly: while the roadmap holds no
-/// guide path, rebuild it with twice the samples (deterministic: each size has its own random
-/// stream).
+/// One roadmap build: its sample budget scales with the volume of the bounds (RoadmapSettings
+/// samples_per_m3), so a large world is covered without rebuilding (the 2x/4x rebuilds of earlier
+/// sessions never fired on a solvable suite seed, and only delayed the reason of an unsolvable
+/// one).
 Roadmap JointPlanner::roadmapWithGuidePaths(const Pose& start,
                                             const Termination& termination) const {
   const Scenario& sc = impl_->scenario;
-  RoadmapSettings settings = sc.planner.roadmap;
-  Roadmap r;
-  for (int k = 0; k <= kRoadmapGrowths; ++k) {
-    Rng rng(sc.planner.seed, 1 + k);
-    r = roadmap::buildRoadmap(impl_->world, impl_->query(start), settings, rng, termination);
-    if (!r.guide_paths.empty() || termination.expired()) break;
-    settings.max_samples *= 2;
-    settings.max_time_s *= 2;
-  }
-  return r;
+  Rng rng(sc.planner.seed, 1);
+  return roadmap::buildRoadmap(impl_->world, impl_->query(start), sc.planner.roadmap, rng,
+                               termination);
 }
 
 JointPlanner::JointPlanner(const Scenario& scenario)
