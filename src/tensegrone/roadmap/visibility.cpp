@@ -201,13 +201,15 @@ double ModeVisibility::deformationMargin(const Vec3& p) const {
   const double to_bounds = std::min((p - b.min).minCoeff(), (b.max - p).minCoeff());
   if (to_bounds < 0.0) return -1.0;
   const double r = query_.body_radius;
-  const double look = r + kMarginReach;
   const SurfaceId below =
       world_.surfaceAt(Vec3(p.x(), p.y(), p.z() - 0.5 * airRadius()), 0.5 * airRadius());
-  const double margin = world_.signedDistanceUpTo(p, look, below) - r;
+  // Beyond p the support ignored may change (only the ground's, which ignores nothing, may not):
+  // above a top only p itself is known, and the query need not look farther than the radius.
+  if (below != kAir && below != kGround) {
+    return world_.signedDistanceUpTo(p, r, below) >= r ? 0.0 : -1.0;
+  }
+  const double margin = world_.signedDistanceUpTo(p, r + kMarginReach, below) - r;
   if (margin < 0.0) return -1.0;
-  // Beyond p the support ignored may change (only the ground's, which ignores nothing, may not).
-  if (below != kAir && below != kGround) return 0.0;
   return std::min({margin, to_bounds, kMarginReach});
 }
 

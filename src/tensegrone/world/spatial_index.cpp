@@ -41,11 +41,14 @@ SpatialIndex::SpatialIndex(const std::vector<Aabb>& boxes, const Aabb& extent) :
   }
 }
 
+namespace {
+/// floor(x) clamped to [0, n - 1]: clamping first, truncation is the floor (no libm call).
+int clampedFloor(double x, int n) { return static_cast<int>(std::clamp(x, 0.0, n - 1.0)); }
+}  // namespace
+
 Eigen::Vector2i SpatialIndex::cellOf(const Vec2& xy) const {
   const Vec2 c = (xy - origin_) / cell_;
-  const int i = static_cast<int>(std::clamp(std::floor(c.x()), 0.0, nx_ - 1.0));
-  const int j = static_cast<int>(std::clamp(std::floor(c.y()), 0.0, ny_ - 1.0));
-  return {i, j};
+  return {clampedFloor(c.x(), nx_), clampedFloor(c.y(), ny_)};
 }
 
 CellRange SpatialIndex::rangeOf(const Vec2& lo, const Vec2& hi) const {
@@ -53,10 +56,10 @@ CellRange SpatialIndex::rangeOf(const Vec2& lo, const Vec2& hi) const {
   if (boxes_.empty()) return r;
   const Vec2 a = (lo - origin_) / cell_, b = (hi - origin_) / cell_;
   if (b.x() < 0.0 || b.y() < 0.0 || a.x() > nx_ || a.y() > ny_) return r;
-  r.i0 = static_cast<int>(std::clamp(std::floor(a.x()), 0.0, nx_ - 1.0));
-  r.i1 = static_cast<int>(std::clamp(std::floor(b.x()), 0.0, nx_ - 1.0));
-  r.j0 = static_cast<int>(std::clamp(std::floor(a.y()), 0.0, ny_ - 1.0));
-  r.j1 = static_cast<int>(std::clamp(std::floor(b.y()), 0.0, ny_ - 1.0));
+  r.i0 = clampedFloor(a.x(), nx_);
+  r.i1 = clampedFloor(b.x(), nx_);
+  r.j0 = clampedFloor(a.y(), ny_);
+  r.j1 = clampedFloor(b.y(), ny_);
   return r;
 }
 
