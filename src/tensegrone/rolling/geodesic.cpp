@@ -175,11 +175,13 @@ std::vector<Vec2> GeodesicField::path(const Vec2& p) const {
 std::vector<Vec2> GeodesicField::searchPath(const Vec2& p) const {
   const int start = cellOf(p);
   if (!isFree(start)) return {};
-  // Octile distance to the goal less the sources' reach: a lower bound on the grid distance.
+  // Octile distance to the goal less the sources' reach (a lower bound on the grid distance),
+  // inflated by 0.1 % so that ties go to the cells nearer the goal (a path within 0.1 % of the
+  // shortest, without expanding the whole diamond of equal f).
   const auto h = [&](int c) {
     const Vec2 d = (centre(c) - goal_).cwiseAbs();
     const double octile = std::max(d.x(), d.y()) + (std::sqrt(2.0) - 1.0) * std::min(d.x(), d.y());
-    return std::max(0.0, octile - reach_ * std::sqrt(2.0));
+    return 1.001 * std::max(0.0, octile - reach_ * std::sqrt(2.0));
   };
   std::vector<double> g(free_.size(), kInf);
   std::vector<int> parent(free_.size(), -1);

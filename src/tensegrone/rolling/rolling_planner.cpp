@@ -91,7 +91,10 @@ class LegFields {
   /// when the straight segment keeps the body clear (sampled every 5 cm at the centre's height).
   std::vector<Vec2> guide(const Vec2& from, double z) {
     if (cell_ <= 0.0 || straightClear(from, z)) return {};
-    std::vector<Vec2> path = body()->searchPath(from);
+    // Cells twice as large as the fields': the guide need not be exact, and the A* is 4x cheaper.
+    const GeodesicField coarse(w_, t_.boundingRadius() + clearance_, t_.boundingRadius(),
+                               2.0 * cell_, goal_.xy, goal_.tolerance);
+    std::vector<Vec2> path = coarse.searchPath(from);
     return path.empty() ? cover()->searchPath(from) : path;
   }
 
