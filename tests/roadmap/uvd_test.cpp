@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "tensegrone/core/random.hpp"
 
 #include "tensegrone/roadmap/visibility.hpp"
 #include "worlds.hpp"
@@ -87,6 +90,47 @@ TEST_F(UvdPillar, MarginsSkipOnlyPointsKnownFree) {
   };
   EXPECT_TRUE(uvdDeformable(a, b, roomy, 0.5, 0.1));
   EXPECT_EQ(calls, 3);  // one query per check line
+}
+
+// The roadmap's check line (exact segment tests, points only near a rollable top) against the same
+// line tested at 1000 points: free means every point free; blocked, that some point is blocked or,
+// with no top below, that the whole line grazes an obstacle between the points.
+TEST(UvdCheckLine, ExactLineTestAgreesWithDensePoints) {
+  const world::World world = makeWorld(
+      Vec3(30, 30, 6),
+      {testing::box(8, 8, 6, 4, 1.0, true), testing::box(20, 10, 4, 6, 2.0, true),
+       testing::box(12, 22, 5, 5, 0.6, true), pillar(22, 22, 1.5, 5.0), pillar(5, 20, 0.8, 3.0)});
+  const RoadmapQuery query = makeQuery(Vec2(2, 2), Vec2(28, 28));
+  const ModeVisibility vis(world, query);
+  const auto margin = [&](const Vec3& p) { return vis.deformationMargin(p); };
+  Rng rng(5);
+  int free = 0, blocked = 0, grazing = 0;
+  for (int t = 0; t < 400; ++t) {
+    Vec3 a(rng.uniform(0, 30), rng.uniform(0, 30), rng.uniform(0, 4));
+    Vec3 b = a + Vec3(rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(-1, 1));
+    if (t % 2 == 0) {  // resting on a top or the ground, where the support is ignored
+      const double top = std::vector<double>{0.0, 1.0, 2.0, 0.6}[t / 2 % 4];
+      a.z() = b.z() = top + query.centre_height;
+    }
+    b = b.cwiseMax(Vec3::Zero()).cwiseMin(Vec3(30, 30, 6));
+    const bool exact = vis.deformationLineFree(a, b, 1e-3);
+    const bool dense = sampledLineFree(a, b, margin, 1e-3);
+    if (exact) {
+      EXPECT_TRUE(dense) << a.transpose() << " -> " << b.transpose();
+      ++free;
+    } else if (dense) {
+      double least = 1e9;
+      for (int i = 0; i <= 1000; ++i)
+        least = std::min(least, world.signedDistance(a + (b - a) * (i / 1000.0)));
+      EXPECT_LT(least - query.body_radius, 0.02) << a.transpose() << " -> " << b.transpose();
+      ++grazing;
+    } else {
+      ++blocked;
+    }
+  }
+  EXPECT_GT(free, 60);
+  EXPECT_GT(blocked, 60);
+  EXPECT_LT(grazing, 10);
 }
 
 }  // namespace
