@@ -181,8 +181,10 @@ class RoadmapBuilder {
   // holds the shape of the link to the other guard, tested only when the candidate is kept.
   void updateBridge(const LabeledSample& q, const VisibleGuard& same, const VisibleGuard& other,
                     int& q_node) {
+    std::optional<bool> seen_once;
     const auto seen = [&] {
-      return visibility_.clear(other.link, q.label, nodes_[other.node].label);
+      if (!seen_once) seen_once = visibility_.clear(other.link, q.label, nodes_[other.node].label);
+      return *seen_once;
     };
     BridgeRecord candidate;
     candidate.a = std::min(same.node, other.node);
@@ -194,6 +196,12 @@ class RoadmapBuilder {
     candidate.path = joined(candidate.to_node.polyline, candidate.from_node.polyline);
     candidate.length = polylineLength(candidate.path);
     std::vector<int>& shared = bridges_by_pair_[{candidate.a, candidate.b}];
+    // Unseen, the candidate changes nothing whatever the UVD tests say: the link test (exact
+    // segments) goes before them (the UVD lines cost more).
+    const bool same_type = std::any_of(shared.begin(), shared.end(), [&](int r) {
+      return nodes_[records_[r].node].label == q.label;
+    });
+    if (same_type && !seen()) return;
     for (int r : shared) {
       BridgeRecord& existing = records_[r];
       if (nodes_[existing.node].label != q.label) continue;  // Alg. 4, line 2: not the same type
