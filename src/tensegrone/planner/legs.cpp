@@ -225,6 +225,17 @@ class LegRunner {
     openRollSegment(landing.surface, "landing");
   }
 
+  /// Whether the flight's descent top above a landing centre keeps the aerial clearance from
+  /// everything but the support, with a voxel to spare: the aerial leg's A* needs that voxel free
+  /// (docs/aerial.md, leg frame), or it ends the flight hovering short of the landing.
+  bool descentClear(SurfaceId s, double h, const Vec3& centre) const {
+    const auto& sc = ctx_.scenario;
+    const double Ra = ctx_.geometry.boundingRadius() + sc.robot.aerial.clearance;
+    const double res = sc.planner.aerial.resolution;
+    const Vec3 top(centre.x(), centre.y(), h + Ra + std::max(res, 0.1));
+    return ctx_.world.signedDistanceUpTo(top, Ra + res + 1e-3, s) >= Ra + res;
+  }
+
   /// A resting pose with the current attitude (a flight keeps it up to yaw) on surface s, within
   /// `radius` of xy, whose bounding sphere keeps the rolling clearance from everything but its
   /// support.
@@ -239,7 +250,8 @@ class LegRunner {
         const double phi = 2.0 * kPi * k / n;
         const Vec2 p = xy + r * Vec2(std::cos(phi), std::sin(phi));
         Pose cand = ctx_.geometry.restingPose(s, h, sorted(pose_.face), p, yaw);
-        if (ctx_.world.signedDistance(cand.center, s) < R) continue;
+        if (ctx_.world.signedDistance(cand.center, s) < R || !descentClear(s, h, cand.center))
+          continue;
         const auto nodes = ctx_.geometry.worldNodes(cand);
         bool supported = true;
         for (int i : cand.face)
