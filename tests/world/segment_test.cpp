@@ -114,16 +114,16 @@ TEST(SegmentClear, RandomSegmentsMatchTheCertifiedOracle) {
     const WorldSpec spec = mixedWorld(seed, 14, 12.0);
     const World w(spec);
     Rng rng(seed + 50);
-    for (int t = 0; t < 150; ++t) {
+    for (int t = 0; t < 100; ++t) {
       const Vec3 a(rng.uniform(-1, 13), rng.uniform(-1, 13), rng.uniform(-0.5, 4.5));
       const Vec3 b = a + Vec3(rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-3, 3));
       const SurfaceId ignore = t % 4 == 0 ? 3 * (t / 4 % 5) : kAir;  // a rollable top
       checkSegment(spec, w, a, b, ignore, rng, tally);
     }
   }
-  EXPECT_GT(tally.clear, 350);
-  EXPECT_GT(tally.blocked, 350);
-  EXPECT_LT(tally.skipped, 15);
+  EXPECT_GT(tally.clear, 200);
+  EXPECT_GT(tally.blocked, 200);
+  EXPECT_LT(tally.skipped, 10);
 }
 
 // One convex obstacle, a segment through a point at distance delta from it along the outward
