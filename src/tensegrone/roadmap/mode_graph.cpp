@@ -141,14 +141,14 @@ GuidePath toGuidePath(const Roadmap& roadmap, const Route& route, GraphKind grap
   return path;
 }
 
-bool sameClass(const GuidePath& p1, const GuidePath& p2, const FreeMargin& free, double delta_t,
-               double delta_c) {
+bool sameClass(const GuidePath& p1, const GuidePath& p2, const CheckLine& line_free,
+               double delta_t) {
   if (!sameLegTypes(p1, p2)) return false;
-  return uvdDeformable(wholePolyline(p1), wholePolyline(p2), free, delta_t, delta_c);
+  return uvdDeformableByLines(wholePolyline(p1), wholePolyline(p2), line_free, delta_t);
 }
 
 std::vector<GuidePath> distinctGuidePaths(const Roadmap& roadmap, GraphKind graph, int k,
-                                          const FreeMargin& free, double delta_t, double delta_c) {
+                                          const CheckLine& line_free, double delta_t) {
   std::vector<GuidePath> kept;
   std::vector<double> weight(roadmap.edges.size(), 1.0);
   for (int search = 0; search < 4 * k + 4 && static_cast<int>(kept.size()) < k; ++search) {
@@ -157,7 +157,7 @@ std::vector<GuidePath> distinctGuidePaths(const Roadmap& roadmap, GraphKind grap
     for (int e : route->edges) weight[e] *= 2.0;
     GuidePath path = toGuidePath(roadmap, *route, graph);
     const bool known = std::any_of(kept.begin(), kept.end(), [&](const GuidePath& other) {
-      return other.nodes == path.nodes || sameClass(other, path, free, delta_t, delta_c);
+      return other.nodes == path.nodes || sameClass(other, path, line_free, delta_t);
     });
     if (!known) kept.push_back(std::move(path));
   }

@@ -35,14 +35,14 @@ std::optional<Route> cheapestRoute(const Roadmap& roadmap, GraphKind graph,
 GuidePath toGuidePath(const Roadmap& roadmap, const Route& route, GraphKind graph);
 
 /// Two guide paths are one class when their legs have the same modes and surfaces in order and
-/// their whole polylines pass the UVD test (Alg. 4) with `free`.
-bool sameClass(const GuidePath& p1, const GuidePath& p2, const FreeMargin& free, double delta_t,
-               double delta_c);
+/// their whole polylines pass the UVD test (Alg. 4) with each check line decided by `line_free`.
+bool sameClass(const GuidePath& p1, const GuidePath& p2, const CheckLine& line_free,
+               double delta_t);
 
 /// Up to k cheapest topologically distinct guide paths of `graph`, cheapest first: Dijkstra is
 /// rerun with the edges of each path found weighted up (x2 per use), and a path is kept only when
 /// it is in no kept path's class. At most 4k + 4 searches.
 std::vector<GuidePath> distinctGuidePaths(const Roadmap& roadmap, GraphKind graph, int k,
-                                          const FreeMargin& free, double delta_t, double delta_c);
+                                          const CheckLine& line_free, double delta_t);
 
 }  // namespace tensegrone::roadmap

@@ -31,10 +31,12 @@ Roadmap buildRoadmap(const world::World& world, const RoadmapQuery& query,
   const ModeVisibility visibility(world, query);
   Roadmap roadmap = buildVisibilityRoadmap(visibility, settings, rng, termination);
   const auto t1 = std::chrono::steady_clock::now();
-  const auto free = [&visibility](const Vec3& p) { return visibility.deformationMargin(p); };
+  const auto line_free = [&](const Vec3& a, const Vec3& b) {
+    return visibility.deformationLineFree(a, b, settings.uvd_delta_c);
+  };
   for (GraphKind graph : graphsOf(query)) {
-    auto paths = distinctGuidePaths(roadmap, graph, settings.k_paths, free, settings.uvd_delta_t,
-                                    settings.uvd_delta_c);
+    auto paths =
+        distinctGuidePaths(roadmap, graph, settings.k_paths, line_free, settings.uvd_delta_t);
     roadmap.guide_paths.insert(roadmap.guide_paths.end(), paths.begin(), paths.end());
   }
   std::stable_sort(roadmap.guide_paths.begin(), roadmap.guide_paths.end(),
