@@ -205,6 +205,8 @@ void rollingLegs(benchmark::State& state) {
     state.counters["cpu_p95_ms"] = percentile(row.cpu_ms, 0.95);
     state.counters["rolls_over_bound_median"] = percentile(row.over_bound, 0.5);
     state.counters["rolls_over_bound_p95"] = percentile(row.over_bound, 0.95);
+    state.counters["rolls_over_bound_max"] = percentile(row.over_bound, 1.0);  // the worst leg
+    state.counters["cpu_max_ms"] = percentile(row.cpu_ms, 1.0);
     if (with_reference) {
       state.counters["ref_solved"] = row.ref_solved;
       state.counters["ref_cpu_median_ms"] = percentile(row.ref_cpu_ms, 0.5);
