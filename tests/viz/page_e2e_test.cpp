@@ -82,13 +82,13 @@ class PageInChromium : public ::testing::Test {
   }
   /// The page's status after Chromium ran it. On a loaded machine software rendering may draw a
   /// single frame within the virtual-time budget, so a run whose clock did not move is tried again
-  /// (three times at most): a page that never animates still fails.
+  /// with twice the budget (5, 10, 20 s): a page that never animates still fails.
   Json load(const std::string& hash, const std::string& name) {
     const fs::path out = artifactDir() / name;
     Json s;
-    for (int attempt = 0; attempt < 3; ++attempt) {
+    for (int budget_ms = 5000; budget_ms <= 20000; budget_ms *= 2) {
       EXPECT_EQ(chromium("file://" + page_.string() + hash, "--dump-dom", out,
-                         (artifactDir() / ("profile-" + name)).string(), "800,600", 5000),
+                         (artifactDir() / ("profile-" + name)).string(), "800,600", budget_ms),
                 0)
           << slurp(out.string() + ".stderr");
       s = statusOf(slurp(out.string() + ".stdout"));

@@ -162,7 +162,8 @@ function run() {
     report.frames += 1;
     report.t = t;
     report.ready = true;
-    if (report.frames % 10 === 1 || !playing) status.textContent = JSON.stringify(report);
+    // Every early frame is reported: a slow renderer may draw only a few (the end-to-end test reads them).
+    if (report.frames <= 30 || report.frames % 10 === 1 || !playing) status.textContent = JSON.stringify(report);
     requestAnimationFrame(frame);
   }
   window.addEventListener('resize', () => {
