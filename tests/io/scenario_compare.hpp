@@ -41,7 +41,8 @@ inline std::string fieldDump(Scenario s) {
   o << "\ngoal " << s.goal.position.transpose() << " on " << s.goal.on << " tol "
     << s.goal.tolerance << " req " << static_cast<int>(s.goal.face_requirement) << " face "
     << s.goal.face[0] << "," << s.goal.face[1] << "," << s.goal.face[2];
-  o << "\nplanner " << s.planner.seed << " " << s.planner.time_limit_s;
+  o << "\nplanner " << s.planner.seed << " " << s.planner.time_limit_s << " "
+    << s.planner.improve_attempts;
   auto dump = [&o](const char* key, const auto& v) { o << "\n" << key << " " << v; };
   s.planner.roadmap.visit(dump);
   s.planner.rolling.visit(dump);

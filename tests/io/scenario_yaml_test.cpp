@@ -65,6 +65,7 @@ TEST(ScenarioYaml, ReadsEveryField) {
   EXPECT_EQ(s.goal.face_requirement, FaceRequirement::kTakeoff);
   EXPECT_EQ(s.planner.seed, 18446744073709551615ull);
   EXPECT_DOUBLE_EQ(s.planner.time_limit_s, 2.5);
+  EXPECT_EQ(s.planner.improve_attempts, 5);
   EXPECT_EQ(s.planner.roadmap.max_samples, 800);
   EXPECT_EQ(s.planner.roadmap.k_paths, RoadmapSettings{}.k_paths);  // default kept
   EXPECT_EQ(s.planner.rolling.planner, "reference");

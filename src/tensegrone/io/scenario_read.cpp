@@ -505,6 +505,9 @@ class ScenarioReader {
     Fields f(r_, n);
     if (const YNode* v = f.get("seed")) r_.unsignedInteger(*v, p.seed);
     if (const YNode* v = f.get("time_limit_s")) r_.positive(*v, p.time_limit_s);
+    long long attempts = 0;
+    if (const YNode* v = f.get("improve_attempts"); v && r_.integer(*v, 0, 1000, attempts))
+      p.improve_attempts = static_cast<int>(attempts);
     if (const YNode* v = f.get("roadmap")) readSettings(*v, "planner.roadmap", p.roadmap);
     if (const YNode* v = f.get("rolling")) readSettings(*v, "planner.rolling", p.rolling);
     if (const YNode* v = f.get("aerial")) readSettings(*v, "planner.aerial", p.aerial);

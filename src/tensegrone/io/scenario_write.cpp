@@ -155,8 +155,8 @@ std::string writeScenario(const Scenario& s) {
   writeStartGoal(o, s.start, s.goal);
   const PlannerSettings& p = s.planner;
   o << "planner:\n  seed: " << p.seed << "\n  time_limit_s: " << num(p.time_limit_s)
-    << "\n  roadmap: " << settings(p.roadmap) << "\n  rolling: " << settings(p.rolling)
-    << "\n  aerial: " << settings(p.aerial) << "\n";
+    << "\n  improve_attempts: " << p.improve_attempts << "\n  roadmap: " << settings(p.roadmap)
+    << "\n  rolling: " << settings(p.rolling) << "\n  aerial: " << settings(p.aerial) << "\n";
   return o.str();
 }
 

@@ -37,3 +37,4 @@ planner:
   roadmap: {max_samples: 800, visibility_radius: 10.5}
   rolling: {planner: reference, delta_s: 0.3}
   aerial: {collision: guided, resolution: 0.15}
+  improve_attempts: 5
