@@ -159,6 +159,20 @@ TEST_F(Fixture, ObstacleInTheRollIsRejected) {
   EXPECT_TRUE(hasRule(v, "roll.clearance") || hasRule(v, "roll.sweep")) << dump(v);
 }
 
+// A small sphere wholly inside the resting body touches no hull face: the ball shortcut must not
+// hide it, and the inside test names it.
+TEST_F(Fixture, ObstacleInsideTheBodyIsRejected) {
+  Plan p = rollingPlan(8);
+  Obstacle pebble;
+  pebble.type = ShapeType::kSphere;
+  pebble.center = p.segments[0].roll.steps[4].center;
+  pebble.radius = 0.05;
+  sc.world.obstacles.push_back(pebble);
+  const auto v = check(p);
+  EXPECT_TRUE(hasRule(v, "roll.clearance")) << dump(v);
+  EXPECT_NE(dump(v).find("inside the body"), std::string::npos) << dump(v);
+}
+
 TEST_F(Fixture, WrongCostsAreRejected) {
   Plan p = rollingPlan(4);
   p.cost.energy *= 1.1;

@@ -372,6 +372,7 @@ class Checker {
       }
     }
     const double c = sc_.robot.tensegrity.clearance;
+    if (ballClear(w, support, c)) return true;
     for (const auto& f : hull_.faces) {
       if (!triangleClear(w[f[0]], w[f[1]], w[f[2]], support, c, 0)) {
         *why = "the body comes closer than the clearance " + fmt(c) + " m to an obstacle";
@@ -396,6 +397,17 @@ class Checker {
       }
     }
     return true;
+  }
+
+  /// Exact shortcut: the hull lies in the ball about the nodes' mean reaching the farthest node,
+  /// so a ball clear by the clearance makes every face and every obstacle-inside test pass.
+  bool ballClear(const Nodes& w, SurfaceId support, double clearance) const {
+    Vec3 centre = Vec3::Zero();
+    for (const auto& p : w) centre += p / 12.0;
+    double radius = 0.0;
+    for (const auto& p : w) radius = std::max(radius, (p - centre).norm());
+    return world_.signedDistanceUpTo(centre, clearance + radius + 1.0, support) >=
+           clearance + radius;
   }
 
   bool insideHull(const Nodes& w, const Vec3& p) const {
