@@ -94,6 +94,18 @@ TEST(JointPlanner, SameSeedSamePlanBytes) {
   EXPECT_EQ(a.plan.stopped_by, "budget");
 }
 
+// The roadmap's max_time_s is a wall-clock limit: a roadmap it cut short makes the run a
+// "deadline" one (not byte-reproducible), and without a guide path the reason names that budget.
+TEST(JointPlanner, TheRoadmapsOwnTimeBudgetIsReportedAsADeadline) {
+  Scenario sc = io::readScenarioFile(scenarioPath("default"));
+  sc.planner.roadmap.max_time_s = 1e-9;  // expired at the first draw
+  const auto out = planScenario(sc);
+  EXPECT_EQ(out.roadmap.stopped_by, "deadline");
+  EXPECT_FALSE(out.solved);
+  EXPECT_EQ(out.plan.stopped_by, "deadline");
+  EXPECT_NE(out.reason.find("planner.roadmap.max_time_s"), std::string::npos) << out.reason;
+}
+
 TEST(JointPlanner, WallAroundTheStartIsNoPlanWithAReason) {
   Scenario sc = io::readScenarioFile(scenarioPath("ground_only"));
   // A closed ring of tall boxes around the start; this robot cannot fly.

@@ -101,6 +101,14 @@ std::string attemptName(std::size_t g, const GuidePath& guide) {
          std::to_string(guide.legs.size()) + " legs)";
 }
 
+bool roadmapTimedOut(const Roadmap& r) { return r.stopped_by == "deadline"; }
+
+std::string secondsText(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
+
 std::string energyText(double e) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", e);
@@ -159,12 +167,22 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
     out.reason = out.roadmap.guide_paths.empty()
                      ? noGuidePathReason(ctx, out.roadmap)
                      : "no guide path could be followed: " + attempts.back();
-    if (termination.reason() != StopReason::kNone) out.reason = stoppedReason(termination, out);
+    if (termination.reason() != StopReason::kNone) {
+      out.reason = stoppedReason(termination, out);
+    } else if (roadmapTimedOut(out.roadmap) && out.roadmap.guide_paths.empty()) {
+      out.reason = "the roadmap's time budget (planner.roadmap.max_time_s = " +
+                   secondsText(sc.planner.roadmap.max_time_s) + " s) ran out with no guide path (" +
+                   std::to_string(out.roadmap.nodes.size()) + " nodes from " +
+                   std::to_string(out.roadmap.samples) + " samples)";
+    }
     if (out.roadmap.guide_paths.empty()) attempts.push_back(out.reason);
   }
   out.plan.attempts = attempts;
   out.plan.timing = timing;
-  out.plan.stopped_by = termination.reason() == StopReason::kNone ? "budget" : "deadline";
+  // The roadmap's own max_time_s is a wall-clock limit too: a roadmap it cut short depends on the
+  // machine's speed, so the plan is not a "budget" (byte-identical) one.
+  const bool timed_out = termination.reason() != StopReason::kNone || roadmapTimedOut(out.roadmap);
+  out.plan.stopped_by = timed_out ? "deadline" : "budget";
   return out;
 }
 
