@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -34,7 +35,7 @@ struct Row {
   bool solved = false, valid = false;
   std::string reason;
   PlanTiming t;
-  double wall_ms = 0.0, energy = 0.0, lower_bound = 0.0;
+  double wall_ms = 0.0, cpu_ms = 0.0, energy = 0.0, lower_bound = 0.0;
   int rolls = 0, flights = 0;
 };
 
@@ -70,6 +71,14 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
 
+/// This thread's CPU time (the planner runs on one thread): steadier than wall time on a busy
+/// machine.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 double peakRssMiB() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -84,11 +93,13 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
   sc.planner.improve_attempts = improve;
   row.lower_bound = energyLowerBound(sc);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuMs();
   const Termination limit = Termination::afterSeconds(time_limit);  // the world build counts too
   planner::JointPlanner jp(sc);
   const planner::PlanOutcome out = jp.plan(limit);
   row.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  row.cpu_ms = threadCpuMs() - cpu0;
   row.t = out.plan.timing;
   row.solved = out.solved;
   row.reason = out.reason;
@@ -116,19 +127,19 @@ std::string csvOf(const std::vector<Row>& rows) {
   s.precision(6);
   s << "seed,solved,valid,world_ms,roadmap_ms,rolling_ms,aerial_ms,total_ms,wall_ms,energy,energy_"
        "lower_bound,"
-       "rolls,flights,reason\n";
+       "rolls,flights,cpu_ms,reason\n";
   for (const Row& r : rows) {
     s << r.seed << ',' << r.solved << ',' << r.valid << ',' << r.t.world << ',' << r.t.roadmap
       << ',' << r.t.rolling << ',' << r.t.aerial << ',' << r.t.total << ',' << r.wall_ms << ','
-      << r.energy << ',' << r.lower_bound << ',' << r.rolls << ',' << r.flights << ",\"" << r.reason
-      << "\"\n";
+      << r.energy << ',' << r.lower_bound << ',' << r.rolls << ',' << r.flights << ',' << r.cpu_ms
+      << ",\"" << r.reason << "\"\n";
   }
   return s.str();
 }
 
 std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, double time_limit,
                        double rss) {
-  std::vector<double> world, roadmap, rolling, aerial, total, ratio, over;
+  std::vector<double> world, roadmap, rolling, aerial, total, cpu, ratio, over;
   int ok = 0;
   for (const Row& r : rows) {
     over.push_back(std::max(0.0, r.wall_ms - 1000.0 * time_limit));
@@ -139,22 +150,26 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
     rolling.push_back(r.t.rolling);
     aerial.push_back(r.t.aerial);
     total.push_back(r.t.total);
+    cpu.push_back(r.cpu_ms);
     if (r.lower_bound > 0) ratio.push_back(r.energy / r.lower_bound);
   }
   char buf[1024];
   std::ostringstream s;
   std::snprintf(
       buf, sizeof buf,
-      "| suite | seeds | solved and valid | total ms median / p95 | world | roadmap | rolling | "
+      "| suite | seeds | solved and valid | total ms median / p95 | CPU ms median / p95 | world | "
+      "roadmap | rolling | "
       "aerial "
       "(medians, ms) | energy / lower bound (median) | wall past the limit, max ms | peak RSS MiB "
       "|\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n"
-      "| %s | %zu | %.1f %% | %.2f / %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %.1f | %.0f |\n",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "| %s | %zu | %.1f %% | %.2f / %.2f | %.2f / %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %.1f "
+      "| "
+      "%.0f |\n",
       suite.c_str(), rows.size(), rows.empty() ? 0.0 : 100.0 * ok / rows.size(),
-      quantile(total, 0.5), quantile(total, 0.95), quantile(world, 0.5), quantile(roadmap, 0.5),
-      quantile(rolling, 0.5), quantile(aerial, 0.5), quantile(ratio, 0.5),
-      over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss);
+      quantile(total, 0.5), quantile(total, 0.95), quantile(cpu, 0.5), quantile(cpu, 0.95),
+      quantile(world, 0.5), quantile(roadmap, 0.5), quantile(rolling, 0.5), quantile(aerial, 0.5),
+      quantile(ratio, 0.5), over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss);
   s << buf;
   for (const Row& r : rows) {
     if (!r.valid) s << "\n- seed " << r.seed << ": " << (r.reason.empty() ? "failed" : r.reason);

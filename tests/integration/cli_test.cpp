@@ -57,6 +57,20 @@ TEST_F(Cli, PlanWritesAPlanThatVerifies) {
   EXPECT_FALSE(fs::exists(plan + ".tmp~"));
 }
 
+// bench: one CSV row per seed (CPU time included) and the Markdown table with every column.
+TEST_F(Cli, BenchWritesARowPerSeedAndTheTable) {
+  const CliRun r = run("bench plateau --seeds 1-2 -o " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string csv = slurp(dir / "plateau.csv");
+  EXPECT_EQ(csv.rfind("seed,solved,valid,", 0), 0u) << csv;
+  EXPECT_NE(csv.find(",cpu_ms,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1,1,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n2,1,1,"), std::string::npos) << csv;
+  const std::string md = slurp(dir / "plateau.md");
+  EXPECT_NE(md.find("| plateau | 2 | 100.0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("CPU ms median / p95"), std::string::npos) << md;
+}
+
 TEST_F(Cli, TamperedPlanIsInvalidWithItsSegmentAndStep) {
   const auto plan = (dir / "p.json").string();
   ASSERT_EQ(run("plan " + scenario("ground_only") + " -o " + plan).code, 0);
