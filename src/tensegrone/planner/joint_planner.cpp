@@ -103,17 +103,14 @@ std::string attemptName(std::size_t g, const GuidePath& guide) {
 
 bool roadmapTimedOut(const Roadmap& r) { return r.stopped_by == "deadline"; }
 
-std::string secondsText(double s) {
+/// One number in a printf format, for the attempt and reason lines.
+std::string formatted(const char* format, double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", s);
+  std::snprintf(buf, sizeof buf, format, v);
   return buf;
 }
 
-std::string energyText(double e) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", e);
-  return buf;
-}
+std::string energyText(double e) { return formatted("%.2f", e); }
 
 }  // namespace
 
@@ -171,9 +168,9 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
       out.reason = stoppedReason(termination, out);
     } else if (roadmapTimedOut(out.roadmap) && out.roadmap.guide_paths.empty()) {
       out.reason = "the roadmap's time budget (planner.roadmap.max_time_s = " +
-                   secondsText(sc.planner.roadmap.max_time_s) + " s) ran out with no guide path (" +
-                   std::to_string(out.roadmap.nodes.size()) + " nodes from " +
-                   std::to_string(out.roadmap.samples) + " samples)";
+                   formatted("%g", sc.planner.roadmap.max_time_s) +
+                   " s) ran out with no guide path (" + std::to_string(out.roadmap.nodes.size()) +
+                   " nodes from " + std::to_string(out.roadmap.samples) + " samples)";
     }
     if (out.roadmap.guide_paths.empty()) attempts.push_back(out.reason);
   }

@@ -381,8 +381,7 @@ class Checker {
     }
     // An obstacle wholly inside the hull touches no face: test each nearby obstacle's point nearest
     // the body's centre.
-    Vec3 centre = Vec3::Zero();
-    for (const auto& p : w) centre += p / 12.0;
+    const Vec3 centre = meanOf(w);
     Aabb box{w[0], w[0]};
     for (const auto& p : w) {
       box.min = box.min.cwiseMin(p);
@@ -402,17 +401,21 @@ class Checker {
   /// Exact shortcut: the hull lies in the ball about the nodes' mean reaching the farthest node,
   /// so a ball clear by the clearance makes every face and every obstacle-inside test pass.
   bool ballClear(const Nodes& w, SurfaceId support, double clearance) const {
-    Vec3 centre = Vec3::Zero();
-    for (const auto& p : w) centre += p / 12.0;
+    const Vec3 centre = meanOf(w);
     double radius = 0.0;
     for (const auto& p : w) radius = std::max(radius, (p - centre).norm());
     return world_.signedDistanceUpTo(centre, clearance + radius + 1.0, support) >=
            clearance + radius;
   }
 
-  bool insideHull(const Nodes& w, const Vec3& p) const {
+  static Vec3 meanOf(const Nodes& w) {
     Vec3 centre = Vec3::Zero();
     for (const auto& q : w) centre += q / 12.0;
+    return centre;
+  }
+
+  bool insideHull(const Nodes& w, const Vec3& p) const {
+    const Vec3 centre = meanOf(w);
     for (const auto& f : hull_.faces) {
       Vec3 n = (w[f[1]] - w[f[0]]).cross(w[f[2]] - w[f[0]]);
       if (n.dot(centre - w[f[0]]) > 0) n = -n;
