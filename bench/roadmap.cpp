@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tensegrone/generate/generate.hpp"
+#include "tensegrone/planner/legs.hpp"
 #include "tensegrone/roadmap/query.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/world/world.hpp"
@@ -23,20 +24,6 @@ struct Case {
   roadmap::RoadmapQuery query;
 };
 
-roadmap::BodyFigures figures(const Scenario& s) {
-  const Tensegrity body(s.robot.tensegrity);
-  roadmap::BodyFigures b;
-  b.body_radius = body.boundingRadius();
-  for (int f = 0; f < Tensegrity::kFaces; ++f) {
-    const Vec3 c = body.outwardNormal(f) * body.centreHeight(f);
-    for (int n : body.faces()[f])
-      b.footprint_radius = std::max(b.footprint_radius, (body.nodesBody()[n] - c).norm());
-  }
-  b.start_centre_height = body.centreHeight(body.faceIndex(s.start.face));
-  b.goal_centre_height = b.start_centre_height;
-  return b;
-}
-
 const Case& caseOf(const std::string& family, std::uint64_t seed) {
   static std::map<std::pair<std::string, std::uint64_t>, Case> cache;
   auto it = cache.find({family, seed});
@@ -44,7 +31,9 @@ const Case& caseOf(const std::string& family, std::uint64_t seed) {
   Case c;
   c.scenario = generate::generateScenario(family, seed).scenario;
   c.world = std::make_unique<world::World>(c.scenario.world);
-  c.query = roadmap::queryOf(c.scenario, *c.world, figures(c.scenario));
+  c.query = roadmap::queryOf(c.scenario, *c.world,
+                             planner::bodyFigures(Tensegrity(c.scenario.robot.tensegrity),
+                                                  c.scenario, c.scenario.start.face));
   return cache.emplace(std::make_pair(family, seed), std::move(c)).first->second;
 }
 

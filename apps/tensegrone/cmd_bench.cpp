@@ -5,16 +5,15 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "command.hpp"
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/generate/generate.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
@@ -71,14 +70,6 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
 
-/// This thread's CPU time (the planner runs on one thread): steadier than wall time on a busy
-/// machine.
-double threadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
-
 double peakRssMiB() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -92,14 +83,13 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
   sc.planner.time_limit_s = time_limit;
   sc.planner.improve_attempts = improve;
   row.lower_bound = energyLowerBound(sc);
-  const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = threadCpuMs();
+  // The planner runs on this one thread: its CPU time is steadier than wall time on a busy machine.
+  const Stopwatch watch;
   const Termination limit = Termination::afterSeconds(time_limit);  // the world build counts too
   planner::JointPlanner jp(sc);
   const planner::PlanOutcome out = jp.plan(limit);
-  row.wall_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  row.cpu_ms = threadCpuMs() - cpu0;
+  row.wall_ms = watch.ms();
+  row.cpu_ms = watch.cpuMs();
   row.t = out.plan.timing;
   row.solved = out.solved;
   row.reason = out.reason;

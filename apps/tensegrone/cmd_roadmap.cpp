@@ -1,7 +1,6 @@
 // tensegrone roadmap SCENARIO -o roadmap.json [--seed N] [--time-limit S]
 // Builds the joint terrestrial-aerial roadmap of a scenario and writes it with its guide paths
 // (docs/roadmap.md). Exit 0 when a guide path exists, 3 when none does (the file is still written).
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +9,7 @@
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/roadmap_json.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
+#include "tensegrone/planner/legs.hpp"
 #include "tensegrone/roadmap/query.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/verify/scenario_check.hpp"
@@ -24,29 +24,6 @@ struct RoadmapArgs {
   double time_limit_s = 0.0;
 };
 
-// The largest distance from a face's circumcentre to its nodes, over all faces: the disk the
-// support must hold whichever face the robot rests on.
-double footprintRadius(const Tensegrity& body) {
-  double r = 0.0;
-  for (int f = 0; f < Tensegrity::kFaces; ++f) {
-    const Vec3 centre = body.outwardNormal(f) * body.centreHeight(f);
-    for (int n : body.faces()[f]) r = std::max(r, (body.nodesBody()[n] - centre).norm());
-  }
-  return r;
-}
-
-roadmap::BodyFigures bodyFigures(const Scenario& s) {
-  const Tensegrity body(s.robot.tensegrity);
-  roadmap::BodyFigures b;
-  b.body_radius = body.boundingRadius();
-  b.footprint_radius = footprintRadius(body);
-  b.start_centre_height = body.centreHeight(body.faceIndex(s.start.face));
-  b.goal_centre_height = s.goal.face_requirement == FaceRequirement::kFace
-                             ? body.centreHeight(body.faceIndex(s.goal.face))
-                             : b.start_centre_height;
-  return b;
-}
-
 int runRoadmap(const RoadmapArgs& a, bool seed_given, bool time_given) {
   cli::refuseToOverwriteInputs({a.output}, {a.scenario});
   Scenario scenario = io::readScenarioFile(a.scenario);
@@ -57,9 +34,12 @@ int runRoadmap(const RoadmapArgs& a, bool seed_given, bool time_given) {
   if (!faults.empty()) throw InputError(faults);
   Rng rng(scenario.planner.seed);
   const Termination termination = Termination::afterSeconds(scenario.planner.time_limit_s);
-  const Roadmap r =
-      roadmap::buildRoadmap(world, roadmap::queryOf(scenario, world, bodyFigures(scenario)),
-                            scenario.planner.roadmap, rng, termination);
+  const Roadmap r = roadmap::buildRoadmap(
+      world,
+      roadmap::queryOf(scenario, world,
+                       planner::bodyFigures(Tensegrity(scenario.robot.tensegrity), scenario,
+                                            scenario.start.face)),
+      scenario.planner.roadmap, rng, termination);
   io::writeRoadmapFile(a.output, r, scenario.name, scenario.planner.seed);
   std::cout << "wrote " << a.output << ": " << r.nodes.size() << " nodes, " << r.edges.size()
             << " edges, " << r.guide_paths.size() << " guide paths, " << r.build_ms << " ms\n";

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "tensegrone/aerial/bspline.hpp"
+#include "tensegrone/core/bspline.hpp"
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/world/world.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tensegrone/aerial/bspline.hpp"
+#include "tensegrone/core/bspline.hpp"
 #include "tensegrone/core/random.hpp"
 
 namespace tensegrone::aerial {

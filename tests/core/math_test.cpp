@@ -14,6 +14,14 @@ TEST(Math, WrapAngle) {
   EXPECT_NEAR(wrapAngle(-2 * kPi - 0.25), -0.25, 1e-12);
 }
 
+TEST(Math, CanonicalFaceIsAscendingForEveryOrder) {
+  FaceNodes f{3, 7, 11};
+  do {
+    EXPECT_EQ(canonicalFace(f), (FaceNodes{3, 7, 11})) << f[0] << " " << f[1] << " " << f[2];
+  } while (std::next_permutation(f.begin(), f.end()));
+  EXPECT_EQ(canonicalFace({5, 0, 5}), (FaceNodes{0, 5, 5}));  // a repeated node is kept
+}
+
 TEST(SourceMap, FindsNearestAncestor) {
   SourceMap m;
   m.marks["world.obstacles[3]"] = {14, 7};

@@ -205,7 +205,7 @@ TEST_F(Fig9Like, GuardsOfOneSpaceDoNotSeeEachOther) {
   }
 }
 
-// scenarios/paper_fig9.yaml; body figures of the default robot from shared/design/tensegrity.md
+// scenarios/paper_fig9.yaml; body figures of the default robot from docs/tensegrity.md
 // (bounding radius 0.559 L, centre height 0.4241 L on a closed face, L = 0.8).
 TEST(PaperFig9Scenario, JointGraphHoldsTheThreeKindsOfPath) {
   const Scenario sc =

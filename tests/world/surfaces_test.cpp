@@ -65,6 +65,22 @@ TEST(Surfaces, TouchingTopsMergeAndGapsOrHeightsSplit) {
   EXPECT_EQ(w.surface(99), nullptr);
 }
 
+TEST(Surfaces, SurfaceHeightIsTheTopOrTheGround) {
+  WorldSpec spec = blocks();
+  spec.bounds.min.z() = -0.5;
+  const World w(spec);
+  // Tops from the boxes' centre + half size; any obstacle of a component names it.
+  EXPECT_DOUBLE_EQ(w.surfaceHeight(0), 2.0);
+  EXPECT_DOUBLE_EQ(w.surfaceHeight(1), 2.0);
+  EXPECT_DOUBLE_EQ(w.surfaceHeight(2), 3.0);
+  EXPECT_DOUBLE_EQ(w.surfaceHeight(4), 2.0);
+  EXPECT_DOUBLE_EQ(w.surfaceHeight(5), 5.5);
+  // The ground, and what names no rollable surface, give the bounds' floor.
+  for (SurfaceId id : {kGround, kAir, 6, 7, 99}) EXPECT_DOUBLE_EQ(w.surfaceHeight(id), -0.5) << id;
+  spec.ground_rollable = false;
+  EXPECT_DOUBLE_EQ(World(spec).surfaceHeight(kGround), -0.5);
+}
+
 TEST(Surfaces, TinyHeightDifferenceStillMerges) {
   WorldSpec spec;
   spec.bounds.max = Vec3(10, 10, 5);

@@ -1,9 +1,7 @@
 #include "tensegrone/aerial/aerial_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -11,10 +9,12 @@
 #include <unordered_map>
 
 #include "tensegrone/aerial/bresenham.hpp"
-#include "tensegrone/aerial/bspline.hpp"
 #include "tensegrone/aerial/guided_astar.hpp"
 #include "tensegrone/aerial/time_allocation.hpp"
 #include "tensegrone/aerial/trajectory_optimizer.hpp"
+#include "tensegrone/core/bspline.hpp"
+#include "tensegrone/core/plan_format.hpp"
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/world/esdf.hpp"
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
@@ -22,28 +22,6 @@
 namespace tensegrone::aerial {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-/// Times one stage for reporting: wall clock (steady) and this thread's CPU time.
-class StageTimer {
- public:
-  StageTimer() : wall_(Clock::now()), cpu_(threadCpuMs()) {}
-  void stop(double& wall_ms, double& cpu_ms) const {
-    wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - wall_).count();
-    cpu_ms = threadCpuMs() - cpu_;
-  }
-
- private:
-  static double threadCpuMs() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-  }
-  Clock::time_point wall_;
-  double cpu_;
-};
-
-constexpr double kCorridorXY = 0.01;  // plan.md: the climb stays this close to the resting centre
 /// Above this many voxels (~70 ms to build) a leg's ESDF costs more than the rest of the leg: such
 /// a leg uses the lazy exact field instead (world::LazyDistanceField), which computes only the
 /// voxels that A* and the optimizer ask about, so a long leg pays for its path, not for its box.
@@ -182,7 +160,7 @@ struct FlightCheck {
 /// the bounding sphere may touch only its support, above it the full clearance holds.
 bool corridorPointOk(const world::World& world, const LegFrame& f, const Vec3& p, const Vec3& rest,
                      SurfaceId support, double corridor_z) {
-  if ((p - rest).head<2>().norm() > kCorridorXY) return false;
+  if ((p - rest).head<2>().norm() > plan_format::kClimbCorridorM) return false;
   if (p.z() >= corridor_z)
     return boundaryDistance(f, p, nullptr) >= -1e-9 &&
            world.signedDistanceUpTo(p, f.R + 1e-3) >= f.R - 1e-9;
@@ -390,7 +368,7 @@ void fillSegment(AerialResult& out, const Trajectory& t) {
   out.segment.degree = 3;
   out.segment.knot_interval_s = t.dt;
   out.segment.control_points = t.q;
-  out.segment.samples = denseSamples(curve, 0.05);
+  out.segment.samples = denseSamples(curve, plan_format::kFlightSampleStepS);
   out.length_m = t.check.length;
   out.climb_m = t.check.climb;
 }
@@ -407,7 +385,7 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   LegFrame frame = makeFrame(world, request, robot, settings);
   const Aabb box = legBox(world, frame, request.guide, settings.esdf_margin);
 
-  const StageTimer esdf_timer;
+  const Stopwatch esdf_timer;
   std::unique_ptr<world::Esdf> esdf;
   std::unique_ptr<world::LazyDistanceField> lazy;
   VoxelGrid grid = gridOver(box, settings.resolution);
@@ -415,14 +393,15 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   out.used_lazy_field = settings.collision == "esdf" && !out.used_esdf;
   if (out.used_esdf) {
     esdf = std::make_unique<world::Esdf>(world, box, settings.resolution, stop);
-    grid = VoxelGrid{esdf->origin(), esdf->resolution(), esdf->dims()};
+    grid = esdf->grid();
   } else if (out.used_lazy_field) {
     // Exact up to every margin the back end asks for (d_min grows by 2 resolutions in retries).
     const double cap = frame.R + settings.d_min + 4.0 * settings.resolution;
     lazy = std::make_unique<world::LazyDistanceField>(world, grid.origin, grid.resolution,
                                                       grid.dims, cap);
   }
-  esdf_timer.stop(out.esdf_ms, out.esdf_cpu_ms);
+  out.esdf_ms = esdf_timer.ms();
+  out.esdf_cpu_ms = esdf_timer.cpuMs();
   if ((esdf && !esdf->complete()) || stop.expired()) {
     out.reason = "time limit";
     return out;
@@ -430,11 +409,12 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   const FreeSpace space(world, esdf.get(), lazy.get(), grid, frame);
   const FreeVoxel free = [&space](const Voxel& v) { return space(v); };
 
-  const StageTimer astar_timer;
+  const Stopwatch astar_timer;
   const AstarSettings as{settings.epsilon1, settings.epsilon2, settings.astar_max_expansions};
   const AstarResult a = guidedAstar(grid, free, grid.voxelOf(frame.climb_top),
                                     grid.voxelOf(frame.descent_top), request.guide, as, stop);
-  astar_timer.stop(out.astar_ms, out.astar_cpu_ms);
+  out.astar_ms = astar_timer.ms();
+  out.astar_cpu_ms = astar_timer.cpuMs();
   out.astar_expansions = a.expansions;
   if (!a.found) {
     out.reason = astarFailure(a.reason);
@@ -442,9 +422,10 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   }
   for (const Voxel& v : a.voxels) out.astar_path.push_back(grid.centerOf(v));
 
-  const StageTimer prune_timer;
+  const Stopwatch prune_timer;
   std::vector<Vec3> keys = keyPoints(grid, free, a, frame);
-  prune_timer.stop(out.prune_ms, out.prune_cpu_ms);
+  out.prune_ms = prune_timer.ms();
+  out.prune_cpu_ms = prune_timer.cpuMs();
   if (a.truncated) {  // the end point lies in an obstacle: end hovering at the last safe point
     out.truncated = true;
     frame.landing = false;
@@ -452,7 +433,7 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
     out.reason = "end point in an obstacle: truncated to the last safe point";
   }
 
-  const StageTimer optimize_timer;
+  const Stopwatch optimize_timer;
   std::vector<std::vector<Vec3>> pieces{{frame.start, frame.climb_top}, keys};
   if (frame.landing) pieces.push_back({frame.descent_top, frame.end});
   const double dt0 = settings.control_point_spacing / robot.limits.max_vel;
@@ -461,7 +442,8 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   // The back end only ever lengthens the knot interval (time reallocation), so the initial curve's
   // duration bounds the flight's from below: a leg that cannot fit skips the optimization.
   if ((static_cast<double>(init.points.size()) - 3.0) * dt0 > robot.limits.max_flight_s) {
-    optimize_timer.stop(out.optimize_ms, out.optimize_cpu_ms);
+    out.optimize_ms = optimize_timer.ms();
+    out.optimize_cpu_ms = optimize_timer.cpuMs();
     out.reason = "flight exceeds max_flight_s";
     return out;
   }
@@ -470,7 +452,8 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   if (lazy) field = [&lazy](const Vec3& p, Vec3* g) { return lazy->distance(p, g); };
   const BackEnd be{world, field, frame, robot, settings, stop, out.astar_path};
   const Trajectory t = backEnd(be, init, 1, dt0);
-  optimize_timer.stop(out.optimize_ms, out.optimize_cpu_ms);
+  out.optimize_ms = optimize_timer.ms();
+  out.optimize_cpu_ms = optimize_timer.cpuMs();
   out.key_points = keys;
   out.key_points.insert(out.key_points.begin(), frame.start);
   if (frame.landing) out.key_points.push_back(frame.end);

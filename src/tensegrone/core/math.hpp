@@ -2,6 +2,7 @@
 // Math aliases over Eigen used across tensegrone.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -14,6 +15,12 @@ using Quat = Eigen::Quaterniond;
 
 /// A face of the tensegrity hull as three node numbers (ascending when canonical).
 using FaceNodes = std::array<int, 3>;
+
+/// The face in canonical (ascending) order: the one form faces are compared and written in.
+inline FaceNodes canonicalFace(FaceNodes f) {
+  std::sort(f.begin(), f.end());
+  return f;
+}
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline double deg2rad(double d) { return d * kPi / 180.0; }

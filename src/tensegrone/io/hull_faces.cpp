@@ -34,11 +34,6 @@ const std::array<FaceNodes, 20>& hullFaces() {
   return faces;
 }
 
-FaceNodes canonicalFace(FaceNodes f) {
-  std::sort(f.begin(), f.end());
-  return f;
-}
-
 bool isHullFace(const FaceNodes& f) {
   const FaceNodes c = canonicalFace(f);
   const auto& all = hullFaces();

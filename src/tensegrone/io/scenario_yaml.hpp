@@ -30,8 +30,6 @@ std::string writeScenario(const Scenario& s);
 
 /// The 20 faces of the six-bar's convex hull (shared/design/tensegrity.md), ascending triples.
 const std::array<FaceNodes, 20>& hullFaces();
-/// The triple in ascending order.
-FaceNodes canonicalFace(FaceNodes f);
 /// True when the triple (any order) is one of hullFaces().
 bool isHullFace(const FaceNodes& f);
 

@@ -1,12 +1,12 @@
 #include "tensegrone/planner/joint_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "tensegrone/aerial/aerial_planner.hpp"
 #include "tensegrone/core/random.hpp"
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/planner/legs.hpp"
 #include "tensegrone/roadmap/query.hpp"
 #include "tensegrone/roadmap/roadmap.hpp"
@@ -16,12 +16,6 @@
 
 namespace tensegrone::planner {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 /// Why a run cut short by its Termination has no plan: the limit, then what was under way.
 std::string stoppedReason(const Termination& termination, const PlanOutcome& out) {
@@ -43,12 +37,12 @@ struct JointPlanner::Impl {
   rolling::RollingPlanner rolling;
   double world_ms = 0.0;
 
-  Impl(const Scenario& s, Clock::time_point t0)
+  Impl(const Scenario& s, const Stopwatch& watch)
       : scenario(s),
         world(s.world),
         geometry(s.robot.tensegrity),
         rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
-        world_ms(msSince(t0)) {}
+        world_ms(watch.ms()) {}
 
   /// A calibrated primitive library is named relative to the scenario's folder.
   static TensegritySpec withLibraryPath(const Scenario& s) {
@@ -63,15 +57,7 @@ struct JointPlanner::Impl {
   /// The roadmap's query, with body figures from the tensegrity model: surface nodes sit at the
   /// centre height of the face the robot rests on.
   roadmap::RoadmapQuery query(const Pose& start) const {
-    roadmap::BodyFigures body;
-    body.body_radius = geometry.boundingRadius();
-    body.footprint_radius = footprintRadius(geometry);
-    body.start_centre_height = geometry.centreHeight(geometry.faceIndex(start.face));
-    const auto& g = scenario.goal;
-    body.goal_centre_height = g.face_requirement == FaceRequirement::kFace
-                                  ? geometry.centreHeight(geometry.faceIndex(g.face))
-                                  : body.start_centre_height;
-    return roadmap::queryOf(scenario, world, body);
+    return roadmap::queryOf(scenario, world, bodyFigures(geometry, scenario, start.face));
   }
 };
 
@@ -88,7 +74,7 @@ Roadmap JointPlanner::roadmapWithGuidePaths(const Pose& start,
 }
 
 JointPlanner::JointPlanner(const Scenario& scenario)
-    : impl_(std::make_unique<Impl>(scenario, Clock::now())) {}
+    : impl_(std::make_unique<Impl>(scenario, Stopwatch())) {}
 
 JointPlanner::~JointPlanner() = default;
 
@@ -121,15 +107,15 @@ std::string energyText(double e) { return formatted("%.2f", e); }
 /// paths unlikely to pay (a heuristic: a followed leg may cost less than its guide, e.g. a flight
 /// shortened by the optimizer).
 PlanOutcome JointPlanner::plan(const Termination& termination) const {
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   const Scenario& sc = impl_->scenario;
   PlanOutcome out;
   LegContext ctx{sc, impl_->world, impl_->geometry, impl_->rolling, termination};
   const Pose start = startPose(ctx);
 
-  const auto t_roadmap = Clock::now();
+  const Stopwatch roadmap_watch;
   out.roadmap = roadmapWithGuidePaths(start, termination);
-  const double roadmap_ms = msSince(t_roadmap);
+  const double roadmap_ms = roadmap_watch.ms();
 
   PlanTiming timing;
   timing.world = impl_->world_ms;
@@ -159,7 +145,7 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
     if (better) out.plan = std::move(plan);
     out.solved = true;
   }
-  timing.total = impl_->world_ms + msSince(t0);
+  timing.total = impl_->world_ms + watch.ms();
   if (!out.solved) {
     out.reason = out.roadmap.guide_paths.empty()
                      ? noGuidePathReason(ctx, out.roadmap)

@@ -1,27 +1,16 @@
 #include "tensegrone/planner/legs.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "tensegrone/aerial/aerial_planner.hpp"
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/rolling/rolling_planner.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::planner {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-FaceNodes sorted(FaceNodes f) {
-  std::sort(f.begin(), f.end());
-  return f;
-}
 
 /// Consecutive roll legs on one surface are one leg.
 std::vector<GuideLeg> mergedLegs(const GuidePath& guide) {
@@ -80,12 +69,12 @@ class LegRunner {
   std::vector<FaceNodes> goalFaces() const {
     const auto& g = ctx_.scenario.goal;
     if (g.face_requirement == FaceRequirement::kTakeoff) return takeoff_;
-    if (g.face_requirement == FaceRequirement::kFace) return {sorted(g.face)};
+    if (g.face_requirement == FaceRequirement::kFace) return {canonicalFace(g.face)};
     return {};
   }
 
   bool onTakeoffFace() const {
-    return std::find(takeoff_.begin(), takeoff_.end(), sorted(pose_.face)) != takeoff_.end();
+    return std::find(takeoff_.begin(), takeoff_.end(), canonicalFace(pose_.face)) != takeoff_.end();
   }
 
   void fail(const std::string& why) {
@@ -99,7 +88,7 @@ class LegRunner {
       fail(what + ": this robot cannot roll");
       return;
     }
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     rolling::RollRequest req;
     req.surface = surface;
     req.start = pose_;
@@ -108,7 +97,7 @@ class LegRunner {
     req.final_faces = faces;
     req.guide = guide;
     const rolling::RollResult res = ctx_.rolling.plan(req, rng_, ctx_.termination);
-    a_.rolling_ms += msSince(t0);
+    a_.rolling_ms += watch.ms();
     if (!res.ok) {
       fail(what + " on " + surfaceName(surface) + ": " + res.reason);
       return;
@@ -121,7 +110,7 @@ class LegRunner {
     RollSegment* seg = openRollSegment(surface, "start");
     for (std::size_t k = 1; k < steps.size(); ++k) {
       const Pose& p = steps[k].pose;
-      RollStep st{t_, steps[k].primitive, sorted(p.face), p.center, canonical(p.rotation)};
+      RollStep st{t_, steps[k].primitive, canonicalFace(p.face), p.center, canonical(p.rotation)};
       a_.roll_length_m += (p.center - pose_.center).head<2>().norm();
       seg->steps.push_back(st);
       // A roll lasts what the library says (calibrated libraries measure it; geometric: roll_s).
@@ -140,7 +129,7 @@ class LegRunner {
       s.mode = Mode::kRoll;
       s.roll.on = surface;
       s.roll.steps.push_back(
-          RollStep{t_, first, sorted(pose_.face), pose_.center, canonical(pose_.rotation)});
+          RollStep{t_, first, canonicalFace(pose_.face), pose_.center, canonical(pose_.rotation)});
       a_.segments.push_back(std::move(s));
     }
     return &a_.segments.back().roll;
@@ -170,7 +159,7 @@ class LegRunner {
     }
     aerial::AerialRequest req;
     req.start = pose_.center;
-    req.start_support_z = surfaceHeight(ctx_.world, pose_.surface);
+    req.start_support_z = ctx_.world.surfaceHeight(pose_.surface);
     req.guide = leg.polyline;
     Pose landing = pose_;
     const bool hover = next == nullptr && sc.goal.on == kAir;
@@ -186,15 +175,15 @@ class LegRunner {
         return;
       }
       req.end = landing.center;
-      req.end_support_z = surfaceHeight(ctx_.world, s);
+      req.end_support_z = ctx_.world.surfaceHeight(s);
     }
     aerial::AerialRobot robot{sc.robot.aerial, R};
     robot.limits.max_flight_s =
         sc.robot.aerial.max_flight_s - flight_s_;  // what is left of the plan's
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     aerial::AerialResult res =
         aerial::planFlight(ctx_.world, req, robot, sc.planner.aerial, ctx_.termination);
-    a_.aerial_ms += msSince(t0);
+    a_.aerial_ms += watch.ms();
     if (!res.ok || res.truncated) {
       fail("flight from " + surfaceName(pose_.surface) + ": " + res.reason);
       return;
@@ -240,7 +229,7 @@ class LegRunner {
   /// `radius` of xy, whose bounding sphere keeps the rolling clearance from everything but its
   /// support.
   bool landingPose(SurfaceId s, const Vec2& xy, double radius, Pose* out) const {
-    const double h = surfaceHeight(ctx_.world, s);
+    const double h = ctx_.world.surfaceHeight(s);
     const double R = ctx_.geometry.boundingRadius() + ctx_.scenario.robot.tensegrity.clearance;
     const double yaw = ctx_.geometry.yawOf(pose_);
     for (int ring = 0; ring <= 6; ++ring) {
@@ -249,7 +238,7 @@ class LegRunner {
       for (int k = 0; k < n; ++k) {
         const double phi = 2.0 * kPi * k / n;
         const Vec2 p = xy + r * Vec2(std::cos(phi), std::sin(phi));
-        Pose cand = ctx_.geometry.restingPose(s, h, sorted(pose_.face), p, yaw);
+        Pose cand = ctx_.geometry.restingPose(s, h, canonicalFace(pose_.face), p, yaw);
         if (ctx_.world.signedDistance(cand.center, s) < R || !descentClear(s, h, cand.center))
           continue;
         const auto nodes = ctx_.geometry.worldNodes(cand);
@@ -281,8 +270,8 @@ class LegRunner {
       return;
     }
     const auto faces = goalFaces();
-    const bool face_ok =
-        faces.empty() || std::find(faces.begin(), faces.end(), sorted(pose_.face)) != faces.end();
+    const bool face_ok = faces.empty() || std::find(faces.begin(), faces.end(),
+                                                    canonicalFace(pose_.face)) != faces.end();
     const bool near = (pose_.center.head<2>() - g.position.head<2>()).norm() <= g.tolerance;
     if (!face_ok || !near) {
       roll(g.on, g.position.head<2>(), g.tolerance, faces, {}, "final roll to the goal");
@@ -305,11 +294,6 @@ class LegRunner {
 
 }  // namespace
 
-double surfaceHeight(const world::World& world, SurfaceId id) {
-  const world::Surface* s = id == kGround ? nullptr : world.surface(id);
-  return s ? s->height : world.groundHeight();
-}
-
 double footprintRadius(const Tensegrity& geometry) {
   double r = 0.0;
   for (int f = 0; f < Tensegrity::kFaces; ++f) {
@@ -320,10 +304,23 @@ double footprintRadius(const Tensegrity& geometry) {
   return r;
 }
 
+roadmap::BodyFigures bodyFigures(const Tensegrity& geometry, const Scenario& scenario,
+                                 const FaceNodes& start_face) {
+  roadmap::BodyFigures body;
+  body.body_radius = geometry.boundingRadius();
+  body.footprint_radius = footprintRadius(geometry);
+  body.start_centre_height = geometry.centreHeight(geometry.faceIndex(start_face));
+  const auto& g = scenario.goal;
+  body.goal_centre_height = g.face_requirement == FaceRequirement::kFace
+                                ? geometry.centreHeight(geometry.faceIndex(g.face))
+                                : body.start_centre_height;
+  return body;
+}
+
 Pose startPose(const LegContext& ctx) {
   const auto& s = ctx.scenario.start;
-  return ctx.geometry.restingPose(s.on, surfaceHeight(ctx.world, s.on), sorted(s.face), s.position,
-                                  deg2rad(s.yaw_deg));
+  return ctx.geometry.restingPose(s.on, ctx.world.surfaceHeight(s.on), canonicalFace(s.face),
+                                  s.position, deg2rad(s.yaw_deg));
 }
 
 Attempt followGuidePath(const LegContext& ctx, const GuidePath& guide, const Pose& start,

@@ -9,6 +9,7 @@
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/core/scenario.hpp"
 #include "tensegrone/core/termination.hpp"
+#include "tensegrone/roadmap/query.hpp"
 
 namespace tensegrone {
 class Tensegrity;
@@ -41,9 +42,14 @@ struct Attempt {
   double rolling_ms = 0.0, aerial_ms = 0.0;
 };
 
-double surfaceHeight(const world::World& world, SurfaceId id);
-/// Largest circumradius of a face: the contact nodes lie this far from the centre's projection.
+/// Largest circumradius of a face: the contact nodes lie this far from the centre's projection on
+/// the support (every node lies on the bounding sphere, so a face at centre height h has
+/// circumradius sqrt(R^2 - h^2)); the disk the support must hold whichever face the robot rests on.
 double footprintRadius(const Tensegrity& geometry);
+/// What the roadmap needs of the body (docs/roadmap.md): the bounding radius, footprintRadius, and
+/// the centre heights on `start_face` and on the goal face (the start face's when any will do).
+roadmap::BodyFigures bodyFigures(const Tensegrity& geometry, const Scenario& scenario,
+                                 const FaceNodes& start_face);
 
 Pose startPose(const LegContext& ctx);
 Attempt followGuidePath(const LegContext& ctx, const GuidePath& guide, const Pose& start, Rng& rng);

@@ -3,23 +3,14 @@
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::roadmap {
-namespace {
-
-double surfaceHeight(const world::World& world, SurfaceId id) {
-  const world::Surface* s = world.surface(id);
-  return s != nullptr ? s->height : world.groundHeight();
-}
-
-}  // namespace
-
 RoadmapQuery queryOf(const Scenario& s, const world::World& world, const BodyFigures& body) {
   RoadmapQuery q;
   q.start = Vec3(s.start.position.x(), s.start.position.y(),
-                 surfaceHeight(world, s.start.on) + body.start_centre_height);
+                 world.surfaceHeight(s.start.on) + body.start_centre_height);
   q.start_surface = s.start.on;
   q.goal = s.goal.position;
   q.goal_surface = s.goal.on;
-  if (s.goal.on != kAir) q.goal.z() = surfaceHeight(world, s.goal.on) + body.goal_centre_height;
+  if (s.goal.on != kAir) q.goal.z() = world.surfaceHeight(s.goal.on) + body.goal_centre_height;
   q.can_roll = s.robot.can_roll;
   q.can_fly = s.robot.can_fly;
   q.body_radius = body.body_radius;

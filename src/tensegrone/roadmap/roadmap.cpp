@@ -1,8 +1,8 @@
 #include "tensegrone/roadmap/roadmap.hpp"
 
 #include <algorithm>
-#include <chrono>
 
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/roadmap/mode_graph.hpp"
 #include "tensegrone/roadmap/visibility.hpp"
 #include "tensegrone/roadmap/visibility_roadmap.hpp"
@@ -10,11 +10,7 @@
 namespace tensegrone::roadmap {
 namespace {
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Robots with only one mode use only that mode's graph (issue 4).
+// Robots with only one mode use only that mode's graph.
 std::vector<GraphKind> graphsOf(const RoadmapQuery& query) {
   if (query.can_roll && query.can_fly)
     return {GraphKind::kJoint, GraphKind::kGround, GraphKind::kAir};
@@ -27,10 +23,10 @@ std::vector<GraphKind> graphsOf(const RoadmapQuery& query) {
 
 Roadmap buildRoadmap(const world::World& world, const RoadmapQuery& query,
                      const RoadmapSettings& settings, Rng& rng, const Termination& termination) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch build;
   const ModeVisibility visibility(world, query);
   Roadmap roadmap = buildVisibilityRoadmap(visibility, settings, rng, termination);
-  const auto t1 = std::chrono::steady_clock::now();
+  const Stopwatch search;
   const auto line_free = [&](const Vec3& a, const Vec3& b) {
     return visibility.deformationLineFree(a, b, settings.uvd_delta_c);
   };
@@ -41,8 +37,8 @@ Roadmap buildRoadmap(const world::World& world, const RoadmapQuery& query,
   }
   std::stable_sort(roadmap.guide_paths.begin(), roadmap.guide_paths.end(),
                    [](const GuidePath& a, const GuidePath& b) { return a.cost < b.cost; });
-  roadmap.search_ms = msSince(t1);
-  roadmap.build_ms = msSince(t0);
+  roadmap.search_ms = search.ms();
+  roadmap.build_ms = build.ms();
   return roadmap;
 }
 

@@ -16,11 +16,6 @@ constexpr std::array<Edge, 24> kCables{{{1, 4},  {4, 8},  {7, 8},  {7, 11}, {3, 
                                         {2, 4},  {1, 2},  {3, 6},  {6, 11}, {5, 7},  {5, 8}}};
 constexpr std::array<Edge, 6> kVirtual{{{0, 7}, {1, 6}, {2, 8}, {3, 9}, {4, 10}, {5, 11}}};
 
-FaceNodes sorted(FaceNodes f) {
-  std::sort(f.begin(), f.end());
-  return f;
-}
-
 /// s from sin(apex/2) = s / c with c^2 = (h - s)^2 + h^2 + s^2: with k = sin^2(apex/2),
 /// (1 - 2k) s^2 + 2 k h s - 2 k h^2 = 0, the positive root.
 double rodOffsetFromApex(double h, double apex_deg) {
@@ -163,7 +158,7 @@ void Tensegrity::computeRolls() {
 int Tensegrity::faceIndex(FaceNodes nodes) const {
   for (int n : nodes)
     if (n < 0 || n >= kNodes) return -1;
-  const FaceNodes f = sorted(nodes);
+  const FaceNodes f = canonicalFace(nodes);
   return face_of_[(f[0] * kNodes + f[1]) * kNodes + f[2]];
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "tensegrone/core/plan_format.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/tensegrity/primitives.hpp"
 #include "tensegrone/world/shapes.hpp"
@@ -35,11 +36,6 @@ std::string fmt(double v) {
   s.precision(6);
   s << v;
   return s.str();
-}
-
-FaceNodes sorted(FaceNodes f) {
-  std::sort(f.begin(), f.end());
-  return f;
 }
 
 /// The hull of the body derived here from the nodes by brute force: a triple is a face when every
@@ -154,7 +150,7 @@ class Checker {
       add(-1, -1, "robot", "bounding_radius must be the node sphere's radius " + fmt(node_radius_));
     }
     std::vector<FaceNodes> want = geometry.takeoffFaces(t), got;
-    for (const auto& f : r.takeoff_faces) got.push_back(sorted(f));
+    for (const auto& f : r.takeoff_faces) got.push_back(canonicalFace(f));
     std::sort(want.begin(), want.end());
     std::sort(got.begin(), got.end());
     if (want != got) add(-1, -1, "robot", "takeoff_faces differ from the scenario robot's");
@@ -177,15 +173,11 @@ class Checker {
     const Tensegrity geometry(sc_.robot.tensegrity.rod_length,
                               sc_.robot.tensegrity.open_face_apex_deg);
     const auto& s = sc_.start;
-    return geometry.restingPose(s.on, surfaceHeight(s.on), sorted(s.face), s.position,
+    return geometry.restingPose(s.on, surfaceHeight(s.on), canonicalFace(s.face), s.position,
                                 deg2rad(s.yaw_deg));
   }
 
-  double surfaceHeight(SurfaceId id) const {
-    if (id == kGround) return world_.groundHeight();
-    const world::Surface* s = world_.surface(id);
-    return s ? s->height : world_.groundHeight();
-  }
+  double surfaceHeight(SurfaceId id) const { return world_.surfaceHeight(id); }
 
   Nodes worldNodes(const Quat& q, const Vec3& c) const {
     Nodes w;
@@ -239,7 +231,7 @@ class Checker {
 
   /// Step 0 of a roll segment is the pose the robot is in: the start, or where a flight landed.
   void checkSameRest(int seg, const RollStep& st, const Pose& prev, SurfaceId on) {
-    if (sorted(st.face) != sorted(prev.face))
+    if (canonicalFace(st.face) != canonicalFace(prev.face))
       add(seg, 0, "continuity", "step 0's face is not the current face");
     if ((st.center - prev.center).norm() > opt_.tol_m) {
       add(seg, 0, "continuity", "step 0's centre is not where the robot is");
@@ -261,7 +253,7 @@ class Checker {
       return false;
     }
     const FaceNodes f = p.face;
-    if (f != sorted(f) ||
+    if (f != canonicalFace(f) ||
         std::find(hull_.faces.begin(), hull_.faces.end(), f) == hull_.faces.end()) {
       add(seg, k, "roll.face", "face must be a hull face in ascending order");
       return false;
@@ -449,7 +441,7 @@ class Checker {
     }
     if (std::abs(f.t0 - totals_.end_time) > 1e-6)
       add(seg, -1, "time", "t0 must be when the previous segment ends");
-    if (std::find(takeoff_.begin(), takeoff_.end(), sorted(pose->face)) == takeoff_.end()) {
+    if (std::find(takeoff_.begin(), takeoff_.end(), canonicalFace(pose->face)) == takeoff_.end()) {
       add(seg, -1, "fly.takeoff-face", "the robot does not rest on a takeoff face");
     }
     const double T = flightDuration(f);
@@ -517,8 +509,9 @@ class Checker {
     for (std::size_t i = 0; i < f.samples.size(); ++i) {
       const auto& s = f.samples[i];
       const int k = static_cast<int>(i);
-      if (i > 0 && s.t - f.samples[i - 1].t > 0.05 + 1e-9)
-        add(seg, k, "fly.samples", "samples more than 0.05 s apart");
+      if (i > 0 && s.t - f.samples[i - 1].t > plan_format::kFlightSampleStepS + 1e-9)
+        add(seg, k, "fly.samples",
+            "samples more than " + fmt(plan_format::kFlightSampleStepS) + " s apart");
       if (i > 0 && s.t <= f.samples[i - 1].t)
         add(seg, k, "fly.samples", "sample times must increase");
       if ((eval(s.t, 0) - s.p).norm() > opt_.tol_m || (eval(s.t, 1) - s.v).norm() > 1e-5 ||
@@ -537,7 +530,7 @@ class Checker {
     const auto& lim = sc_.robot.aerial;
     const double R = plan_.robot.bounding_radius, c = lim.clearance, tol = opt_.clearance_tol_m;
     const double start_h = surfaceHeight(start.surface);
-    const double dt = opt_.flight_step_m / std::max(lim.max_vel * 1.02, 1e-3);
+    const double dt = opt_.flight_step_m / std::max(lim.max_vel * plan_format::kLimitSlack, 1e-3);
     const int n = std::max(2, static_cast<int>(std::ceil(T / dt)));
     const Vec3 p_start = eval(0, 0), p_end = eval(T, 0);
     // Corridor phases: before the centre first reaches start_h + R + c, after it last leaves
@@ -563,9 +556,11 @@ class Checker {
       if (in_takeoff || in_landing) {
         const Vec3& rest = in_takeoff ? p_start : p_end;
         const SurfaceId support = in_takeoff ? start.surface : landing;
-        if ((p - rest).head<2>().norm() > 0.01 + opt_.tol_m && !reported_corridor) {
+        if ((p - rest).head<2>().norm() > plan_format::kClimbCorridorM + opt_.tol_m &&
+            !reported_corridor) {
           add(seg, i, "fly.corridor",
-              "the centre strays more than 0.01 m from the resting centre near the support");
+              "the centre strays more than " + fmt(plan_format::kClimbCorridorM) +
+                  " m from the resting centre near the support");
           reported_corridor = true;
         }
         if (world_.signedDistanceUpTo(p, R + 1.0, support) < R - tol && !reported_clear) {
@@ -587,10 +582,11 @@ class Checker {
         }
       }
       const Vec3 v = eval(T * i / n, 1), a = eval(T * i / n, 2);
-      if (!reported_limit && (v.cwiseAbs().maxCoeff() > 1.02 * lim.max_vel ||
-                              a.cwiseAbs().maxCoeff() > 1.02 * lim.max_acc)) {
+      if (!reported_limit && (v.cwiseAbs().maxCoeff() > plan_format::kLimitSlack * lim.max_vel ||
+                              a.cwiseAbs().maxCoeff() > plan_format::kLimitSlack * lim.max_acc)) {
         add(seg, i, "fly.limits",
-            "per-axis |v| or |a| exceeds 1.02 x the limit at t = " + fmt(T * i / n) + " s");
+            "per-axis |v| or |a| exceeds " + fmt(plan_format::kLimitSlack) +
+                " x the limit at t = " + fmt(T * i / n) + " s");
         reported_limit = true;
       }
     }
@@ -620,12 +616,12 @@ class Checker {
     if ((pose.center.head<2>() - g.position.head<2>()).norm() > g.tolerance + opt_.tol_m) {
       add(-1, -1, "goal", "the final centre is not within tolerance of the goal");
     }
-    const FaceNodes f = sorted(pose.face);
+    const FaceNodes f = canonicalFace(pose.face);
     if (g.face_requirement == FaceRequirement::kTakeoff &&
         std::find(takeoff_.begin(), takeoff_.end(), f) == takeoff_.end()) {
       add(-1, -1, "goal", "the final face is not a takeoff face");
     }
-    if (g.face_requirement == FaceRequirement::kFace && f != sorted(g.face)) {
+    if (g.face_requirement == FaceRequirement::kFace && f != canonicalFace(g.face)) {
       add(-1, -1, "goal", "the final face is not the goal's face");
     }
   }

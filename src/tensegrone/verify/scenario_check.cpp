@@ -87,8 +87,7 @@ class Checker {
   void checkFlyingOnlyStartFace() {
     if (s_.robot.can_roll || !s_.robot.can_fly) return;
     const auto takeoff = t_.takeoffFaces(s_.robot.tensegrity);
-    FaceNodes f = s_.start.face;
-    std::sort(f.begin(), f.end());
+    const FaceNodes f = canonicalFace(s_.start.face);
     if (std::find(takeoff.begin(), takeoff.end(), f) == takeoff.end()) {
       fault("start.face", "a flying-only robot must start on a takeoff face, and [" +
                               std::to_string(f[0]) + ", " + std::to_string(f[1]) + ", " +

@@ -19,8 +19,10 @@ constexpr float kFar = std::numeric_limits<float>::infinity();
 /// grid (the gradient is 0 along a clamped axis); next to an infinite value it returns that value
 /// with a zero gradient.
 template <class VoxelValue>
-double trilinear(const Vec3& origin, double res, const Eigen::Vector3i& dims,
-                 const VoxelValue& value, const Vec3& p, Vec3* gradient) {
+double trilinear(const VoxelGrid& grid, const VoxelValue& value, const Vec3& p, Vec3* gradient) {
+  const Vec3& origin = grid.origin;
+  const double res = grid.resolution;
+  const Eigen::Vector3i& dims = grid.dims;
   Eigen::Vector3i i0;
   Vec3 t, dt;  // weights along each axis and d(weight)/dp
   for (int a = 0; a < 3; ++a) {
@@ -160,8 +162,10 @@ bool zeroedPolled(std::vector<T>& v, std::size_t n, std::size_t slab, const Term
 }
 
 /// Marks the voxels whose centres lie inside obstacle o (an extrusion: column by column).
-void rasterize(const Obstacle& o, const Vec3& origin, double res, const Eigen::Vector3i& dims,
-               std::vector<std::uint8_t>& occ) {
+void rasterize(const Obstacle& o, const VoxelGrid& grid, std::vector<std::uint8_t>& occ) {
+  const Vec3& origin = grid.origin;
+  const double res = grid.resolution;
+  const Eigen::Vector3i& dims = grid.dims;
   const Aabb b = boundingBox(o);
   auto first = [&](double x, int a) {  // first centre index >= x
     return static_cast<int>(std::clamp(std::ceil((x - origin[a]) / res - 0.5), 0.0, 1.0 * dims[a]));
@@ -180,7 +184,7 @@ void rasterize(const Obstacle& o, const Vec3& origin, double res, const Eigen::V
         const Vec3 c(xy.x(), xy.y(), origin.z() + (k + 0.5) * res);
         const bool in = o.type == ShapeType::kSphere ? (c - o.center).norm() < o.radius
                                                      : (c.z() > z0 && c.z() < z1);
-        if (in) occ[(static_cast<std::size_t>(k) * dims.y() + j) * dims.x() + i] = 1;
+        if (in) occ[grid.index({i, j, k})] = 1;
       }
     }
   }
@@ -189,23 +193,24 @@ void rasterize(const Obstacle& o, const Vec3& origin, double res, const Eigen::V
 }  // namespace
 
 Esdf::Esdf(const World& world, const Aabb& region, double resolution, const Termination& stop)
-    : origin_(region.min), res_(resolution) {
+    : grid_{region.min, resolution, Eigen::Vector3i::Zero()} {
   const Vec3 n = (region.max - region.min) / resolution;
-  for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil(n[a] - 1e-9)));
-  const std::size_t slab = static_cast<std::size_t>(dims_.x()) * dims_.y();
-  if (!zeroedPolled(occ_, slab * dims_.z(), slab, stop)) {
+  Eigen::Vector3i& dims = grid_.dims;
+  for (int a = 0; a < 3; ++a) dims[a] = std::max(1, static_cast<int>(std::ceil(n[a] - 1e-9)));
+  const std::size_t slab = static_cast<std::size_t>(dims.x()) * dims.y();
+  if (!zeroedPolled(occ_, slab * dims.z(), slab, stop)) {
     complete_ = false;
     return;
   }
   Aabb covered;
-  covered.min = origin_;
-  covered.max = origin_ + dims_.cast<double>() * res_;
+  covered.min = grid_.origin;
+  covered.max = grid_.origin + dims.cast<double>() * resolution;
   for (int k : world.obstaclesInBox(covered)) {
     if (stop.expired()) {
       complete_ = false;
       return;
     }
-    rasterize(world.obstacles()[k], origin_, res_, dims_, occ_);
+    rasterize(world.obstacles()[k], grid_, occ_);
   }
   computeDistances(stop);
 }
@@ -213,29 +218,28 @@ Esdf::Esdf(const World& world, const Aabb& region, double resolution, const Term
 Esdf Esdf::fromOccupancy(const Vec3& origin, double resolution, const Eigen::Vector3i& dims,
                          const std::vector<std::uint8_t>& occupied) {
   Esdf e;
-  e.origin_ = origin;
-  e.res_ = resolution;
-  e.dims_ = dims;
+  e.grid_ = VoxelGrid{origin, resolution, dims};
   e.occ_ = occupied;
   e.computeDistances(Termination());
   return e;
 }
 
 void Esdf::computeDistances(const Termination& stop) {
+  const Eigen::Vector3i& dims = grid_.dims;
   const std::size_t n = occ_.size();
-  if (!zeroedPolled(dist_, n, std::max<std::size_t>(1, n / std::max(1, dims_.z())), stop)) {
+  if (!zeroedPolled(dist_, n, std::max<std::size_t>(1, n / std::max(1, dims.z())), stop)) {
     complete_ = false;
     return;
   }
-  Eigen::Vector3i lo = dims_, hi = Eigen::Vector3i::Zero();
-  for (int k = 0; k < dims_.z(); ++k)
-    for (int j = 0; j < dims_.y(); ++j)
-      for (int i = 0; i < dims_.x(); ++i) {
+  Eigen::Vector3i lo = dims, hi = Eigen::Vector3i::Zero();
+  for (int k = 0; k < dims.z(); ++k)
+    for (int j = 0; j < dims.y(); ++j)
+      for (int i = 0; i < dims.x(); ++i) {
         if (!occ_[index(i, j, k)]) continue;
         lo = lo.cwiseMin(Eigen::Vector3i(i, j, k));
         hi = hi.cwiseMax(Eigen::Vector3i(i + 1, j + 1, k + 1));
       }
-  const float r = static_cast<float>(res_);
+  const float r = static_cast<float>(grid_.resolution);
   // Inside first: the distance to the nearest free centre. That centre lies within the occupied
   // voxels' box grown by one voxel (clamping a farther free centre onto that box's shell brings it
   // nearer), so this transform runs over that box only; its results are kept for occupied voxels.
@@ -243,12 +247,12 @@ void Esdf::computeDistances(const Termination& stop) {
   const bool any = (hi.array() > lo.array()).all();
   if (any) {
     lo = (lo.array() - 1).max(0);
-    hi = (hi.array() + 1).min(dims_.array());
+    hi = (hi.array() + 1).min(dims.array());
     for (int k = lo.z(); k < hi.z(); ++k)
       for (int j = lo.y(); j < hi.y(); ++j)
         for (int i = lo.x(); i < hi.x(); ++i)
           dist_[index(i, j, k)] = occ_[index(i, j, k)] ? kFar : 0.0f;
-    if (!squaredTransform(dist_, dims_, lo, hi, stop)) {
+    if (!squaredTransform(dist_, dims, lo, hi, stop)) {
       complete_ = false;
       return;
     }
@@ -259,7 +263,7 @@ void Esdf::computeDistances(const Termination& stop) {
   }
   // Outside: the distance to the nearest occupied centre.
   for (std::size_t v = 0; v < n; ++v) dist_[v] = occ_[v] ? 0.0f : kFar;
-  if (!squaredTransform(dist_, dims_, Eigen::Vector3i::Zero(), dims_, stop)) {
+  if (!squaredTransform(dist_, dims, Eigen::Vector3i::Zero(), dims, stop)) {
     complete_ = false;
     return;
   }
@@ -272,24 +276,14 @@ void Esdf::computeDistances(const Termination& stop) {
         if (occ_[index(i, j, k)]) dist_[index(i, j, k)] = inside[next++];
 }
 
-Eigen::Vector3i Esdf::voxelOf(const Vec3& p) const {
-  const Vec3 u = ((p - origin_) / res_).array().floor();
-  return u.cast<int>();
-}
-
-Vec3 Esdf::centerOf(const Eigen::Vector3i& v) const {
-  return origin_ + (v.cast<double>().array() + 0.5).matrix() * res_;
-}
-
 double Esdf::distance(const Vec3& p, Vec3* gradient) const {
   return trilinear(
-      origin_, res_, dims_, [this](const Eigen::Vector3i& v) { return voxelDistance(v); }, p,
-      gradient);
+      grid_, [this](const Eigen::Vector3i& v) { return voxelDistance(v); }, p, gradient);
 }
 
 LazyDistanceField::LazyDistanceField(const World& world, const Vec3& origin, double resolution,
                                      const Eigen::Vector3i& dims, double cap)
-    : world_(&world), origin_(origin), res_(resolution), dims_(dims), cap_(cap) {}
+    : world_(&world), grid_{origin, resolution, dims}, cap_(cap) {}
 
 double LazyDistanceField::voxelDistance(const Eigen::Vector3i& v) const {
   // A key for any voxel, inside the grid or not (21 bits per axis, offset so negatives fit).
@@ -297,16 +291,14 @@ double LazyDistanceField::voxelDistance(const Eigen::Vector3i& v) const {
   const std::size_t k = (key(v.z()) << 42) | (key(v.y()) << 21) | key(v.x());
   const auto [it, inserted] = cache_.try_emplace(k, 0.0);
   if (inserted) {
-    const Vec3 c = origin_ + (v.cast<double>().array() + 0.5).matrix() * res_;
-    it->second = std::min(world_->signedDistanceUpTo(c, cap_), cap_);
+    it->second = std::min(world_->signedDistanceUpTo(grid_.centerOf(v), cap_), cap_);
   }
   return it->second;
 }
 
 double LazyDistanceField::distance(const Vec3& p, Vec3* gradient) const {
   return trilinear(
-      origin_, res_, dims_, [this](const Eigen::Vector3i& v) { return voxelDistance(v); }, p,
-      gradient);
+      grid_, [this](const Eigen::Vector3i& v) { return voxelDistance(v); }, p, gradient);
 }
 
 }  // namespace tensegrone::world

@@ -7,14 +7,14 @@
 
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/termination.hpp"
+#include "tensegrone/world/voxel_grid.hpp"
 
 namespace tensegrone::world {
 
 class World;
 
-/// A flat voxel buffer over a box: voxel (i, j, k) has its centre at origin + (i+0.5, j+0.5, k+0.5)
-/// res. Sign convention: a free voxel holds the distance from its centre to the nearest occupied
-/// centre
+/// A flat voxel buffer over a box (its geometry a VoxelGrid). Sign convention: a free voxel holds
+/// the distance from its centre to the nearest occupied centre
 /// (>= res); an occupied voxel holds minus the distance to the nearest free centre (<= -res). With
 /// no occupied voxel every value is +infinity; with no free voxel, -infinity. The region is covered
 /// by ceil(size / res) voxels per axis (at least one), so the grid may overhang region.max by <
@@ -33,23 +33,20 @@ class Esdf {
   static Esdf fromOccupancy(const Vec3& origin, double resolution, const Eigen::Vector3i& dims,
                             const std::vector<std::uint8_t>& occupied);
 
-  const Eigen::Vector3i& dims() const { return dims_; }
-  const Vec3& origin() const { return origin_; }
-  double resolution() const { return res_; }
+  const VoxelGrid& grid() const { return grid_; }
+  const Eigen::Vector3i& dims() const { return grid_.dims; }
+  const Vec3& origin() const { return grid_.origin; }
+  double resolution() const { return grid_.resolution; }
   std::size_t voxelCount() const { return dist_.size(); }
   /// False when the build was cut short by its Termination.
   bool complete() const { return complete_; }
-  std::size_t index(int i, int j, int k) const {
-    return (static_cast<std::size_t>(k) * dims_.y() + j) * dims_.x() + i;
-  }
-  bool inside(const Eigen::Vector3i& v) const {
-    return (v.array() >= 0).all() && (v.array() < dims_.array()).all();
-  }
-  Eigen::Vector3i voxelOf(const Vec3& p) const;
-  Vec3 centerOf(const Eigen::Vector3i& v) const;
-  bool occupied(const Eigen::Vector3i& v) const { return occ_[index(v.x(), v.y(), v.z())] != 0; }
+  std::size_t index(int i, int j, int k) const { return grid_.index({i, j, k}); }
+  bool inside(const Eigen::Vector3i& v) const { return grid_.inside(v); }
+  Eigen::Vector3i voxelOf(const Vec3& p) const { return grid_.voxelOf(p); }
+  Vec3 centerOf(const Eigen::Vector3i& v) const { return grid_.centerOf(v); }
+  bool occupied(const Eigen::Vector3i& v) const { return occ_[grid_.index(v)] != 0; }
   /// Signed distance at a voxel centre.
-  double voxelDistance(const Eigen::Vector3i& v) const { return dist_[index(v.x(), v.y(), v.z())]; }
+  double voxelDistance(const Eigen::Vector3i& v) const { return dist_[grid_.index(v)]; }
   /// Trilinear interpolation of the distance between voxel centres (p clamped to the centres' box;
   /// the gradient is 0 along a clamped axis) and its analytic gradient. Next to an infinite voxel
   /// (no site at all) it returns that infinity with a zero gradient.
@@ -57,9 +54,7 @@ class Esdf {
 
  private:
   void computeDistances(const Termination& stop);
-  Vec3 origin_ = Vec3::Zero();
-  double res_ = 1.0;
-  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
+  VoxelGrid grid_{Vec3::Zero(), 1.0, Eigen::Vector3i::Zero()};
   std::vector<std::uint8_t> occ_;
   std::vector<float> dist_;
   bool complete_ = true;
@@ -75,9 +70,10 @@ class LazyDistanceField {
   /// @pre resolution > 0, every dims > 0, cap > 0
   LazyDistanceField(const World& world, const Vec3& origin, double resolution,
                     const Eigen::Vector3i& dims, double cap);
-  const Eigen::Vector3i& dims() const { return dims_; }
-  const Vec3& origin() const { return origin_; }
-  double resolution() const { return res_; }
+  const VoxelGrid& grid() const { return grid_; }
+  const Eigen::Vector3i& dims() const { return grid_.dims; }
+  const Vec3& origin() const { return grid_.origin; }
+  double resolution() const { return grid_.resolution; }
   double cap() const { return cap_; }
   /// Voxels computed so far.
   std::size_t computed() const { return cache_.size(); }
@@ -88,9 +84,7 @@ class LazyDistanceField {
 
  private:
   const World* world_;
-  Vec3 origin_;
-  double res_;
-  Eigen::Vector3i dims_;
+  VoxelGrid grid_;
   double cap_;
   mutable std::unordered_map<std::size_t, double> cache_;  // looked up, never iterated
 };

@@ -169,6 +169,11 @@ const Surface* World::surface(SurfaceId id) const {
   return s < 0 ? nullptr : &impl_->surfaces[s];
 }
 
+double World::surfaceHeight(SurfaceId id) const {
+  const Surface* s = id == kGround ? nullptr : surface(id);
+  return s ? s->height : groundHeight();
+}
+
 SurfaceId World::surfaceOfObstacle(int k) const {
   if (k < 0 || k >= static_cast<int>(impl_->component.size())) return kAir;
   return impl_->component[k];

@@ -9,7 +9,7 @@
 namespace tensegrone::world {
 
 /// A rollable surface: the ground, or a component of rollable tops at one height whose footprints
-/// touch or overlap (labeled by the smallest obstacle index, shared/spec/scenario.md).
+/// touch or overlap (labeled by the smallest obstacle index, docs/scenario.md).
 struct Surface {
   SurfaceId id = kGround;
   double height = 0.0;
@@ -50,6 +50,9 @@ class World {
   /// nullptr when `id` names no rollable surface. Any obstacle index of a component names it (as
   /// `on: k` does in a scenario); this holds for every SurfaceId argument below.
   const Surface* surface(SurfaceId id) const;
+  /// The height of surface `id`; the ground's for kGround (rollable or not) and for ids that name
+  /// no rollable surface.
+  double surfaceHeight(SurfaceId id) const;
   /// The component holding obstacle k's top, or kAir when that top is not rollable.
   SurfaceId surfaceOfObstacle(int k) const;
   /// True when xy lies in the surface's footprint (ground: inside the bounds).

@@ -1,10 +1,10 @@
-#include "tensegrone/aerial/bspline.hpp"
+#include "tensegrone/core/bspline.hpp"
 
 #include <gtest/gtest.h>
 
 #include "tensegrone/core/random.hpp"
 
-namespace tensegrone::aerial {
+namespace tensegrone {
 namespace {
 
 std::vector<Vec3> randomPoints(Rng& rng, int n) {
@@ -127,4 +127,4 @@ TEST(UniformBspline, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace tensegrone::aerial
+}  // namespace tensegrone

@@ -1,10 +1,10 @@
-#include "tensegrone/aerial/bspline.hpp"
+#include "tensegrone/core/bspline.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace tensegrone::aerial {
+namespace tensegrone {
 
 UniformBspline::UniformBspline(std::vector<Vec3> control_points, double knot_interval, int degree)
     : q_(std::move(control_points)), dt_(knot_interval), p_(degree) {
@@ -74,4 +74,4 @@ std::vector<FlySample> denseSamples(const UniformBspline& curve, double max_step
   return out;
 }
 
-}  // namespace tensegrone::aerial
+}  // namespace tensegrone

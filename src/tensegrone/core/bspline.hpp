@@ -1,13 +1,14 @@
 #pragma once
 // Uniform B-spline of degree p for the body centre's flight (paper Sec. 4.1.3, eq. 8-10 and 13), on
-// the knot convention of shared/spec/plan.md: t_j = (j - p) dt, j = 0 ... n + p, defined on [0, (n
-// - p) dt].
+// the knot convention of docs/plan.md: t_j = (j - p) dt, j = 0 ... n + p, defined on [0, (n - p)
+// dt]. Evaluation only, in core so that every user of a plan reaches it; the optimization is
+// aerial's.
 #include <vector>
 
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/plan.hpp"
 
-namespace tensegrone::aerial {
+namespace tensegrone {
 
 class UniformBspline {
  public:
@@ -49,4 +50,4 @@ double coxDeBoor(int i, int k, double t, int p, double dt, int n);
 /// @pre max_step > 0
 std::vector<FlySample> denseSamples(const UniformBspline& curve, double max_step);
 
-}  // namespace tensegrone::aerial
+}  // namespace tensegrone

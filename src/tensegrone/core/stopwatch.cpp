@@ -1,0 +1,13 @@
+#include "tensegrone/core/stopwatch.hpp"
+
+#include <time.h>
+
+namespace tensegrone {
+
+double Stopwatch::threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+}  // namespace tensegrone
