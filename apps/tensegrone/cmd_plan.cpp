@@ -87,13 +87,15 @@ void writeCsv(const Plan& plan, const std::string& dir) {
 
 int runPlan(const PlanArgs& args) {
   refuseToOverwriteInputs({args.output, args.roadmap}, {args.scenario});
-  Scenario sc = loadCheckedScenario(args.scenario);
+  CheckedScenario checked = loadCheckedScenario(args.scenario);
+  Scenario& sc = checked.scenario;
   if (args.seed) sc.planner.seed = *args.seed;
   if (args.time_limit) sc.planner.time_limit_s = *args.time_limit;
   if (args.improve) sc.planner.improve_attempts = *args.improve;
-  // The limit covers building the world too (the JointPlanner's constructor).
+  // The limit covers what the JointPlanner's constructor builds (the world was built to check the
+  // scenario, before the limit is known).
   const Termination limit = Termination::afterSeconds(sc.planner.time_limit_s);
-  planner::JointPlanner jp(sc);
+  planner::JointPlanner jp(sc, std::move(checked.world), checked.world_ms);
   const planner::PlanOutcome out = jp.plan(limit);
   if (args.verbose) {
     std::cerr << "roadmap: " << out.roadmap.nodes.size() << " nodes, " << out.roadmap.edges.size()

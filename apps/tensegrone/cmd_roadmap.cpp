@@ -8,11 +8,9 @@
 #include "scenario_loading.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/roadmap_json.hpp"
-#include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/planner/legs.hpp"
 #include "tensegrone/roadmap/query.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
-#include "tensegrone/verify/scenario_check.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::cli {
@@ -26,12 +24,11 @@ struct RoadmapArgs {
 
 int runRoadmap(const RoadmapArgs& a, bool seed_given, bool time_given) {
   cli::refuseToOverwriteInputs({a.output}, {a.scenario});
-  Scenario scenario = io::readScenarioFile(a.scenario);
+  CheckedScenario checked = loadCheckedScenario(a.scenario);
+  Scenario& scenario = checked.scenario;
+  const world::World& world = checked.world;
   if (seed_given) scenario.planner.seed = a.seed;
   if (time_given) scenario.planner.time_limit_s = a.time_limit_s;
-  const world::World world(scenario.world);
-  const std::vector<Fault> faults = verify::checkScenario(scenario, world);
-  if (!faults.empty()) throw InputError(faults);
   Rng rng(scenario.planner.seed);
   const Termination termination = Termination::afterSeconds(scenario.planner.time_limit_s);
   const Roadmap r = roadmap::buildRoadmap(

@@ -7,16 +7,14 @@
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/plan_json.hpp"
 #include "tensegrone/verify/plan_check.hpp"
-#include "tensegrone/world/world.hpp"
 
 namespace tensegrone::cli {
 namespace {
 
 int runVerify(const std::string& scenario_path, const std::string& plan_path) {
-  const Scenario sc = loadCheckedScenario(scenario_path);
+  const CheckedScenario checked = loadCheckedScenario(scenario_path);
   const Plan plan = io::readPlanFile(plan_path);
-  const world::World world(sc.world);
-  const auto violations = verify::verifyPlan(sc, world, plan);
+  const auto violations = verify::verifyPlan(checked.scenario, checked.world, plan);
   for (const auto& v : violations) std::cout << plan_path << ": " << v.str() << '\n';
   if (!violations.empty()) {
     std::cout << plan_path << ": invalid (" << violations.size() << " violations)\n";

@@ -4,18 +4,20 @@
 #include <system_error>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/verify/scenario_check.hpp"
-#include "tensegrone/world/world.hpp"
 
 namespace tensegrone::cli {
 
-Scenario loadCheckedScenario(const std::string& path) {
+CheckedScenario loadCheckedScenario(const std::string& path) {
   Scenario sc = io::readScenarioFile(path);
-  const world::World world(sc.world);
+  const Stopwatch watch;
+  world::World world(sc.world);
+  const double world_ms = watch.ms();
   std::vector<Fault> faults = verify::checkScenario(sc, world);
   if (!faults.empty()) throw InputError(std::move(faults));
-  return sc;
+  return {std::move(sc), std::move(world), world_ms};
 }
 
 void refuseToOverwriteInputs(const std::vector<std::string>& outputs,

@@ -44,6 +44,13 @@ struct JointPlanner::Impl {
         rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
         world_ms(watch.ms()) {}
 
+  Impl(const Scenario& s, world::World w, double ms)
+      : scenario(s),
+        world(std::move(w)),
+        geometry(s.robot.tensegrity),
+        rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
+        world_ms(ms) {}
+
   /// A calibrated primitive library is named relative to the scenario's folder.
   static TensegritySpec withLibraryPath(const Scenario& s) {
     TensegritySpec spec = s.robot.tensegrity;
@@ -75,6 +82,9 @@ Roadmap JointPlanner::roadmapWithGuidePaths(const Pose& start,
 
 JointPlanner::JointPlanner(const Scenario& scenario)
     : impl_(std::make_unique<Impl>(scenario, Stopwatch())) {}
+
+JointPlanner::JointPlanner(const Scenario& scenario, world::World world, double world_ms)
+    : impl_(std::make_unique<Impl>(scenario, std::move(world), world_ms)) {}
 
 JointPlanner::~JointPlanner() = default;
 

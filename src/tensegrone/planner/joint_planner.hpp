@@ -32,6 +32,9 @@ class JointPlanner {
   /// Builds the world (timed as timing_ms.world). @pre scenario passed io's and verify's scenario
   /// rules.
   explicit JointPlanner(const Scenario& scenario);
+  /// Plans in `world`, which the caller built from scenario.world (e.g. to check the scenario in
+  /// it: then it is built once); `world_ms`, what that took, is reported as timing_ms.world.
+  JointPlanner(const Scenario& scenario, world::World world, double world_ms = 0.0);
   ~JointPlanner();
 
   /// Plans under `termination` (the scenario's time limit is the caller's to turn into one). The
