@@ -37,9 +37,11 @@ inline world::World makeWorld(const Vec3& max, std::vector<Obstacle> obstacles,
   return world::World(std::move(spec));
 }
 
-/// The default robot's figures (rod 0.8 m, apex 45 deg: shared/design/tensegrity.md).
+/// The default robot's figures (rod 0.8 m, apex 45 deg: docs/tensegrity.md): bounding radius
+/// 0.559 L; the footprint and centre height are the query's defaults.
 inline RoadmapQuery makeQuery(const Vec2& start, const Vec2& goal) {
   RoadmapQuery q;
+  q.body_radius = 0.447;
   q.start = Vec3(start.x(), start.y(), q.centre_height);
   q.goal = Vec3(goal.x(), goal.y(), q.centre_height);
   return q;

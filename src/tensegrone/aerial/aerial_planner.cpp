@@ -381,6 +381,8 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   if (settings.collision != "esdf" && settings.collision != "guided")
     throw std::invalid_argument("aerial collision must be esdf or guided, got " +
                                 settings.collision);
+  if (!(robot.bounding_radius > 0.0))
+    throw std::invalid_argument("aerial robot: bounding_radius must be the robot's (> 0)");
   AerialResult out;
   LegFrame frame = makeFrame(world, request, robot, settings);
   const Aabb box = legBox(world, frame, request.guide, settings.esdf_margin);

@@ -2,6 +2,7 @@
 // The aerial leg (paper Sec. 4.1): take-off climb, guided weighted A* over the leg's ESDF,
 // longest-visible- path pruning, B-spline initial solution, L-BFGS optimization, time reallocation,
 // landing descent.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,9 @@ struct AerialRequest {
 
 struct AerialRobot {
   AerialLimits limits;  ///< max_flight_s bounds this leg (pass what is left of the plan's budget)
-  double bounding_radius = 0.442;
+  /// The sphere through the body's nodes (Tensegrity::boundingRadius): no default, it is the
+  /// robot's.
+  double bounding_radius = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct AerialResult {

@@ -1,6 +1,7 @@
 #include "tensegrone/roadmap/roadmap.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/roadmap/mode_graph.hpp"
@@ -23,6 +24,8 @@ std::vector<GraphKind> graphsOf(const RoadmapQuery& query) {
 
 Roadmap buildRoadmap(const world::World& world, const RoadmapQuery& query,
                      const RoadmapSettings& settings, Rng& rng, const Termination& termination) {
+  if (!(query.body_radius > 0.0))
+    throw std::invalid_argument("roadmap query: body_radius must be the robot's (> 0)");
   const Stopwatch build;
   const ModeVisibility visibility(world, query);
   Roadmap roadmap = buildVisibilityRoadmap(visibility, settings, rng, termination);

@@ -2,6 +2,8 @@
 // The joint terrestrial-aerial roadmap (paper Sec. 3): labeled sampling (Alg. 1), a visibility
 // roadmap of guards and bridges kept distinct by the UVD test (Alg. 2-5), and guide paths searched
 // on the air-only, terrestrial-only and joint mode graphs.
+#include <limits>
+
 #include "tensegrone/core/guide_path.hpp"
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/random.hpp"
@@ -24,7 +26,9 @@ struct RoadmapQuery {
   SurfaceId goal_surface = kGround;  ///< kAir for a hover goal
   bool can_roll = true;
   bool can_fly = true;
-  double body_radius = 0.447;       ///< bounding sphere of the body
+  /// The sphere through the body's nodes (planner::bodyFigures): no default, it is the robot's; it
+  /// is the body's extent in flight and while rolling alike.
+  double body_radius = std::numeric_limits<double>::quiet_NaN();
   double footprint_radius = 0.2;    ///< disk that must be supported while rolling
   double centre_height = 0.339;     ///< resting centre height above a surface
   double rolling_clearance = 0.05;  ///< gap the body keeps from obstacles while rolling
@@ -36,6 +40,7 @@ struct RoadmapQuery {
 /// settings.k_paths topologically distinct guide paths. Roadmap.guide_paths holds every graph's
 /// paths, cheapest first; node 0 is the start, node 1 the goal.
 /// Deterministic for a given rng state as long as `termination` does not expire.
+/// @throws std::invalid_argument when query.body_radius is not set (> 0).
 /// @pre the start and goal are body-centre positions on (or, for a hover goal, in) their spaces.
 Roadmap buildRoadmap(const world::World& world, const RoadmapQuery& query,
                      const RoadmapSettings& settings, Rng& rng, const Termination& termination);
