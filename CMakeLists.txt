@@ -23,7 +23,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
 
-# Determinism (shared/design/architecture.md): no fused multiply-add, no fast-math, no -march=native.
+# Determinism (docs/architecture.md): no fused multiply-add, no fast-math, no -march=native.
 set(TENSEGRONE_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 add_compile_options(-ffp-contract=off)
 if(TENSEGRONE_SANITIZE)
@@ -38,7 +38,8 @@ endif()
 
 include(cmake/modules.cmake)
 
-# The pipeline, module by module; each may use only the modules to its left (architecture.md).
+# The pipeline, module by module; each may use only the modules to its left (docs/architecture.md;
+# scripts/module-graph.sh --check holds the #include lines to the same walls).
 tensegrone_module(core PUBLIC_DEPS Eigen3::Eigen)
 tensegrone_module(world DEPS core)
 tensegrone_module(tensegrity DEPS core)
@@ -49,7 +50,7 @@ tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
 tensegrone_module(verify DEPS core world tensegrity)
 tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 tensegrone_module(viz DEPS core world tensegrity io)
-# Scenario suites of shared/design/targets.md (tensegrone generate): checked with verify's scenario rules.
+# Scenario suites of docs/suites.md (tensegrone generate): checked with verify's scenario rules.
 tensegrone_module(generate DEPS core world tensegrity verify)
 
 add_library(tensegrone INTERFACE)

@@ -1,5 +1,6 @@
 // Plans with a calibrated primitive library (docs/primitives.md) execute the library's outcomes,
-// and the verifier holds every step to them within 1 mm (shared/spec/plan.md).
+// and the verifier holds every step to them within 1 mm (docs/plan.md, docs/verify.md
+// roll.library).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
-// 200 generated scenarios across the suites (issue 6): every returned plan verifies, every failure
-// says why.
+// 200 generated scenarios across the suites (docs/suites.md): every returned plan verifies, every
+// failure says why.
 #include <gtest/gtest.h>
 
 #include <string>

@@ -1,4 +1,4 @@
-// Hostile worlds (issue 8 item 2): huge and tiny coordinates, thousands of overlapping obstacles,
+// Hostile worlds: huge and tiny coordinates, thousands of overlapping obstacles,
 // zero-volume shapes, start on the goal, an unreachable top, a wall around the start, bounds
 // thinner than the robot. Each scenario is written as a file and taken the way `tensegrone plan`
 // takes it (read, checked, planned under a time limit): it must give a plan that the independent

@@ -205,8 +205,9 @@ TEST_F(Fig9Like, GuardsOfOneSpaceDoNotSeeEachOther) {
   }
 }
 
-// scenarios/paper_fig9.yaml; body figures of the default robot from shared/design/tensegrity.md
-// (bounding radius 0.559 L, centre height 0.4241 L on a closed face, L = 0.8).
+// scenarios/paper_fig9.yaml; body figures from docs/tensegrity.md, L = 0.8: centre height 0.4241 L
+// on a closed face (the default robot's) and bounding radius 0.559 L (the equal-tension shape's,
+// a little above the default's 0.552 L).
 TEST(PaperFig9Scenario, JointGraphHoldsTheThreeKindsOfPath) {
   const Scenario sc =
       io::readScenarioFile(std::string(TENSEGRONE_SOURCE_DIR) + "/scenarios/paper_fig9.yaml");

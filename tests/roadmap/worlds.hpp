@@ -37,7 +37,7 @@ inline world::World makeWorld(const Vec3& max, std::vector<Obstacle> obstacles,
   return world::World(std::move(spec));
 }
 
-/// The default robot's figures (rod 0.8 m, apex 45 deg: shared/design/tensegrity.md).
+/// The default robot's figures (rod 0.8 m, apex 45 deg: docs/tensegrity.md).
 inline RoadmapQuery makeQuery(const Vec2& start, const Vec2& goal) {
   RoadmapQuery q;
   q.start = Vec3(start.x(), start.y(), q.centre_height);

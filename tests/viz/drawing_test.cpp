@@ -20,7 +20,7 @@ TEST(RobotDrawing, HasTheDocsNodesRodsAndCables) {
   ASSERT_EQ(r.nodes_body.size(), 12u);
   EXPECT_EQ(r.rods.size(), 6u);
   EXPECT_EQ(r.cables.size(), 24u);
-  // tensegrity.md at 45 deg: every rod has length L = 0.8, every cable the same length c.
+  // docs/tensegrity.md at 45 deg: every rod has length L = 0.8, every cable the same length c.
   for (const auto& e : r.rods)
     EXPECT_NEAR((r.nodes_body[e[0]] - r.nodes_body[e[1]]).norm(), 0.8, 1e-12);
   const double c = (r.nodes_body[1] - r.nodes_body[4]).norm();

@@ -1,6 +1,6 @@
 #pragma once
 // The viewer tests' fixture: tests/data/viz/scenario.yaml with its hand-made plan and roadmap
-// (written by tests/data/viz/make_fixture.mjs from shared/design/tensegrity.md's node table).
+// (written by tests/data/viz/make_fixture.mjs from docs/tensegrity.md's node table).
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>

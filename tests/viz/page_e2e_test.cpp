@@ -26,8 +26,8 @@ fs::path artifactDir() {
   return dir;
 }
 
-/// Runs Chromium headless on a file:// URL with the flags of shared/design/toolchain.md; no network
-/// (every host unresolvable, a dead proxy). Returns the exit status.
+/// Runs Chromium headless on a file:// URL with the flags of docs/viewer.md (Headless Chromium); no
+/// network (every host unresolvable, a dead proxy). Returns the exit status.
 int chromium(const std::string& url, const std::string& mode, const fs::path& out,
              const std::string& profile, const std::string& size = "1280,800",
              int virtual_ms = 2000) {

@@ -1,4 +1,4 @@
-// The tensegrone viewer page (issue 7; paper Fig. 9-13). Reads the scene (computed by the C++ viz
+// The tensegrone viewer page (docs/viewer.md; paper Fig. 9-13). Reads the scene (computed by the C++ viz
 // module), the plan and the roadmap from the page's JSON script elements and draws them with three.js.
 // URL hash options: #t=SECONDS (start time), paused, speed=N, camera=X,Y,Z,TX,TY,TZ (eye and target),
 // on=LAYER,... and off=LAYER,... (layer names as in the layer panel's data-layer attributes).

@@ -1,4 +1,4 @@
-// The robot's pose along the whole plan (shared/spec/plan.md): rolls as rotations about the edge the
+// The robot's pose along the whole plan (docs/plan.md): rolls as rotations about the edge the
 // two faces share (which stays fixed in the world), flights from the trajectory samples with the
 // attitude turning only from the takeoff pose to the landing pose.
 import { Quaternion, Vector3 } from 'three';
@@ -119,7 +119,7 @@ export function buildTimeline(plan, nodesBody, rollSeconds, startPose) {
   };
 }
 
-/// Uniform B-spline point (shared/spec/plan.md): knots t_j = (j - p) dt, defined on [0, (n - p) dt];
+/// Uniform B-spline point (docs/plan.md, Fly segments): knots t_j = (j - p) dt, defined on [0, (n - p) dt];
 /// evaluated by de Boor's algorithm.
 export function bsplinePoint(controlPoints, degree, dt, t) {
   const n = controlPoints.length;

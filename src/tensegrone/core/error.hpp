@@ -6,7 +6,7 @@
 
 namespace tensegrone {
 
-/// The CLI's exit codes (README, shared/spec/plan.md).
+/// The CLI's exit codes (README; docs/plan.md, Outcomes).
 enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2, kExitNoPlan = 3 };
 
 /// One fault in an input file: `FILE:LINE:COLUMN: PATH: message` (line and column 1-based, 0 =

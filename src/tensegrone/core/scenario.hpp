@@ -1,5 +1,5 @@
 #pragma once
-// The scenario as plain data (shared/spec/scenario.md): world, robot, start, goal, planner
+// The scenario as plain data (docs/scenario.md): world, robot, start, goal, planner
 // settings. io reads and writes it; every later stage only reads it.
 #include <map>
 #include <optional>
@@ -46,7 +46,7 @@ struct TensegritySpec {
   std::optional<Vec3> thrust_axis;  ///< with max_takeoff_tilt_deg, instead of takeoff_faces
   double max_takeoff_tilt_deg = 0.0;
   std::string primitives = "geometric";  ///< or a calibration file path, relative to the scenario
-  std::string primitives_sha256;          ///< of that file's bytes when read (plan.md names it)
+  std::string primitives_sha256;         ///< of that file's bytes when read (plan.md names it)
   double roll_s = 1.0;
   double clearance = 0.05;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Scenario suites of shared/design/targets.md (tensegrone generate FAMILY --seed N): forest, city,
+// The scenario suites of docs/suites.md (tensegrone generate FAMILY --seed N): forest, city,
 // wall, plateau and scale-N. Deterministic (one seeded Rng), valid (checked with verify's scenario
 // rules before they are returned) and solvable by construction: each carries a witness, a clear
 // rolling corridor on a rollable surface or a clear flight, kept free of obstacles while they are

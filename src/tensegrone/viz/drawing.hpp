@@ -15,7 +15,7 @@ class World;
 
 namespace tensegrone::viz {
 
-/// The six-bar body as drawn: body-frame nodes (shared/design/tensegrity.md numbering), 6 rods,
+/// The six-bar body as drawn: body-frame nodes (numbered as in docs/tensegrity.md), 6 rods,
 /// 24 cables, the takeoff faces (ascending triples) and the duration of one roll.
 struct RobotDrawing {
   std::vector<Vec3> nodes_body;

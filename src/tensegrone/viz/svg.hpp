@@ -1,6 +1,6 @@
 #pragma once
-// A top-down SVG of a scenario, its roadmap and its plan (issue 7 item 2): for papers and the
-// README.
+// A top-down SVG of a scenario, its roadmap and its plan (docs/viewer.md): for papers and
+// the README.
 #include <string>
 
 #include "tensegrone/core/plan.hpp"

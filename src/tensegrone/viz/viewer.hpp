@@ -1,6 +1,7 @@
 #pragma once
-// The self-contained HTML viewer (issue 7; paper Fig. 9-13): one file that works offline from disk,
-// with three.js bundled in, the scene computed here and the plan / roadmap JSON embedded as given.
+// The self-contained HTML viewer (docs/viewer.md; paper Fig. 9-13): one file that works offline
+// from disk, with three.js bundled in, the scene computed here and the plan / roadmap JSON embedded
+// as given.
 #include <optional>
 #include <string>
 

@@ -1,4 +1,4 @@
-# Every field of shared/spec/scenario.md, plus planner settings.
+# Every field of docs/scenario.md, planner settings included.
 format: tensegrone-scenario/1
 name: all-fields_1.0
 world:

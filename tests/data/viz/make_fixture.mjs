@@ -1,5 +1,5 @@
-// Writes plan.json and roadmap.json for scenario.yaml: a hand-made plan (the planner does not write
-// them), built from shared/design/tensegrity.md's node table with exact rolls about shared edges.
+// Writes plan.json and roadmap.json for scenario.yaml: a hand-made plan (so the viewer tests do
+// not depend on the planner), built from docs/tensegrity.md's node table with exact rolls about shared edges.
 //   node make_fixture.mjs   (run in tests/data/viz; plain JavaScript, no packages)
 import * as fs from 'node:fs';
 
@@ -28,7 +28,7 @@ function qbetween(a, b) {
   return qaxis(c, Math.atan2(norm(c), d));
 }
 
-// --- the six-bar (tensegrity.md): rod 0.8 m, apex 45 deg ---
+// --- the six-bar (docs/tensegrity.md): rod 0.8 m, apex 45 deg ---
 const L = 0.8;
 const h = L / 2;
 const k = Math.sin((45 * Math.PI) / 360) ** 2;
@@ -48,7 +48,7 @@ const outward = (f) => {
   return dot(n, nodes[f[0]]) > 0 ? n : mul(n, -1);
 };
 
-/// Resting pose (shared/spec/scenario.md): face down, centre above the circumcentre at xy, yaw from
+/// Resting pose (docs/scenario.md, Conventions): face down, centre above the circumcentre at xy, yaw from
 /// xy to the face's lowest-numbered node.
 function resting(face, xy, yaw, height) {
   const r1 = qbetween(outward(face), [0, 0, -1]);
