@@ -1,31 +1,22 @@
 // The CLI's contract for plan and verify: exit codes, messages, files written atomically or not at
 // all.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "run_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string output;  ///< stdout and stderr together
-};
+using CliRun = tensegrone::testing::CommandRun;
 
 CliRun run(const std::string& args) {
-  const std::string cmd = std::string(TENSEGRONE_CLI) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (p && fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = p ? pclose(p) : -1;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return tensegrone::testing::runCommand(std::string(TENSEGRONE_CLI) + " " + args);
 }
 
 std::string slurp(const fs::path& p) {

@@ -2,34 +2,24 @@
 // scripts/module-graph.sh --check: the sources keep them, a tree that breaks each rule is refused,
 // and docs/img/modules.dot is the graph the sources have now.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "run_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ScriptRun {
-  int code = -1;
-  std::string output;
-};
+using ScriptRun = tensegrone::testing::CommandRun;
 
 ScriptRun script(const std::string& args) {
-  const std::string cmd =
-      "bash " + std::string(TENSEGRONE_SOURCE_DIR) + "/scripts/module-graph.sh " + args + " 2>&1";
-  ScriptRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (p && fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = p ? pclose(p) : -1;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return tensegrone::testing::runCommand("bash " + std::string(TENSEGRONE_SOURCE_DIR) +
+                                         "/scripts/module-graph.sh " + args);
 }
 
 void write(const fs::path& p, const std::string& text) {
