@@ -1,0 +1,40 @@
+#pragma once
+// Executes a plan on a MuJoCo model of the tensegrone (docs/sim.md): six rods, 24 cables, the
+// octocopter, the world's obstacles. What it reports is what a robot would measure.
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "tensegrone/core/physics.hpp"
+#include "tensegrone/core/plan.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/trace.hpp"
+
+namespace tensegrone::sim {
+
+/// One run's physical world: the (possibly perturbed) parameters and the run's own seed.
+struct RunSettings {
+  PhysicsSpec physics;
+  double ground_tilt_deg = 0.0;
+  double actuator_delay_s = 0.0;
+  std::uint64_t seed = 1;
+  int run = 1;
+  std::map<std::string, double> parameters;  ///< copied into the trace (the drawn values)
+  long max_steps = 20'000'000;               ///< the trace's size cap is in steps
+  int max_path_samples = 4000;               ///< measured poses kept for the viewer
+};
+
+/// Runs `plan` open loop. Throws InputError (with MuJoCo's message) for a model MuJoCo refuses.
+RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& gait,
+                 const RunSettings& settings);
+
+struct GaitSearchSettings {
+  int max_candidates_per_roll = 64;
+  double max_roll_s = 6.0;
+};
+
+/// Finds, on flat ground, a cable command for every directed roll (tensegrone gait).
+GaitTable findGait(const Scenario& scenario, const PhysicsSpec& physics, std::uint64_t seed,
+                   const GaitSearchSettings& settings = {});
+
+}  // namespace tensegrone::sim
