@@ -34,6 +34,17 @@ declare -A wall=(
   [io]="core"
   [viz]="core world tensegrity io"
   [generate]="core world tensegrity verify"
+  [sim]="core world tensegrity io"
+  [execute]="core world tensegrity roadmap aerial rolling planner verify io sim"
+  [python]="core world tensegrity roadmap aerial rolling planner verify io viz generate sim execute"
+)
+# Modules not written yet, drawn dashed with the edges their walls will allow; a module's line is left out
+# once its folder exists (then its real includes are drawn).
+planned=(
+  'sim|  sim; core -> sim; world -> sim; tensegrity -> sim; io -> sim;'
+  'execute|  execute; planner -> execute; sim -> execute;'
+  'python|  python [label="python bindings"]; planner -> python; io -> python;'
+  'maps|  maps [label="maps (inside world)"]; maps -> world;'
 )
 allowed() {  # module dep
   case " ${wall[$1]} " in *" $2 "*) return 0 ;; *) return 1 ;; esac
@@ -116,9 +127,10 @@ dot_graph() {
   echo "  outputs [shape=note, label=\"plan.json · roadmap.json\\nview.html · SVG · CSV\"];"
   echo "  cli -> outputs;"
   echo "  node [style=\"rounded,dashed\", color=gray50, fontcolor=gray40]; edge [style=dashed, color=gray60];"
-  echo "  maps [label=\"maps (inside world)\"]; sim; execute; python [label=\"python bindings\"];"
-  echo "  maps -> world; core -> sim; world -> sim; tensegrity -> sim; io -> sim;"
-  echo "  planner -> execute; sim -> execute; planner -> python; io -> python;"
+  local entry
+  for entry in "${planned[@]}"; do
+    [ -d "$src/${entry%%|*}" ] || echo "${entry#*|}"
+  done
   echo "}"
 }
 

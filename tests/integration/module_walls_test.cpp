@@ -89,11 +89,11 @@ TEST_F(BadTree, APublicHeaderWithAThirdPartyIncludeIsRefused) {
 }
 
 TEST_F(BadTree, AModuleWithNoWallAndACMakeDependencyBeyondTheWallAreRefused) {
-  write(root / "src/tensegrone/sim/sim.cpp", "#include \"tensegrone/core/math.hpp\"\n");
+  write(root / "src/tensegrone/teleport/teleport.cpp", "#include \"tensegrone/core/math.hpp\"\n");
   write(root / "CMakeLists.txt", "tensegrone_module(io DEPS core roadmap PRIVATE_DEPS yaml-cpp)\n");
   const ScriptRun r = check();
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("src/tensegrone/sim: a module with no wall"), std::string::npos)
+  EXPECT_NE(r.output.find("src/tensegrone/teleport: a module with no wall"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("tensegrone_module(io DEPS ... roadmap)"), std::string::npos) << r.output;
 }
