@@ -37,8 +37,9 @@ inline world::World makeWorld(const Vec3& max, std::vector<Obstacle> obstacles,
   return world::World(std::move(spec));
 }
 
-/// The default robot's figures (rod 0.8 m, apex 45 deg: docs/tensegrity.md): bounding radius
-/// 0.559 L; the footprint and centre height are the query's defaults.
+/// The robot figures these tests were written for (L = 0.8, docs/tensegrity.md): bounding radius
+/// 0.559 L (the equal-tension shape's; the default robot's is 0.552 L); the footprint and centre
+/// height are the query's defaults.
 inline RoadmapQuery makeQuery(const Vec2& start, const Vec2& goal) {
   RoadmapQuery q;
   q.body_radius = 0.447;
