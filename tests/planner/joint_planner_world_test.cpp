@@ -28,7 +28,8 @@ TEST(JointPlannerWorld, APreparedWorldGivesTheSamePlan) {
     const PlanOutcome handed = jp.plan(Termination());
     ASSERT_TRUE(own.solved && handed.solved) << name << ": " << own.reason << handed.reason;
     EXPECT_EQ(withoutTimings(handed.plan), withoutTimings(own.plan)) << name;
-    EXPECT_EQ(handed.plan.timing.world, 12.5) << name;  // the caller's figure, reported as is
+    EXPECT_GE(handed.plan.timing.world, 12.5) << name;  // the caller's figure counts
+    EXPECT_LT(handed.plan.timing.world, 12.5 + 1e3) << name;
   }
 }
 

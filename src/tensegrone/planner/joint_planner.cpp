@@ -44,12 +44,13 @@ struct JointPlanner::Impl {
         rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
         world_ms(watch.ms()) {}
 
-  Impl(const Scenario& s, world::World w, double ms)
+  /// timing.world: the caller's world build plus what this constructor sets up after it.
+  Impl(const Scenario& s, world::World w, double ms, const Stopwatch& watch)
       : scenario(s),
         world(std::move(w)),
         geometry(s.robot.tensegrity),
         rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
-        world_ms(ms) {}
+        world_ms(ms + watch.ms()) {}
 
   /// A calibrated primitive library is named relative to the scenario's folder.
   static TensegritySpec withLibraryPath(const Scenario& s) {
@@ -84,7 +85,7 @@ JointPlanner::JointPlanner(const Scenario& scenario)
     : impl_(std::make_unique<Impl>(scenario, Stopwatch())) {}
 
 JointPlanner::JointPlanner(const Scenario& scenario, world::World world, double world_ms)
-    : impl_(std::make_unique<Impl>(scenario, std::move(world), world_ms)) {}
+    : impl_(std::make_unique<Impl>(scenario, std::move(world), world_ms, Stopwatch())) {}
 
 JointPlanner::~JointPlanner() = default;
 

@@ -33,7 +33,8 @@ class JointPlanner {
   /// rules.
   explicit JointPlanner(const Scenario& scenario);
   /// Plans in `world`, which the caller built from scenario.world (e.g. to check the scenario in
-  /// it: then it is built once); `world_ms`, what that took, is reported as timing_ms.world.
+  /// it: then it is built once); `world_ms`, what that took, counts in timing_ms.world (with the
+  /// rest of this constructor's set-up).
   JointPlanner(const Scenario& scenario, world::World world, double world_ms = 0.0);
   ~JointPlanner();
 
