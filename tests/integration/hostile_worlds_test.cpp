@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +17,7 @@
 #include <string>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
 #include "tensegrone/verify/plan_check.hpp"
@@ -94,10 +94,10 @@ struct HostileWorlds : ::testing::Test {
   }
 
   void planChecked(const Scenario& sc) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     const planner::JointPlanner jp(sc);
     const planner::PlanOutcome out = jp.plan(Termination::afterSeconds(kTimeLimitS));
-    plan.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    plan.plan_s = watch.ms() / 1e3;
     EXPECT_LE(plan.plan_s, kTimeLimitS + kMarginS) << out.reason;
     plan.code = out.solved ? 0 : 3;
     plan.message = out.solved ? "plan verifies" : out.reason;
