@@ -1,9 +1,11 @@
 # tensegrone_module(NAME [DEPS mod...] [PUBLIC_DEPS tgt...] [PRIVATE_DEPS tgt...] [PRIVATE_INCLUDES dir...])
 # One static library per folder src/tensegrone/NAME, so the walls between modules are link-time facts.
+# NAME/detail/ holds the module's internal headers (and their sources): built, never installed.
 set(TENSEGRONE_MODULES "")
 function(tensegrone_module name)
   cmake_parse_arguments(M "" "" "DEPS;PUBLIC_DEPS;PRIVATE_DEPS;PRIVATE_INCLUDES" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tensegrone/${name}/*.cpp)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tensegrone/${name}/*.cpp
+    ${PROJECT_SOURCE_DIR}/src/tensegrone/${name}/detail/*.cpp)
   set(target tensegrone_${name})
   if(NOT sources)  # a module whose sources are not written yet still links
     set(sources ${PROJECT_SOURCE_DIR}/cmake/empty.cpp)

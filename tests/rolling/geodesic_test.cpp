@@ -86,8 +86,8 @@ TEST(GeodesicField, GuidedReferenceSearchOptimalAgainstExhaustive) {
   const RollingCollision coll(w, t, kGround, 0.05);
   const RollSpace space(t, lib, coll);
   const RollBound bound(t, lib);
-  RollingSettings settings;
-  settings.reference_max_expansions = 8000;
+  SearchOptions settings;
+  settings.max_expansions = 8000;
   Rng rng(8);
   int solved = 0;
   for (int cases = 0; cases < 10;) {

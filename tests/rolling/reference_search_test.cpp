@@ -50,8 +50,8 @@ TEST(ReferenceSearch, OptimalAgainstExhaustiveOnShortLegs) {
   const RollingCollision coll(w, t, kGround, 0.05);
   const RollSpace space(t, lib, coll);
   const RollBound bound(t, lib);
-  RollingSettings settings;
-  settings.reference_max_expansions = 8000;
+  SearchOptions settings;
+  settings.max_expansions = 8000;
   Rng rng(21);
   int solved = 0, cases = 0;
   while (cases < 12) {
@@ -94,9 +94,9 @@ TEST(ReferenceSearch, EnclosedGoalExhausts) {
   RollGoal goal;
   goal.xy = Vec2(3, 3);
   goal.tolerance = 0.3;
-  RollingSettings settings;
-  settings.reference_resolution_m = 0.3;
-  settings.reference_resolution_deg = 45;
+  SearchOptions settings;
+  settings.resolution_m = 0.3;
+  settings.resolution_deg = 45;
   const SearchResult r = referenceSearch(
       space, RollBound(t, lib), PlanarState{Vec2(0.8, 0.8), 0.0, 0}, goal, settings, Termination());
   EXPECT_FALSE(r.ok);

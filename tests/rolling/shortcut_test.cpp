@@ -1,7 +1,8 @@
 // The shortening post-pass and the closed-form look-ahead against independent oracles: the exact
 // reference search's optimum (no valid path can beat it), every roll re-checked by the collision
 // model, and a brute-force look-ahead through the library's trigonometric apply().
-#include "tensegrone/rolling/shortcut.hpp"
+#include "tensegrone/rolling/detail/shortcut.hpp"
+#include "tensegrone/core/random.hpp"
 
 #include <gtest/gtest.h>
 
@@ -77,14 +78,14 @@ TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
   std::sort(goal.faces.begin(), goal.faces.end());
   const PlanarState start =
       planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
-  RollingSettings s;
-  const SearchResult optimum = referenceSearch(space, bound, start, goal, s, Termination());
+  const SearchResult optimum = referenceSearch(space, bound, start, goal, {}, Termination());
   ASSERT_TRUE(optimum.ok);
   const int best = static_cast<int>(optimum.states.size()) - 1;
   const RolledPath input = wastefulPath(space, optimum);
   ASSERT_TRUE(goal.reached(input.states.back()));
   ASSERT_GT(input.rolls(), best + 5);  // there is something to gain
 
+  ShortcutOptions s;
   const ShortcutResult r = shortcut(space, bound, input, goal, s, Termination());
   EXPECT_TRUE(r.improved);
   EXPECT_LT(r.path.rolls(), input.rolls());
@@ -94,7 +95,7 @@ TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
   EXPECT_EQ(r.path.states[0].xy, start.xy);
 
   // Off: the input comes back unchanged.
-  s.shortcut_window = 0;
+  s.window = 0;
   const ShortcutResult off = shortcut(space, bound, input, goal, s, Termination());
   EXPECT_FALSE(off.improved);
   EXPECT_EQ(off.path.rolls(), input.rolls());

@@ -41,7 +41,7 @@ double maxRollTravel(const PrimitiveLibrary& lib, const Tensegrity& t) {
 
 SearchResult referenceSearch(const RollSpace& space, const RollBound& bound,
                              const PlanarState& start, const RollGoal& goal,
-                             const RollingSettings& settings, const Termination& termination,
+                             const SearchOptions& options, const Termination& termination,
                              const SearchGuidance& guidance) {
   SearchResult out;
   const std::vector<int> face_dist = faceDistances(space.tensegrity(), goal.faces);
@@ -64,8 +64,8 @@ SearchResult referenceSearch(const RollSpace& space, const RollBound& bound,
     if (field != nullptr) h = std::max(h, std::ceil(field->lowerBound(s.xy) / travel - 1e-9));
     return h;
   };
-  const double res_m = settings.reference_resolution_m;
-  const double res_rad = deg2rad(settings.reference_resolution_deg);
+  const double res_m = options.resolution_m;
+  const double res_rad = deg2rad(options.resolution_deg);
   std::vector<Node> nodes{{start, 0, -1}};
   std::unordered_map<std::uint64_t, int> best_g;  // cell -> lowest g reached
   best_g[cellKey(start, res_m, res_rad)] = 0;
@@ -73,7 +73,7 @@ SearchResult referenceSearch(const RollSpace& space, const RollBound& bound,
   const double h0 = heuristic(start);
   if (h0 < kInf) open.push({h0, h0, 0});
   while (!open.empty()) {
-    if (out.expansions >= settings.reference_max_expansions) return out;
+    if (out.expansions >= options.max_expansions) return out;
     if ((out.expansions & 255) == 0 && termination.expired()) {
       out.stopped_by = termination.reason();
       return out;

@@ -1,12 +1,11 @@
 #pragma once
-// The exact reference search (issue 3, item 7): A* over (x, y, heading, face), one roll per edge,
-// cost = rolls, states merged at reference_resolution_m x reference_resolution_deg x face, with the
-// admissible heuristic max(RollBound::rolls(gap to the goal), face-graph distance to a goal face,
-// and with a geodesic field: its lower bound on the ground travel / the largest travel of one
+// The exact reference search (docs/rolling.md "Reference search"): A* over (x, y, heading, face),
+// one roll per edge, cost = rolls, states merged at a resolution in metres x degrees x face, with
+// the admissible heuristic max(RollBound::rolls(gap to the goal), face-graph distance to a goal
+// face, and with a geodesic field: its lower bound on the ground travel / the largest travel of one
 // roll).
 #include <vector>
 
-#include "tensegrone/core/settings.hpp"
 #include "tensegrone/core/termination.hpp"
 #include "tensegrone/rolling/geodesic.hpp"
 #include "tensegrone/rolling/roll_space.hpp"
@@ -19,6 +18,14 @@ struct SearchResult {
   long expansions = 0;
   bool exhausted = false;  ///< no state was left to expand: no path at this resolution
   StopReason stopped_by = StopReason::kBudget;
+};
+
+/// The search's merging resolution and budget (RollingSettings' reference_* for `planner:
+/// reference`; each fallback of the rolling planner has its own).
+struct SearchOptions {
+  double resolution_m = 0.01;
+  double resolution_deg = 1.0;
+  int max_expansions = 400000;
 };
 
 /// How the search orders its states beyond the straight-line bound.
@@ -34,11 +41,11 @@ struct SearchGuidance {
   const GeodesicField* estimate = nullptr;
 };
 
-/// Optimal in rolls up to the merging resolution, within settings.reference_max_expansions (with
+/// Optimal in rolls up to the merging resolution, within options.max_expansions (with
 /// guidance.weight 1). A state whose cell the field does not connect to the goal is never expanded.
 SearchResult referenceSearch(const RollSpace& space, const RollBound& bound,
                              const PlanarState& start, const RollGoal& goal,
-                             const RollingSettings& settings, const Termination& termination,
+                             const SearchOptions& options, const Termination& termination,
                              const SearchGuidance& guidance = {});
 
 /// The largest ground travel of one roll of the library (the field's bound's yardstick).

@@ -1,7 +1,8 @@
 #pragma once
-// The rolling planner the joint planner calls (issue 3, item 8): stage 1 SST over primitives
+// The rolling planner the joint planner calls (docs/rolling.md): stage 1 SST over primitives
 // (Alg. 7-9) to the neighbourhood of the goal, stage 2 takeoff-face search (Alg. 10) onto a
-// required face; or the exact reference search, selected by RollingSettings::planner.
+// required face, each with its fallbacks; or the exact reference search, selected by
+// RollingSettings::planner.
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,10 +21,6 @@ class World;
 }
 
 namespace tensegrone::rolling {
-
-class RollSpace;
-class LegFields;
-struct RollGoal;
 
 struct RollRequest {
   SurfaceId surface = kGround;
@@ -75,9 +72,6 @@ class RollingPlanner {
   const PrimitiveLibrary& library() const;
 
  private:
-  bool fallback(const RollSpace& space, const PlanarState& start, const RollGoal& goal,
-                SurfaceId surface, LegFields* fields, const Termination& termination,
-                RollResult* r) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,4 +1,4 @@
-#include "tensegrone/rolling/shortcut.hpp"
+#include "tensegrone/rolling/detail/shortcut.hpp"
 
 namespace tensegrone::rolling {
 namespace {
@@ -15,13 +15,9 @@ void append(const Tensegrity& t, const std::vector<PlanarState>& states, RolledP
 
 WindowedResult windowedSearch(const RollSpace& space, const RollBound& bound,
                               const PlanarState& start, const std::vector<Vec2>& waypoints,
-                              double radius, const RollGoal& goal, const RollingSettings& settings,
+                              double radius, const RollGoal& goal, const SearchOptions& window,
                               const Termination& termination, int max_skips, int max_rolls) {
   WindowedResult r;
-  RollingSettings s = settings;
-  s.reference_resolution_m = settings.shortcut_resolution_m;
-  s.reference_resolution_deg = settings.shortcut_resolution_deg;
-  s.reference_max_expansions = settings.shortcut_max_expansions;
   r.path.states.push_back(start);
   int skipped = 0;
   for (std::size_t k = 0; k <= waypoints.size(); ++k) {
@@ -32,7 +28,8 @@ WindowedResult windowedSearch(const RollSpace& space, const RollBound& bound,
       sub.tolerance = radius;
       sub.faces.clear();
     }
-    const SearchResult w = referenceSearch(space, bound, r.path.states.back(), sub, s, termination);
+    const SearchResult w =
+        referenceSearch(space, bound, r.path.states.back(), sub, window, termination);
     r.expansions += w.expansions;
     if (!w.ok) {
       if (last || ++skipped > max_skips || w.stopped_by == StopReason::kDeadline ||
@@ -49,18 +46,17 @@ WindowedResult windowedSearch(const RollSpace& space, const RollBound& bound,
 }
 
 ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const RolledPath& path,
-                        const RollGoal& goal, const RollingSettings& settings,
+                        const RollGoal& goal, const ShortcutOptions& options,
                         const Termination& termination) {
   ShortcutResult r;
   r.path = path;
   const int n = path.rolls();
-  const int window = settings.shortcut_window;
+  const int window = options.window;
   if (window <= 0 || n <= 1) return r;
   std::vector<Vec2> waypoints;
   for (int end = window; end < n; end += window) waypoints.push_back(path.states[end].xy);
-  const WindowedResult w =
-      windowedSearch(space, bound, path.states[0], waypoints, settings.shortcut_radius, goal,
-                     settings, termination, 0, n);
+  const WindowedResult w = windowedSearch(space, bound, path.states[0], waypoints, options.radius,
+                                          goal, options.search, termination, 0, n);
   r.expansions = w.expansions;
   if (w.ok && w.path.rolls() < n) {
     r.improved = true;

@@ -1,4 +1,4 @@
-#include "tensegrone/rolling/takeoff_search.hpp"
+#include "tensegrone/rolling/detail/takeoff_search.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,14 +25,14 @@ std::tuple<long, long, long, int> cell(const PlanarState& s) {
 class TakeoffGraph {
  public:
   TakeoffGraph(const RollSpace& space, const RollGoal& goal, const PlanarState& start,
-               const RollingSettings& s, Rng& rng)
+               const TakeoffOptions& s, Rng& rng)
       : space_(space),
         goal_(goal),
         s_(s),
         rng_(rng),
         face_dist_(faceDistances(space.tensegrity(), goal.faces)),
         f1_(start.xy),
-        major_((start.xy - goal.xy).norm() + 2.0 * (goal.tolerance + s.stage2_ellipse_slack)) {
+        major_((start.xy - goal.xy).norm() + 2.0 * (goal.tolerance + s.ellipse_slack)) {
     add(start, -1, {}, {});
   }
 
@@ -45,7 +45,7 @@ class TakeoffGraph {
     GraphNode& n = nodes_[now_];
     const auto& controls = space_.library().controls(n.state.face);
     int u = -1;
-    if (rng_.uniform01() < s_.stage2_random) {
+    if (rng_.uniform01() < s_.random) {
       int k = static_cast<int>(rng_.uniformInt(static_cast<std::uint64_t>(n.untried)));
       for (int i = 0; i < static_cast<int>(controls.size()) && u < 0; ++i)
         if (!n.tabu[i] && k-- == 0) u = i;
@@ -81,19 +81,7 @@ class TakeoffGraph {
     return goal_.reached(states.back()) ? now_ : -1;
   }
 
-  RolledPath pathTo(int g) const {
-    std::vector<int> chain;
-    for (int i = g; i >= 0; i = nodes_[i].parent) chain.push_back(i);
-    std::reverse(chain.begin(), chain.end());
-    RolledPath p;
-    p.states.push_back(nodes_[0].state);
-    for (std::size_t k = 1; k < chain.size(); ++k) {
-      p.states.insert(p.states.end(), nodes_[chain[k]].edge.begin(), nodes_[chain[k]].edge.end());
-      p.primitives.insert(p.primitives.end(), nodes_[chain[k]].primitives.begin(),
-                          nodes_[chain[k]].primitives.end());
-    }
-    return p;
-  }
+  RolledPath pathTo(int g) const { return rolling::pathTo(nodes_, g); }
   int size() const { return static_cast<int>(nodes_.size()); }
 
  private:
@@ -125,7 +113,7 @@ class TakeoffGraph {
     for (int i = 0; i < size(); ++i)
       if (nodes_[i].untried > 0) open.push_back(i);
     if (open.empty()) return false;
-    if (rng_.uniform01() < s_.stage2_random) {
+    if (rng_.uniform01() < s_.random) {
       now_ = open[rng_.uniformInt(open.size())];
       return true;
     }
@@ -137,7 +125,7 @@ class TakeoffGraph {
 
   const RollSpace& space_;
   const RollGoal& goal_;
-  const RollingSettings& s_;
+  const TakeoffOptions& s_;
   Rng& rng_;
   std::vector<int> face_dist_;
   Vec2 f1_;
@@ -150,7 +138,7 @@ class TakeoffGraph {
 }  // namespace
 
 TakeoffResult takeoffSearch(const RollSpace& space, const PlanarState& start, const RollGoal& goal,
-                            const RollingSettings& settings, Rng& rng,
+                            const TakeoffOptions& options, Rng& rng,
                             const Termination& termination) {
   TakeoffResult r;
   if (goal.reached(start)) {
@@ -159,8 +147,8 @@ TakeoffResult takeoffSearch(const RollSpace& space, const PlanarState& start, co
     r.stopped_by = StopReason::kNone;
     return r;
   }
-  TakeoffGraph g(space, goal, start, settings, rng);
-  for (; r.iterations < settings.stage2_iterations; ++r.iterations) {
+  TakeoffGraph g(space, goal, start, options, rng);
+  for (; r.iterations < options.iterations; ++r.iterations) {
     if ((r.iterations & 15) == 0 && termination.expired()) {
       r.stopped_by = termination.reason();
       break;

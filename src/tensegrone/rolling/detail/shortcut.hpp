@@ -1,15 +1,15 @@
 #pragma once
-// Windowed exact re-planning (an addition to the paper's two stages): the exact best-first search
-// (reference_search.hpp) plans from waypoint to waypoint, each time to within a radius of the next
-// one and at the end into the goal (on a required face). Two uses: the post-pass that shortens a
-// rolled path (waypoints every `shortcut_window` rolls of it; the result replaces the path only
-// when it has fewer rolls), and the fallback along the guide polyline when stage 1 finds nothing.
+// Internal: windowed exact re-planning (an addition to the paper's two stages): the exact
+// best-first search (reference_search.hpp) plans from waypoint to waypoint, each time to within a
+// radius of the next one and at the end into the goal (on a required face). Two uses: the post-pass
+// that shortens a rolled path (waypoints every `shortcut_window` rolls of it; the result replaces
+// the path only when it has fewer rolls), and the fallback along the guide polyline when stage 1
+// finds nothing.
 #include <vector>
 
-#include "tensegrone/core/settings.hpp"
 #include "tensegrone/core/termination.hpp"
+#include "tensegrone/rolling/detail/rolled_path.hpp"
 #include "tensegrone/rolling/reference_search.hpp"
-#include "tensegrone/rolling/sst.hpp"
 
 namespace tensegrone::rolling {
 
@@ -20,13 +20,19 @@ struct WindowedResult {
 };
 
 /// From `start` through the waypoints (each reached within `radius`; an unreachable waypoint is
-/// skipped, at most `max_skips` in a row) into `goal`. Each window search merges states at
-/// settings.shortcut_resolution_m x shortcut_resolution_deg within
-/// settings.shortcut_max_expansions; `max_rolls` > 0 gives up once the path has that many rolls.
+/// skipped, at most `max_skips` in a row) into `goal`, each window searched with `window`;
+/// `max_rolls` > 0 gives up once the path has that many rolls.
 WindowedResult windowedSearch(const RollSpace& space, const RollBound& bound,
                               const PlanarState& start, const std::vector<Vec2>& waypoints,
-                              double radius, const RollGoal& goal, const RollingSettings& settings,
+                              double radius, const RollGoal& goal, const SearchOptions& window,
                               const Termination& termination, int max_skips = 0, int max_rolls = 0);
+
+/// The post-pass's numbers (RollingSettings' shortcut_*).
+struct ShortcutOptions {
+  int window = 14;                        ///< rolls per re-planned window (0 = off)
+  double radius = 0.7;                    ///< a window ends within this of the old path
+  SearchOptions search{0.05, 5.0, 6000};  ///< per window search
+};
 
 struct ShortcutResult {
   RolledPath path;  ///< the shorter path, or the input when no shorter one was found
@@ -36,7 +42,7 @@ struct ShortcutResult {
 
 /// The post-pass. @pre path starts at a valid state and ends in `goal`.
 ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const RolledPath& path,
-                        const RollGoal& goal, const RollingSettings& settings,
+                        const RollGoal& goal, const ShortcutOptions& options,
                         const Termination& termination);
 
 /// Waypoints every `spacing` m of arc length along the polyline (its first point excluded, its last

@@ -1,4 +1,4 @@
-#include "tensegrone/rolling/sst.hpp"
+#include "tensegrone/rolling/detail/sst.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -66,7 +66,7 @@ class Guide {
 class SstTree {
  public:
   SstTree(const RollSpace& space, const RollGoal& region, const std::vector<Vec2>& guide,
-          const Aabb& box, const RollingSettings& s, Rng& rng)
+          const Aabb& box, const SstOptions& s, Rng& rng)
       : space_(space), region_(region), guide_(guide), box_(box), s_(s), rng_(rng) {}
 
   void init(const PlanarState& start) {
@@ -109,7 +109,7 @@ class SstTree {
                      [&](int a, int b) { return nodes_[a].cost < nodes_[b].cost; });
     for (int g : goals) {
       if (r.paths.size() >= 8) break;
-      r.paths.push_back(pathTo(g));
+      r.paths.push_back(pathTo(nodes_, g));
     }
     r.ok = !r.paths.empty();
     for (const TreeNode& n : nodes_) r.tree_size += n.alive;
@@ -237,25 +237,11 @@ class SstTree {
 
   bool isGoal(int i) const { return std::find(goals_.begin(), goals_.end(), i) != goals_.end(); }
 
-  RolledPath pathTo(int g) const {
-    std::vector<int> chain;
-    for (int i = g; i >= 0; i = nodes_[i].parent) chain.push_back(i);
-    std::reverse(chain.begin(), chain.end());
-    RolledPath p;
-    p.states.push_back(nodes_[0].state);
-    for (std::size_t k = 1; k < chain.size(); ++k) {
-      const TreeNode& n = nodes_[chain[k]];
-      p.states.insert(p.states.end(), n.edge.begin(), n.edge.end());
-      p.primitives.insert(p.primitives.end(), n.primitives.begin(), n.primitives.end());
-    }
-    return p;
-  }
-
   const RollSpace& space_;
   const RollGoal& region_;
   Guide guide_;
   Aabb box_;
-  const RollingSettings& s_;
+  const SstOptions& s_;
   Rng& rng_;
   std::vector<TreeNode> nodes_;
   std::vector<Witness> witnesses_;
@@ -266,13 +252,13 @@ class SstTree {
 }  // namespace
 
 SstResult sst(const RollSpace& space, const PlanarState& start, const RollGoal& region,
-              const std::vector<Vec2>& guide, const Aabb& sample_box,
-              const RollingSettings& settings, Rng& rng, const Termination& termination) {
+              const std::vector<Vec2>& guide, const Aabb& sample_box, const SstOptions& options,
+              Rng& rng, const Termination& termination) {
   std::vector<Vec2> g = guide;
   if (g.size() < 2) g = {start.xy, region.xy};
-  SstTree tree(space, region, g, sample_box, settings, rng);
+  SstTree tree(space, region, g, sample_box, options, rng);
   tree.init(start);
-  int it = 0, until = settings.sst_iterations;
+  int it = 0, until = options.iterations;
   StopReason stopped = StopReason::kBudget;
   for (; it < until; ++it) {
     if ((it & 15) == 0 && termination.expired()) {
@@ -281,7 +267,7 @@ SstResult sst(const RollSpace& space, const PlanarState& start, const RollGoal& 
     }
     const bool before = tree.solved();
     tree.iterate(it);
-    if (!before && tree.solved()) until = std::min(until, it + 1 + settings.sst_refine_iterations);
+    if (!before && tree.solved()) until = std::min(until, it + 1 + options.refine_iterations);
   }
   SstResult r = tree.result();
   r.iterations = it;
