@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 
+#include "rolled_paths.hpp"
 #include "rolling_test_worlds.hpp"
 #include "tensegrone/world/world.hpp"
 
@@ -46,17 +47,7 @@ RolledPath wastefulPath(const RollSpace& space, const SearchResult& optimum) {
 }
 
 void expectValidPath(const RollSpace& space, const RolledPath& p, const RollGoal& goal) {
-  ASSERT_EQ(p.primitives.size() + 1, p.states.size());
-  for (std::size_t i = 1; i < p.states.size(); ++i) {
-    const PlanarState& a = p.states[i - 1];
-    const PlanarState exact = space.library().apply(a, p.states[i].face);
-    EXPECT_LT((exact.xy - p.states[i].xy).norm(), 1e-12) << i;
-    EXPECT_EQ(exact.yaw, p.states[i].yaw) << i;
-    EXPECT_TRUE(space.collision().rollValid(space.pose(a), p.states[i].face)) << i;
-    const Roll* r = space.tensegrity().findRoll(a.face, p.states[i].face);
-    ASSERT_NE(r, nullptr) << i;
-    EXPECT_EQ(p.primitives[i - 1], toString(r->kind)) << i;
-  }
+  testing::expectValidPath(space, p);
   EXPECT_TRUE(goal.reached(p.states.back()));
 }
 
