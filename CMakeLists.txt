@@ -48,7 +48,7 @@ tensegrone_module(rolling DEPS core world tensegrity PRIVATE_DEPS $<BUILD_INTERF
 tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
 tensegrone_module(verify DEPS core world tensegrity)
 tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-tensegrone_module(viz DEPS core world tensegrity io)
+tensegrone_module(viz DEPS core world tensegrity io PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # Scenario suites of shared/design/targets.md (tensegrone generate): checked with verify's scenario rules.
 tensegrone_module(generate DEPS core world tensegrity verify)
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "tensegrone/world/segment.hpp"
+#include "tensegrone/world/detail/segment.hpp"
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
 #include "test_worlds.hpp"

@@ -1,12 +1,12 @@
 // Exact segment-versus-obstacle tests. Every shape reduces to segments against axis-aligned boxes
 // (a box in its yawed frame, a prism's side faces as zero-width boxes in each edge's frame), except
 // the sphere (point-segment distance) and the cylinder (certified convex minimisation).
-#include "tensegrone/world/segment.hpp"
+#include "tensegrone/world/detail/segment.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "tensegrone/world/footprint.hpp"
+#include "tensegrone/world/detail/footprint.hpp"
 
 namespace tensegrone::world::detail {
 namespace {

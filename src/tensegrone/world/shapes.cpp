@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tensegrone/world/footprint.hpp"
+#include "tensegrone/world/detail/footprint.hpp"
 
 namespace tensegrone::world {
 namespace detail {

@@ -1,4 +1,4 @@
-#include "tensegrone/world/spatial_index.hpp"
+#include "tensegrone/world/detail/spatial_index.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numeric>
 
-#include "tensegrone/world/union_boundary.hpp"
+#include "tensegrone/world/detail/union_boundary.hpp"
+#include "tensegrone/world/detail/world_impl.hpp"
 #include "tensegrone/world/world.hpp"
-#include "tensegrone/world/world_impl.hpp"
 
 namespace tensegrone::world {
 namespace {

@@ -2,13 +2,13 @@
 // The union's boundary is made of the pieces of each footprint's outline that no other footprint
 // covers. Each outline element (polygon edge or circle) is split where it meets another outline,
 // and a piece is boundary when the point just outside its middle lies in no other footprint.
-#include "tensegrone/world/union_boundary.hpp"
+#include "tensegrone/world/detail/union_boundary.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "tensegrone/world/footprint.hpp"
+#include "tensegrone/world/detail/footprint.hpp"
 
 namespace tensegrone::world::detail {
 namespace {

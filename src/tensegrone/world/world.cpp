@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "tensegrone/world/segment.hpp"
-#include "tensegrone/world/world_impl.hpp"
+#include "tensegrone/world/detail/segment.hpp"
+#include "tensegrone/world/detail/world_impl.hpp"
 
 namespace tensegrone::world {
 namespace {

@@ -2,8 +2,8 @@
 // Internal: the World's state, shared by world.cpp (distances, segments) and surfaces.cpp.
 #include <vector>
 
-#include "tensegrone/world/footprint.hpp"
-#include "tensegrone/world/spatial_index.hpp"
+#include "tensegrone/world/detail/footprint.hpp"
+#include "tensegrone/world/detail/spatial_index.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::world {
