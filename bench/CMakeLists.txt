@@ -8,7 +8,7 @@ foreach(src ${bench_sources})
   target_link_libraries(bench_${name} PRIVATE tensegrone benchmark::benchmark_main)
 endforeach()
 
-# Peers (OMPL 1.5): link libompl.so alone; its headers are SYSTEM (they fail -Wpedantic), see toolchain.md.
+# Peers (OMPL 1.5): link libompl.so alone; its headers are SYSTEM (they fail -Wpedantic).
 if(TENSEGRONE_PEERS)
   find_package(ompl QUIET)
   file(GLOB peer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/peers/*.cpp)

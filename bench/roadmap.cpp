@@ -1,4 +1,4 @@
-// Roadmap build + guide-path search on generated worlds (shared/design/targets.md): city and
+// Roadmap build + guide-path search on generated worlds (docs/benchmarks.md "## Roadmap"): city and
 // scale-N, one benchmark per seed so that medians over seeds can be taken from the JSON output.
 //   bench_roadmap --benchmark_format=json | python3 scripts/... (see docs/benchmarks.md, ##
 //   Roadmap)

@@ -1,5 +1,6 @@
-// World query cost against world size at equal obstacle density (issue 2 item 4: the 1000-obstacle
-// world must cost at most 3x the 10-obstacle one). City density: 30 obstacles on 40 x 40 m.
+// World query cost against world size at equal obstacle density (docs/benchmarks.md "## World":
+// the 1000-obstacle world must cost at most 3x the 10-obstacle one). City density: 30 obstacles on
+// 40 x 40 m.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #pragma once
-// Flight legs of 10, 20 and 40 m in city worlds (shared/design/targets.md: 40 x 40 x 8 m, 30 boxes
-// 1-8 m wide and 0.5-6 m tall), shared by bench_aerial and peer_aerial_ompl so both measure the
-// same legs.
+// Flight legs of 10, 20 and 40 m in city worlds (docs/benchmarks.md "## Aerial": 40 x 40 x 8 m, 30
+// boxes 1-8 m wide and 0.5-6 m tall), shared by bench_aerial and peer_aerial_ompl so both measure
+// the same legs.
 #include <cmath>
 
 #include "tensegrone/aerial/aerial_planner.hpp"

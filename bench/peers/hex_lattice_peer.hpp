@@ -282,8 +282,8 @@ inline Run runLattice(const LegContext& c, double step) {
   return run;
 }
 
-/// The mean centre travel over the 60 directed rolls (tensegrity.md's table: 48 Δ↔Λ rolls and 12
-/// Λ↔Λ rolls).
+/// The mean centre travel over the 60 directed rolls (docs/tensegrity.md's table: 48 Δ↔Λ rolls and
+/// 12 Λ↔Λ rolls).
 inline double meanRollTravel(const Tensegrity& t) {
   double sum = 0.0;
   for (const Roll& r : t.rolls()) sum += r.travel;

@@ -1,17 +1,17 @@
 #pragma once
-// The literature's second simplification of rolling (targets.md peers; the paper's Sec. 1 on its
-// refs. [14]-[16]): a restricted-transition unfolded-icosahedron Dijkstra. The hull's faces are
-// unfolded onto the ground plane as the body rolls (a face's footprint turns about the shared edge
-// onto the plane; the new footprint is the new face's *true* triangle from Tensegrity, not a
-// regular lattice), only the rolls Δ→Λ and Λ→Δ are allowed (no Λ→Λ over a virtual edge: the
-// "certain adjacent faces cannot be transformed" condition of those methods; on a closed start it
-// leaves the Δ→Λ→Δ steps of the prototype's fast gait), states are merged on an x-y grid per face
-// (the first footprint to reach a cell keeps it), every roll is tested by a conservative bounding-
-// ball sweep, and the goal is a footprint whose centre is within the tolerance on a goal face.
-// Costs are rolls, so Dijkstra expands in breadth-first order. With only these rolls the unfolding
-// is discrete (60 orientations; two footprints on one face >= 0.5 m apart, rolling_peers.cpp's
-// self-check), so merging on cells under 0.35 m only joins coinciding footprints: no drift.
-// Used by rolling_peers.cpp.
+// The literature's second simplification of rolling (docs/benchmarks.md "## Rolling peers"; the
+// paper's Sec. 1 on its refs. [14]-[16]): a restricted-transition unfolded-icosahedron Dijkstra.
+// The hull's faces are unfolded onto the ground plane as the body rolls (a face's footprint turns
+// about the shared edge onto the plane; the new footprint is the new face's *true* triangle from
+// Tensegrity, not a regular lattice), only the rolls Δ→Λ and Λ→Δ are allowed (no Λ→Λ over a virtual
+// edge: the "certain adjacent faces cannot be transformed" condition of those methods; on a closed
+// start it leaves the Δ→Λ→Δ steps of the prototype's fast gait), states are merged on an x-y grid
+// per face (the first footprint to reach a cell keeps it), every roll is tested by a conservative
+// bounding-ball sweep, and the goal is a footprint whose centre is within the tolerance on a goal
+// face. Costs are rolls, so Dijkstra expands in breadth-first order. With only these rolls the
+// unfolding is discrete (60 orientations; two footprints on one face >= 0.5 m apart,
+// unfolded_peer.hpp's self-check), so merging on cells under 0.35 m only joins coinciding
+// footprints: no drift. Used by unfolded_peer.hpp.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -51,7 +51,7 @@ inline Vec2 circumcentre(const Footprint& f) {
 }
 
 /// The planar state of a footprint: yaw = direction from the centre to the face's lowest-numbered
-/// node (shared/spec/scenario.md), which is v[0].
+/// node (docs/scenario.md), which is v[0].
 inline PlanarState planarOf(const Footprint& f) {
   const Vec2 c = circumcentre(f);
   const Vec2 d = f.v[0] - c;

@@ -1,8 +1,8 @@
 #pragma once
-// The collision and support model for rolling (issue 3, item 4): the body is the hull of the 12
-// nodes; it keeps `clearance` from every obstacle except its support, stays inside the bounds, and
-// on a top its contact face's nodes stay in the top's footprint. Rolls are checked through their
-// whole swept rotation, not only at the end poses.
+// The collision and support model for rolling (docs/rolling.md "Collision and support"): the body
+// is the hull of the 12 nodes; it keeps `clearance` from every obstacle except its support, stays
+// inside the bounds, and on a top its contact face's nodes stay in the top's footprint. Rolls are
+// checked through their whole swept rotation, not only at the end poses.
 #include <vector>
 
 #include "tensegrone/core/pose.hpp"

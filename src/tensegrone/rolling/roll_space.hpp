@@ -48,9 +48,9 @@ class RollSpace {
   mutable std::map<std::tuple<double, double, double, int, int>, bool> memo_;
 };
 
-/// Lower bound on the rolls needed to cover a ground distance (tensegrity.md "How fast rolling can
-/// be"): the best distance of every roll sequence of up to K rolls, found exhaustively, extended by
-/// subadditivity, dmax(qK + r) <= q dmax(K) + dmax(r).
+/// Lower bound on the rolls needed to cover a ground distance (docs/tensegrity.md "How fast rolling
+/// can be"): the best distance of every roll sequence of up to K rolls, found exhaustively,
+/// extended by subadditivity, dmax(qK + r) <= q dmax(K) + dmax(r).
 class RollBound {
  public:
   RollBound(const Tensegrity& t, const PrimitiveLibrary& lib, int k = 7);
