@@ -1,5 +1,6 @@
 #pragma once
 // Obstacles for the rolling tests.
+#include <utility>
 #include <vector>
 
 #include "tensegrone/core/scenario.hpp"
@@ -15,6 +16,14 @@ inline Obstacle cylinder(double x, double y, double r, double height = 2.0) {
   o.radius = r;
   o.z_max = height;
   return o;
+}
+
+/// Posts on open ground in a world from the origin to `max`.
+inline WorldSpec postsWorld(const Vec3& max, std::vector<Obstacle> posts) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), max};
+  spec.obstacles = std::move(posts);
+  return spec;
 }
 
 /// A 6 x 6 m world with a ring of four 1 m tall boxes around (3, 3) (inside: a 2 m square).

@@ -15,10 +15,7 @@ using testing::cylinder;
 using testing::Leg;
 
 WorldSpec twoPosts() {
-  WorldSpec spec;
-  spec.bounds = {Vec3(0, 0, 0), Vec3(10, 6, 3)};
-  spec.obstacles = {cylinder(4, 3.2, 0.4), cylinder(6.5, 2.5, 0.4)};
-  return spec;
+  return testing::postsWorld(Vec3(10, 6, 3), {cylinder(4, 3.2, 0.4), cylinder(6.5, 2.5, 0.4)});
 }
 
 TEST(Sst, PathsIntoTheRegionAreValidRollsAndNeverBeatTheBound) {

@@ -143,10 +143,7 @@ TEST(Stages, LastResortProvesAnEnclosedGoalAtOnce) {
 // and the joined path starts with stage 1's; its fallback (2a) from the same end does too, in no
 // fewer rolls than the exhaustive optimum from that end.
 TEST(Stages, Stage2AndItsFallbackEndOnATakeoffFace) {
-  WorldSpec spec;
-  spec.bounds = {Vec3(0, 0, 0), Vec3(8, 6, 3)};
-  spec.obstacles = {testing::cylinder(5.6, 3.9, 0.3)};
-  const Leg leg(spec);
+  const Leg leg(testing::postsWorld(Vec3(8, 6, 3), {testing::cylinder(5.6, 3.9, 0.3)}));
   const RollGoal goal = leg.onTakeoffFace(Vec2(5.0, 3.0), 0.4);
   const StageContext c{leg.space, leg.bound, goal, Termination()};
   // A stage-1 path: three exact rolls from (3, 3).

@@ -35,10 +35,7 @@ int faceGraphDistance(const Tensegrity& t, int face, const std::vector<int>& fac
 }
 
 WorldSpec postsNearTheGoal() {
-  WorldSpec spec;
-  spec.bounds = {Vec3(0, 0, 0), Vec3(8, 6, 3)};
-  spec.obstacles = {cylinder(5.6, 3.9, 0.3), cylinder(5.9, 2.0, 0.3)};
-  return spec;
+  return testing::postsWorld(Vec3(8, 6, 3), {cylinder(5.6, 3.9, 0.3), cylinder(5.9, 2.0, 0.3)});
 }
 
 TEST(TakeoffSearch, EndsOnARequiredFaceInsideTheEllipseNoShorterThanExhaustive) {
