@@ -15,6 +15,7 @@ option(TENSEGRONE_BENCH "Build the benchmarks" ON)
 option(TENSEGRONE_PEERS "Build the OMPL peer benchmarks when OMPL is found" ON)
 option(TENSEGRONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TENSEGRONE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(TENSEGRONE_PYTHON "Build the Python package (pybind11; docs/python.md)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)  # Debian reports 1.4.2 for 1.4.3: ask for no version
@@ -75,6 +76,10 @@ if(TENSEGRONE_BENCH)
 endif()
 if(TENSEGRONE_FUZZ)
   add_subdirectory(fuzz)
+endif()
+# An extension built with sanitizers cannot load into a plain python3: the package is a Release-build part.
+if(TENSEGRONE_PYTHON AND NOT TENSEGRONE_SANITIZE)
+  add_subdirectory(python)
 endif()
 
 include(cmake/install.cmake)

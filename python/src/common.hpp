@@ -1,0 +1,73 @@
+#pragma once
+// Shared pieces of the Python binding (docs/python.md): numpy conversions and the interruptible
+// runner. The binding holds no planning logic of its own: each function forwards to the library.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/guide_path.hpp"
+#include "tensegrone/core/math.hpp"
+#include "tensegrone/core/plan.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/termination.hpp"
+
+namespace tensegrone::python {
+
+namespace py = pybind11;
+using Array = py::array_t<double>;
+using IntArray = py::array_t<std::int32_t>;
+/// An input array: float64, C order (numpy converts anything else once, on the way in).
+using InArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// (N, 3) float64 array of the points.
+Array vec3Array(const std::vector<Vec3>& v);
+/// (N, 3) int32 array of node triples.
+IntArray faceArray(const std::vector<FaceNodes>& faces);
+/// Quaternion as (w, x, y, z), the plan file's order.
+Array quatArray(const Quat& q);
+/// The points of an (N, 3) or (3,) array; throws ValueError naming `what` on any other shape.
+std::vector<Vec3> vec3List(const InArray& a, const char* what);
+/// Checks an (N, 3) or (3,) array and returns N (a (3,) array is one point).
+py::ssize_t pointCount(const InArray& a, const char* what);
+
+/// Runs `work(stop)` on a worker thread with the GIL released, so other Python threads run (and
+/// plan) meanwhile; the calling thread polls PyErr_CheckSignals, and on Ctrl-C sets `stop` (the
+/// Termination's stop flag), waits for the work to end and raises KeyboardInterrupt. Exceptions
+/// of `work` are rethrown here.
+void runInterruptible(const std::function<void(const std::atomic<bool>& stop)>& work);
+
+/// The time limit as a Termination with the stop flag: seconds <= 0 never expires.
+Termination limitWithStop(double seconds, const std::atomic<bool>& stop);
+
+/// CPU seconds of the calling thread (for the overhead measurement of docs/benchmarks.md).
+double threadCpuSeconds();
+
+/// A plan with what the run left beside it: the roadmap it searched (empty for a plan read from
+/// JSON) and the CPU time of the C++ call (0 for a plan read from JSON).
+struct PlanObject {
+  Plan plan;
+  std::shared_ptr<const Roadmap> roadmap;
+  double cpp_cpu_s = 0.0;
+};
+
+/// Raised for a plan search that ends without a plan (the CLI's exit 3).
+py::object noPlanError();
+
+void bindErrors(py::module_& m);
+void bindScenario(py::module_& m);
+void bindWorld(py::module_& m);
+void bindTensegrity(py::module_& m);
+void bindRoadmap(py::module_& m);
+void bindPlan(py::module_& m);
+void bindBenchHooks(py::module_& m);
+
+}  // namespace tensegrone::python

@@ -1,0 +1,116 @@
+// The extension module tensegrone._tensegrone; the package tensegrone re-exports it
+// (docs/python.md).
+#include <chrono>
+#include <condition_variable>
+#include <ctime>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "common.hpp"
+#include "tensegrone/core/error.hpp"
+
+namespace tensegrone::python {
+
+Array vec3Array(const std::vector<Vec3>& v) {
+  Array out({static_cast<py::ssize_t>(v.size()), py::ssize_t{3}});
+  auto w = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int k = 0; k < 3; ++k) w(i, k) = v[i][k];
+  return out;
+}
+
+IntArray faceArray(const std::vector<FaceNodes>& faces) {
+  IntArray out({static_cast<py::ssize_t>(faces.size()), py::ssize_t{3}});
+  auto w = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (int k = 0; k < 3; ++k) w(i, k) = faces[i][k];
+  return out;
+}
+
+Array quatArray(const Quat& q) {
+  Array out(4);
+  auto w = out.mutable_unchecked<1>();
+  w(0) = q.w();
+  w(1) = q.x();
+  w(2) = q.y();
+  w(3) = q.z();
+  return out;
+}
+
+py::ssize_t pointCount(const InArray& a, const char* what) {
+  if (a.ndim() == 1 && a.shape(0) == 3) return 1;
+  if (a.ndim() != 2 || a.shape(1) != 3) {
+    throw py::value_error(std::string(what) + " must be an (N, 3) or (3,) array");
+  }
+  return a.shape(0);
+}
+
+std::vector<Vec3> vec3List(const InArray& a, const char* what) {
+  const py::ssize_t n = pointCount(a, what);
+  const double* d = a.data();
+  std::vector<Vec3> out(static_cast<std::size_t>(n));
+  for (py::ssize_t i = 0; i < n; ++i) out[i] = Vec3(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
+  return out;
+}
+
+void runInterruptible(const std::function<void(const std::atomic<bool>& stop)>& work) {
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
+  // The worker never touches a Python object, so it runs without the GIL.
+  std::thread worker([&] {
+    try {
+      work(stop);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(m);
+    done = true;
+    cv.notify_one();
+  });
+  bool interrupted = false;
+  for (;;) {
+    bool finished = false;
+    {
+      py::gil_scoped_release nogil;
+      std::unique_lock<std::mutex> lock(m);
+      finished = cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; });
+    }
+    if (finished) break;
+    // Signals are handled in the main thread only; elsewhere this returns 0.
+    if (!interrupted && PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      stop = true;
+    }
+  }
+  worker.join();
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
+  if (error) std::rethrow_exception(error);
+}
+
+Termination limitWithStop(double seconds, const std::atomic<bool>& stop) {
+  return Termination::afterSeconds(seconds).withStopFlag(&stop);
+}
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace tensegrone::python
+
+PYBIND11_MODULE(_tensegrone, m) {
+  namespace tp = tensegrone::python;
+  m.doc() = "tensegrone's C++ library (docs/python.md); import the package tensegrone instead";
+  tp::bindErrors(m);
+  tp::bindScenario(m);
+  tp::bindWorld(m);
+  tp::bindTensegrity(m);
+  tp::bindRoadmap(m);
+  tp::bindPlan(m);
+  tp::bindBenchHooks(m);
+}
