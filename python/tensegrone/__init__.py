@@ -4,7 +4,6 @@ Every function forwards to the C++ library; arrays are numpy float64 (faces and 
 quaternions are (w, x, y, z) as in the plan file. Importing tensegrone never needs matplotlib
 (tensegrone.plot does).
 """
-import json as _json
 import os as _os
 
 from ._tensegrone import (
@@ -32,7 +31,7 @@ from ._tensegrone import (
     roadmap,
     verify,
 )
-from . import _tensegrone
+from . import _tensegrone, _yaml_text
 
 __all__ = [
     "AIR", "GROUND", "Esdf", "Fault", "FlySegment", "GuideLeg", "GuidePath", "InputError",
@@ -42,17 +41,10 @@ __all__ = [
 ]
 
 
-def _plain(value):
-    """numpy values as plain Python ones, for the YAML text of a dict."""
-    if hasattr(value, "tolist"):
-        return value.tolist()
-    raise TypeError(f"{type(value).__name__} is not a scenario value")
-
-
 def scenario_from_dict(d, base_dir=None, label="<dict>"):
     """A scenario from a dict with the keys of the YAML file (docs/scenario.md).
 
-    The dict is written as YAML text (JSON is YAML) and read by the same strict reader as a file,
+    The dict is written as block YAML text and read by the same strict reader as a file,
     so the checks and the error texts are the file's: InputError names `label`, the line and
     column in that text, and the field. Relative paths (robot.tensegrity.primitives) are taken
     relative to base_dir (default: the current folder). The scenario's sha256 is that of its
@@ -60,8 +52,9 @@ def scenario_from_dict(d, base_dir=None, label="<dict>"):
     """
     if not isinstance(d, dict):
         raise TypeError("scenario_from_dict needs a dict")
-    text = _json.dumps(d, indent=2, default=_plain, allow_nan=True) + "\n"
-    return _tensegrone._scenario_from_text(text, label, base_dir if base_dir is not None else _os.getcwd())
+    text = _yaml_text.dump(d)
+    folder = base_dir if base_dir is not None else _os.getcwd()
+    return _tensegrone._scenario_from_text(text, label, folder)
 
 
 def plan(scenario, seed=None, time_limit_s=None, improve_attempts=None, check=True):

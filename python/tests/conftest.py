@@ -1,0 +1,71 @@
+"""Shared fixtures: the source tree, the CLI next to the extension, scenario helpers."""
+import hashlib
+import os
+import pathlib
+import subprocess
+
+import pytest
+import yaml
+
+import tensegrone
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+CLI = os.environ.get("TENSEGRONE_CLI", str(ROOT / "build" / "bin" / "tensegrone"))
+
+
+def strip_timing(text):
+    """The plan text without its timing_ms block (as scripts/check-goldens.sh compares plans)."""
+    out, skip = [], False
+    for line in text.splitlines(keepends=True):
+        if '"timing_ms"' in line:
+            skip = True
+        if skip:
+            if "}" in line:
+                skip = False
+            continue
+        out.append(line)
+    return "".join(out)
+
+
+def sha256_file(path):
+    return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
+
+
+def run_cli(*args, check=True):
+    return subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, check=check)
+
+
+@pytest.fixture(scope="session")
+def default_path():
+    return ROOT / "scenarios" / "default.yaml"
+
+
+@pytest.fixture(scope="session")
+def default_scenario(default_path):
+    return tensegrone.read_scenario(str(default_path))
+
+
+@pytest.fixture(scope="session")
+def default_plan(default_scenario):
+    return tensegrone.plan(default_scenario)
+
+
+@pytest.fixture()
+def default_dict(default_path):
+    d = yaml.safe_load(default_path.read_text())
+    for part in ("start", "goal"):  # PyYAML reads the key `on` as True (YAML 1.1)
+        d[part]["on"] = d[part].pop(True)
+    return d
+
+
+def one_box_dict(**box):
+    """A small world with one box; the start and goal on either side of it."""
+    b = {"type": "box", "center": [5, 5, 1], "size": [2, 2, 2]}
+    b.update(box)
+    return {
+        "format": "tensegrone-scenario/1",
+        "name": "one-box",
+        "world": {"bounds": {"min": [0, 0, 0], "max": [10, 10, 5]}, "obstacles": [b]},
+        "start": {"position": [1.5, 1.5], "on": "ground", "face": [0, 9, 10]},
+        "goal": {"position": [8.5, 8.5], "on": "ground"},
+    }
