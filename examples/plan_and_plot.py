@@ -42,10 +42,13 @@ for seg in plan.segments:
         d = world.signed_distance(seg.samples[1])
         print(f"  flight clearance of the centre: {d.min():.2f} m")
 
-import matplotlib  # noqa: E402  (only the drawing needs it)
+try:  # only the drawing needs matplotlib
+    import matplotlib
 
-matplotlib.use("Agg")
-import tensegrone.plot as tplot  # noqa: E402
+    matplotlib.use("Agg")
+    import tensegrone.plot as tplot
+except ImportError:
+    raise SystemExit(f"wrote {out / 'plan.json'}; no pictures: matplotlib is not installed")
 
 ax = tplot.scenario(scenario)
 tplot.roadmap(plan.roadmap, ax)

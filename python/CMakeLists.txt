@@ -31,7 +31,7 @@ add_custom_target(tensegrone_python_package ALL DEPENDS ${copied})
 add_dependencies(tensegrone_python tensegrone_python_package)
 
 set(TENSEGRONE_PYTHON_INSTALL_DIR
-  "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+  "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
   CACHE STRING "Where `cmake --install` puts the tensegrone Python package (relative to the prefix)")
 install(TARGETS tensegrone_python LIBRARY DESTINATION ${TENSEGRONE_PYTHON_INSTALL_DIR}/tensegrone)
 install(FILES ${package_sources} DESTINATION ${TENSEGRONE_PYTHON_INSTALL_DIR}/tensegrone)

@@ -5,4 +5,7 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh --viewer
 scripts/build.sh -DTENSEGRONE_PEERS=OFF  # OMPL peers are benchmarks, built with --peers
 ctest --test-dir "${BUILD_DIR:-build}" --output-on-failure -j2 --timeout 600
+# The Python package's pytest run is one of those tests (python/CMakeLists.txt): never silently absent.
+ctest --test-dir "${BUILD_DIR:-build}" -N -L python | grep -q "Total Tests: [1-9]" \
+  || { echo "test.sh: the Python tests (label python) are not registered" >&2; exit 1; }
 scripts/test-consumer.sh

@@ -64,7 +64,11 @@ def scenario(sc, ax=None, three_d=False):
     for o in sc.obstacles:
         xy, (z0, z1) = _outline(o)
         style = _ROLLABLE if o.top_rollable else _OBSTACLE
-        if three_d:
+        if three_d and o.type == "sphere":
+            u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 24), np.linspace(0, np.pi, 12))
+            ax.plot_surface(*(o.center[:, None, None] + o.radius * np.array(
+                [np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v)])), color=style["facecolor"], alpha=0.35)
+        elif three_d:
             _prism(ax, xy, z0, z1, style)
         elif o.type in ("cylinder", "sphere"):
             ax.add_patch(Circle(o.center[:2], o.radius, **style))
@@ -75,6 +79,7 @@ def scenario(sc, ax=None, three_d=False):
         ax.scatter(*start, lo[2], c="tab:blue", s=40, label="start")
         ax.scatter(*goal, c="tab:red", s=40, marker="*", label="goal")
         ax.set_xlim(lo[0], hi[0]), ax.set_ylim(lo[1], hi[1]), ax.set_zlim(lo[2], hi[2])
+        ax.set_box_aspect(hi - lo)
         ax.set_zlabel("z (m)")
     else:
         ax.plot(*start, "o", c="tab:blue", label="start")

@@ -5,12 +5,14 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 import tensegrone
 from conftest import ROOT
 
 
 def test_the_example_runs(tmp_path):
+    pytest.importorskip("matplotlib")
     env = dict(os.environ, MPLBACKEND="Agg")
     out = subprocess.run([sys.executable, str(ROOT / "examples" / "plan_and_plot.py"), "-o", str(tmp_path)],
                          capture_output=True, text=True, env=env, timeout=300)
@@ -28,7 +30,7 @@ def test_import_needs_no_matplotlib():
 
 
 def test_plot_draws_what_it_is_given(default_scenario, default_plan):
-    import matplotlib
+    matplotlib = pytest.importorskip("matplotlib")  # optional: python3-matplotlib
 
     matplotlib.use("Agg")
     import tensegrone.plot as tplot
