@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plans a scenario from Python, checks it, writes the plan, and draws it (docs/python.md).
 
-    PYTHONPATH=build/python python3 examples/plan_and_plot.py [SCENARIO] [-o OUT_DIR]
+    PYTHONPATH=build/python /usr/bin/python3 examples/plan_and_plot.py [SCENARIO] [-o OUT_DIR]
 """
 import argparse
 import pathlib

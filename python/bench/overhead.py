@@ -7,7 +7,7 @@
 2. A signed-distance query over 10^6 points from numpy against a plain C++ loop over the same
    points.
 
-    PYTHONPATH=build/python python3 python/bench/overhead.py [--seeds 1-20] [--repeats 3]
+    PYTHONPATH=build/python /usr/bin/python3 python/bench/overhead.py [--seeds 1-20] [--repeats 3]
 """
 import argparse
 import statistics
