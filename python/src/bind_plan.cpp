@@ -16,17 +16,16 @@ aerial::UniformBspline curveOf(const FlySegment& f) {
 }
 
 /// (t, p, v, a) of samples as arrays (M,), (M, 3) x 3.
-py::tuple sampleArrays(const std::vector<FlySample>& samples) {
-  Array t(static_cast<py::ssize_t>(samples.size()));
-  std::vector<Vec3> p, v, a;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    t.mutable_at(i) = samples[i].t;
-    p.push_back(samples[i].p);
-    v.push_back(samples[i].v);
-    a.push_back(samples[i].a);
-  }
-  return py::make_tuple(t, vec3Array(p), vec3Array(v), vec3Array(a));
+py::tuple sampleArrays(const std::vector<FlySample>& s) {
+  return py::make_tuple(column<double>(s, [](const FlySample& x) { return x.t; }),
+                        vec3Array(gather(s, [](const FlySample& x) { return x.p; })),
+                        vec3Array(gather(s, [](const FlySample& x) { return x.v; })),
+                        vec3Array(gather(s, [](const FlySample& x) { return x.a; })));
 }
+
+double stepTime(const RollStep& s) { return s.t; }
+Vec3 stepCentre(const RollStep& s) { return s.center; }
+FaceNodes stepFace(const RollStep& s) { return s.face; }
 
 py::object segmentObject(const Segment& s) {
   return s.mode == Mode::kRoll ? py::cast(s.roll) : py::cast(s.fly);
@@ -62,20 +61,10 @@ void bindSegments(py::module_& m) {
       .def_property_readonly("mode", [](const RollSegment&) { return "roll"; })
       .def_readonly("on", &RollSegment::on, "GROUND or a top's id")
       .def_property_readonly(
-          "times",
-          [](const RollSegment& r) {
-            Array out(static_cast<py::ssize_t>(r.steps.size()));
-            for (std::size_t i = 0; i < r.steps.size(); ++i) out.mutable_at(i) = r.steps[i].t;
-            return out;
-          },
+          "times", [](const RollSegment& r) { return column<double>(r.steps, stepTime); },
           "(K,) float64, plan clock (s)")
       .def_property_readonly(
-          "centres",
-          [](const RollSegment& r) {
-            std::vector<Vec3> c;
-            for (const auto& s : r.steps) c.push_back(s.center);
-            return vec3Array(c);
-          },
+          "centres", [](const RollSegment& r) { return vec3Array(gather(r.steps, stepCentre)); },
           "(K, 3) float64 body centres")
       .def_property_readonly(
           "quaternions",
@@ -92,17 +81,10 @@ void bindSegments(py::module_& m) {
           },
           "(K, 4) float64 (w, x, y, z), body to world; scipy wants (x, y, z, w)")
       .def_property_readonly(
-          "faces",
-          [](const RollSegment& r) {
-            std::vector<FaceNodes> f;
-            for (const auto& s : r.steps) f.push_back(s.face);
-            return faceArray(f);
-          },
+          "faces", [](const RollSegment& r) { return faceArray(gather(r.steps, stepFace)); },
           "(K, 3) int32 ascending node triples on the surface")
       .def_property_readonly("primitives", [](const RollSegment& r) {
-        std::vector<std::string> p;
-        for (const auto& s : r.steps) p.push_back(s.primitive);
-        return p;
+        return gather(r.steps, [](const RollStep& s) { return s.primitive; });
       });
 
   py::class_<FlySegment>(m, "FlySegment", "A flight: a uniform B-spline of the body centre")

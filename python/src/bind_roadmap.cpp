@@ -55,36 +55,27 @@ void bindRoadmap(py::module_& m) {
       .def_readonly("cost", &GuidePath::cost)
       .def_property_readonly(
           "nodes",
-          [](const GuidePath& g) {
-            IntArray out(static_cast<py::ssize_t>(g.nodes.size()));
-            for (std::size_t i = 0; i < g.nodes.size(); ++i) out.mutable_at(i) = g.nodes[i];
-            return out;
-          },
+          [](const GuidePath& g) { return column<std::int32_t>(g.nodes, [](int i) { return i; }); },
           "roadmap node indices, start first: (K,) int32");
 
   py::class_<Roadmap, std::shared_ptr<Roadmap>>(m, "Roadmap", "Guards, bridges, edges, guide paths")
       .def_property_readonly(
           "positions",
           [](const Roadmap& r) {
-            std::vector<Vec3> p;
-            for (const auto& n : r.nodes) p.push_back(n.position);
-            return vec3Array(p);
+            return vec3Array(gather(r.nodes, [](const RoadmapNode& n) { return n.position; }));
           },
           "(N, 3) float64; node 0 is the start, node 1 the goal")
       .def_property_readonly(
           "labels",
           [](const Roadmap& r) {
-            IntArray out(static_cast<py::ssize_t>(r.nodes.size()));
-            for (std::size_t i = 0; i < r.nodes.size(); ++i) out.mutable_at(i) = r.nodes[i].label;
-            return out;
+            return column<std::int32_t>(r.nodes, [](const RoadmapNode& n) { return n.label; });
           },
           "(N,) int32 surface of each node (AIR in the air)")
       .def_property_readonly("is_bridge",
                              [](const Roadmap& r) {
-                               py::array_t<bool> out(static_cast<py::ssize_t>(r.nodes.size()));
-                               for (std::size_t i = 0; i < r.nodes.size(); ++i)
-                                 out.mutable_at(i) = r.nodes[i].kind == NodeKind::kBridge;
-                               return out;
+                               return column<bool>(r.nodes, [](const RoadmapNode& n) {
+                                 return n.kind == NodeKind::kBridge;
+                               });
                              })
       .def_property_readonly("guards",
                              [](const Roadmap& r) { return nodesOf(r, NodeKind::kGuard); })
@@ -93,32 +84,24 @@ void bindRoadmap(py::module_& m) {
       .def_property_readonly(
           "edges",
           [](const Roadmap& r) {
-            IntArray out({static_cast<py::ssize_t>(r.edges.size()), py::ssize_t{2}});
-            for (std::size_t i = 0; i < r.edges.size(); ++i) {
-              out.mutable_at(i, 0) = r.edges[i].a;
-              out.mutable_at(i, 1) = r.edges[i].b;
-            }
-            return out;
+            return pairColumns<std::int32_t>(r.edges, [](const RoadmapEdge& e) {
+              return std::array<int, 2>{e.a, e.b};
+            });
           },
           "(E, 2) int32 node indices")
       .def_property_readonly(
           "edge_costs",
           [](const Roadmap& r) {
-            Array out({static_cast<py::ssize_t>(r.edges.size()), py::ssize_t{2}});
-            for (std::size_t i = 0; i < r.edges.size(); ++i) {
-              out.mutable_at(i, 0) = r.edges[i].cost;
-              out.mutable_at(i, 1) = r.edges[i].reverse_cost;
-            }
-            return out;
+            return pairColumns<double>(r.edges, [](const RoadmapEdge& e) {
+              return std::array<double, 2>{e.cost, e.reverse_cost};
+            });
           },
           "(E, 2) float64: energy a to b, b to a")
-      .def_property_readonly("edge_is_fly",
-                             [](const Roadmap& r) {
-                               py::array_t<bool> out(static_cast<py::ssize_t>(r.edges.size()));
-                               for (std::size_t i = 0; i < r.edges.size(); ++i)
-                                 out.mutable_at(i) = r.edges[i].mode == Mode::kFly;
-                               return out;
-                             })
+      .def_property_readonly(
+          "edge_is_fly",
+          [](const Roadmap& r) {
+            return column<bool>(r.edges, [](const RoadmapEdge& e) { return e.mode == Mode::kFly; });
+          })
       .def_property_readonly("edge_polylines", [](const Roadmap& r) { return polylines(r.edges); })
       .def_readonly("guide_paths", &Roadmap::guide_paths, "every graph's paths, cheapest first")
       .def_readonly("samples", &Roadmap::samples)

@@ -8,13 +8,7 @@ namespace {
 
 template <std::size_t N>
 IntArray edgeArray(const std::array<Edge, N>& edges) {
-  IntArray out({static_cast<py::ssize_t>(N), py::ssize_t{2}});
-  auto w = out.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < N; ++i) {
-    w(i, 0) = edges[i][0];
-    w(i, 1) = edges[i][1];
-  }
-  return out;
+  return pairColumns<std::int32_t>(edges, [](const Edge& e) { return e; });
 }
 
 /// A quaternion given as (w, x, y, z), normalized.
@@ -28,27 +22,13 @@ FaceNodes faceOf(const std::array<int, 3>& f) { return FaceNodes{f[0], f[1], f[2
 
 py::dict rollsDict(const Tensegrity& t) {
   const auto& rolls = t.rolls();
-  const auto n = static_cast<py::ssize_t>(rolls.size());
-  IntArray from(n), to(n), edge({n, py::ssize_t{2}});
-  Array tip(n), travel(n);
-  py::list kinds;
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const Roll& r = rolls[i];
-    from.mutable_at(i) = r.from;
-    to.mutable_at(i) = r.to;
-    edge.mutable_at(i, 0) = r.edge[0];
-    edge.mutable_at(i, 1) = r.edge[1];
-    tip.mutable_at(i) = r.tip_angle;
-    travel.mutable_at(i) = r.travel;
-    kinds.append(toString(r.kind));
-  }
   py::dict d;
-  d["from"] = from;
-  d["to"] = to;
-  d["edge"] = edge;
-  d["kind"] = kinds;
-  d["tip_angle"] = tip;
-  d["travel"] = travel;
+  d["from"] = column<std::int32_t>(rolls, [](const Roll& r) { return r.from; });
+  d["to"] = column<std::int32_t>(rolls, [](const Roll& r) { return r.to; });
+  d["edge"] = pairColumns<std::int32_t>(rolls, [](const Roll& r) { return r.edge; });
+  d["kind"] = gather(rolls, [](const Roll& r) { return std::string(toString(r.kind)); });
+  d["tip_angle"] = column<double>(rolls, [](const Roll& r) { return r.tip_angle; });
+  d["travel"] = column<double>(rolls, [](const Roll& r) { return r.travel; });
   return d;
 }
 

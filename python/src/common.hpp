@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "tensegrone/core/guide_path.hpp"
@@ -38,6 +39,38 @@ Array quatArray(const Quat& q);
 std::vector<Vec3> vec3List(const InArray& a, const char* what);
 /// Checks an (N, 3) or (3,) array and returns N (a (3,) array is one point).
 py::ssize_t pointCount(const InArray& a, const char* what);
+
+/// (N,) array of f(item) over items.
+template <class T, class Items, class F>
+py::array_t<T> column(const Items& items, F&& f) {
+  py::array_t<T> out(static_cast<py::ssize_t>(items.size()));
+  T* o = out.mutable_data();
+  std::size_t i = 0;
+  for (const auto& x : items) o[i++] = static_cast<T>(f(x));
+  return out;
+}
+
+/// (N, 2) array of the pairs f(item) over items.
+template <class T, class Items, class F>
+py::array_t<T> pairColumns(const Items& items, F&& f) {
+  py::array_t<T> out({static_cast<py::ssize_t>(items.size()), py::ssize_t{2}});
+  T* o = out.mutable_data();
+  for (const auto& x : items) {
+    const auto [a, b] = f(x);
+    *o++ = static_cast<T>(a);
+    *o++ = static_cast<T>(b);
+  }
+  return out;
+}
+
+/// The values f(item) over items, as a vector (for vec3Array, faceArray or a Python list).
+template <class Items, class F>
+auto gather(const Items& items, F&& f) {
+  std::vector<std::decay_t<decltype(f(*items.begin()))>> out;
+  out.reserve(items.size());
+  for (const auto& x : items) out.push_back(f(x));
+  return out;
+}
 
 /// Runs `work(stop)` on a worker thread with the GIL released, so other Python threads run (and
 /// plan) meanwhile; the calling thread polls PyErr_CheckSignals, and on Ctrl-C sets `stop` (the
