@@ -11,12 +11,18 @@ void bindBenchHooks(py::module_& m) {
       "_cpp_plan_cpu_s",
       [](const Scenario& s) {
         py::gil_scoped_release nogil;
+        planner::PlanOutcome out;  // freed untimed, as a plan returned to Python is
         const double c0 = threadCpuSeconds();
-        const planner::JointPlanner jp(s);
-        const planner::PlanOutcome out = jp.plan(Termination::afterSeconds(s.planner.time_limit_s));
+        {
+          const planner::JointPlanner jp(s);
+          out = jp.plan(Termination::afterSeconds(s.planner.time_limit_s));
+        }
         return threadCpuSeconds() - c0;
       },
       py::arg("scenario"), "CPU s of JointPlanner(scenario).plan(time limit), all in C++");
+  m.def(
+      "_interruptible_noop", [] { runInterruptible([](const std::atomic<bool>&) {}); },
+      "The runner alone (worker thread, GIL release, signal polling) around no work");
   m.def(
       "_cpp_signed_distance_loop",
       [](const world::World& w, const InArray& points) {

@@ -192,10 +192,13 @@ void bindPlan(py::module_& m) {
       "_plan",
       [](const Scenario& scenario, std::optional<std::uint64_t> seed,
          std::optional<double> time_limit_s, std::optional<int> improve_attempts, bool check) {
-        Scenario s = scenario;
-        if (seed) s.planner.seed = *seed;
-        if (time_limit_s) s.planner.time_limit_s = *time_limit_s;
-        if (improve_attempts) s.planner.improve_attempts = *improve_attempts;
+        // A copy only to override settings (copying a scenario with its source map is not free).
+        std::optional<Scenario> changed;
+        if (seed || time_limit_s || improve_attempts) changed = scenario;
+        if (seed) changed->planner.seed = *seed;
+        if (time_limit_s) changed->planner.time_limit_s = *time_limit_s;
+        if (improve_attempts) changed->planner.improve_attempts = *improve_attempts;
+        const Scenario& s = changed ? *changed : scenario;
         planner::PlanOutcome out;
         std::vector<verify::Violation> violations;
         double cpu_s = 0.0;
@@ -203,10 +206,12 @@ void bindPlan(py::module_& m) {
           const double c0 = threadCpuSeconds();
           // As `tensegrone plan`: the limit covers building the world too.
           const Termination limit = limitWithStop(s.planner.time_limit_s, stop);
-          const planner::JointPlanner jp(s);
-          out = jp.plan(limit);
-          cpu_s = threadCpuSeconds() - c0;
-          if (out.solved && check) violations = verify::verifyPlan(s, jp.world(), out.plan);
+          {
+            const planner::JointPlanner jp(s);
+            out = jp.plan(limit);
+            if (out.solved && check) violations = verify::verifyPlan(s, jp.world(), out.plan);
+          }
+          cpu_s = threadCpuSeconds() - c0;  // the planner's teardown (and the check) included
         });
         auto roadmap = std::make_shared<const Roadmap>(std::move(out.roadmap));
         if (!out.solved) {

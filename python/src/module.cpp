@@ -1,11 +1,6 @@
 // The extension module tensegrone._tensegrone; the package tensegrone re-exports it
 // (docs/python.md).
-#include <chrono>
-#include <condition_variable>
 #include <ctime>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "common.hpp"
 #include "tensegrone/core/error.hpp"
@@ -52,43 +47,6 @@ std::vector<Vec3> vec3List(const InArray& a, const char* what) {
   std::vector<Vec3> out(static_cast<std::size_t>(n));
   for (py::ssize_t i = 0; i < n; ++i) out[i] = Vec3(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
   return out;
-}
-
-void runInterruptible(const std::function<void(const std::atomic<bool>& stop)>& work) {
-  std::atomic<bool> stop{false};
-  std::exception_ptr error;
-  std::mutex m;
-  std::condition_variable cv;
-  bool done = false;
-  // The worker never touches a Python object, so it runs without the GIL.
-  std::thread worker([&] {
-    try {
-      work(stop);
-    } catch (...) {
-      error = std::current_exception();
-    }
-    std::lock_guard<std::mutex> lock(m);
-    done = true;
-    cv.notify_one();
-  });
-  bool interrupted = false;
-  for (;;) {
-    bool finished = false;
-    {
-      py::gil_scoped_release nogil;
-      std::unique_lock<std::mutex> lock(m);
-      finished = cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; });
-    }
-    if (finished) break;
-    // Signals are handled in the main thread only; elsewhere this returns 0.
-    if (!interrupted && PyErr_CheckSignals() != 0) {
-      interrupted = true;
-      stop = true;
-    }
-  }
-  worker.join();
-  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
-  if (error) std::rethrow_exception(error);
 }
 
 Termination limitWithStop(double seconds, const std::atomic<bool>& stop) {

@@ -203,3 +203,15 @@ except KeyboardInterrupt:
     words = out.stdout.split()
     assert words[0] == "interrupted", out.stdout
     assert float(words[-1]) < 30.0
+
+
+def _plan_energy(path):
+    return tensegrone.plan(tensegrone.read_scenario(path), check=False).cost["energy"]
+
+
+def test_a_forked_child_plans(default_path, default_plan):
+    # The parent's worker thread does not exist in a child made by fork(): the child makes its own.
+    import multiprocessing
+
+    with multiprocessing.get_context("fork").Pool(1) as pool:
+        assert pool.apply(_plan_energy, (str(default_path),)) == default_plan.cost["energy"]
