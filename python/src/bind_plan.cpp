@@ -192,6 +192,7 @@ void bindPlan(py::module_& m) {
       "_plan",
       [](const Scenario& scenario, std::optional<std::uint64_t> seed,
          std::optional<double> time_limit_s, std::optional<int> improve_attempts, bool check) {
+        checkOverrides(time_limit_s, improve_attempts);
         // A copy only to override settings (copying a scenario with its source map is not free).
         std::optional<Scenario> changed;
         if (seed || time_limit_s || improve_attempts) changed = scenario;

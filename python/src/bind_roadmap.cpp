@@ -118,6 +118,7 @@ void bindRoadmap(py::module_& m) {
       "roadmap",
       [](const Scenario& scenario, std::optional<std::uint64_t> seed,
          std::optional<double> time_limit_s) {
+        checkOverrides(time_limit_s, std::nullopt);
         Scenario s = scenario;
         if (seed) s.planner.seed = *seed;
         if (time_limit_s) s.planner.time_limit_s = *time_limit_s;

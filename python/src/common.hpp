@@ -78,6 +78,10 @@ auto gather(const Items& items, F&& f) {
 /// of `work` are rethrown here.
 void runInterruptible(const std::function<void(const std::atomic<bool>& stop)>& work);
 
+/// The overrides of plan() and roadmap() as `tensegrone plan` checks its options: ValueError for a
+/// time limit <= 0 or a negative improve_attempts.
+void checkOverrides(std::optional<double> time_limit_s, std::optional<int> improve_attempts);
+
 /// The time limit as a Termination with the stop flag: seconds <= 0 never expires.
 Termination limitWithStop(double seconds, const std::atomic<bool>& stop);
 

@@ -49,6 +49,13 @@ std::vector<Vec3> vec3List(const InArray& a, const char* what) {
   return out;
 }
 
+void checkOverrides(std::optional<double> time_limit_s, std::optional<int> improve_attempts) {
+  if (time_limit_s && !(*time_limit_s > 0.0)) throw py::value_error("time_limit_s must be > 0");
+  if (improve_attempts && *improve_attempts < 0) {
+    throw py::value_error("improve_attempts must be >= 0");
+  }
+}
+
 Termination limitWithStop(double seconds, const std::atomic<bool>& stop) {
   return Termination::afterSeconds(seconds).withStopFlag(&stop);
 }

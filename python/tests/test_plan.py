@@ -215,3 +215,13 @@ def test_a_forked_child_plans(default_path, default_plan):
 
     with multiprocessing.get_context("fork").Pool(1) as pool:
         assert pool.apply(_plan_energy, (str(default_path),)) == default_plan.cost["energy"]
+
+
+def test_bad_overrides_raise(default_scenario):
+    for kwargs in ({"time_limit_s": 0}, {"time_limit_s": -1.0}, {"improve_attempts": -1}):
+        with pytest.raises(ValueError):
+            tensegrone.plan(default_scenario, **kwargs)
+    with pytest.raises(ValueError):
+        tensegrone.roadmap(default_scenario, time_limit_s=float("nan"))
+    with pytest.raises(TypeError):
+        tensegrone.plan(default_scenario, seed=-1)  # seeds are in [0, 2^64)
