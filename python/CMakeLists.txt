@@ -5,9 +5,13 @@ if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   # Debian's python3 (with python3-numpy and python3-dev), not another python3 first on PATH.
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the extension is built for")
 endif()
-find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module NumPy)
 set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.6 CONFIG REQUIRED)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(FATAL_ERROR "The Python package needs python3-dev, python3-numpy and pybind11-dev "
+    "(scripts/install-deps.sh installs them); -DTENSEGRONE_PYTHON=OFF builds without it")
+endif()
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/tensegrone)
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
