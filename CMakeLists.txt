@@ -15,6 +15,7 @@ option(TENSEGRONE_BENCH "Build the benchmarks" ON)
 option(TENSEGRONE_PEERS "Build the OMPL peer benchmarks when OMPL is found" ON)
 option(TENSEGRONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TENSEGRONE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(TENSEGRONE_PYTHON "Build the Python package (pybind11; docs/python.md)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)  # Debian reports 1.4.2 for 1.4.3: ask for no version
@@ -49,7 +50,7 @@ tensegrone_module(rolling DEPS core world tensegrity PRIVATE_DEPS $<BUILD_INTERF
 tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
 tensegrone_module(verify DEPS core world tensegrity)
 tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-tensegrone_module(viz DEPS core world tensegrity io)
+tensegrone_module(viz DEPS core world tensegrity io PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # Scenario suites of docs/suites.md (tensegrone generate): checked with verify's scenario rules.
 tensegrone_module(generate DEPS core world tensegrity verify)
 
@@ -76,6 +77,10 @@ if(TENSEGRONE_BENCH)
 endif()
 if(TENSEGRONE_FUZZ)
   add_subdirectory(fuzz)
+endif()
+# An extension built with sanitizers cannot load into a plain python3: the package is a Release-build part.
+if(TENSEGRONE_PYTHON AND NOT TENSEGRONE_SANITIZE)
+  add_subdirectory(python)
 endif()
 
 include(cmake/install.cmake)
