@@ -1,7 +1,7 @@
 // Plans: tensegrone.plan() (the joint planner, GIL released, Ctrl-C stops it), the plan's
 // segments as numpy arrays, its JSON (io's plan format) and tensegrone.verify().
 #include "common.hpp"
-#include "tensegrone/aerial/bspline.hpp"
+#include "tensegrone/core/bspline.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/plan_json.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
@@ -11,8 +11,8 @@
 namespace tensegrone::python {
 namespace {
 
-aerial::UniformBspline curveOf(const FlySegment& f) {
-  return aerial::UniformBspline(f.control_points, f.knot_interval_s, f.degree);
+UniformBspline curveOf(const FlySegment& f) {
+  return UniformBspline(f.control_points, f.knot_interval_s, f.degree);
 }
 
 /// (t, p, v, a) of samples as arrays (M,), (M, 3) x 3.
@@ -102,9 +102,9 @@ void bindSegments(py::module_& m) {
       .def(
           "evaluate",
           [](const FlySegment& f, const py::array_t<double, py::array::forcecast>& t) {
-            const aerial::UniformBspline c = curveOf(f);
-            const aerial::UniformBspline v = c.derivative();
-            const aerial::UniformBspline a = v.derivative();
+            const UniformBspline c = curveOf(f);
+            const UniformBspline v = c.derivative();
+            const UniformBspline a = v.derivative();
             std::vector<FlySample> s;
             const double* d = t.data();
             for (py::ssize_t i = 0; i < t.size(); ++i)
@@ -124,7 +124,7 @@ void bindSegments(py::module_& m) {
           "sample",
           [](const FlySegment& f, double dt) {
             if (!(dt > 0.0)) throw py::value_error("dt must be > 0");
-            return sampleArrays(aerial::denseSamples(curveOf(f), dt));
+            return sampleArrays(denseSamples(curveOf(f), dt));
           },
           py::arg("dt"),
           "(t, p, v, a) evenly spaced at most dt apart from 0 to the duration, both included");

@@ -25,19 +25,6 @@ Array nodesOf(const Roadmap& r, NodeKind kind) {
   return vec3Array(p);
 }
 
-/// The body figures the roadmap query needs, from the tensegrity model (as the CLI's roadmap).
-roadmap::BodyFigures bodyFigures(const Scenario& s) {
-  const Tensegrity body(s.robot.tensegrity);
-  roadmap::BodyFigures b;
-  b.body_radius = body.boundingRadius();
-  b.footprint_radius = planner::footprintRadius(body);
-  b.start_centre_height = body.centreHeight(body.faceIndex(s.start.face));
-  b.goal_centre_height = s.goal.face_requirement == FaceRequirement::kFace
-                             ? body.centreHeight(body.faceIndex(s.goal.face))
-                             : b.start_centre_height;
-  return b;
-}
-
 }  // namespace
 
 void bindRoadmap(py::module_& m) {
@@ -126,9 +113,11 @@ void bindRoadmap(py::module_& m) {
         runInterruptible([&](const std::atomic<bool>& stop) {
           const world::World world(s.world);
           Rng rng(s.planner.seed);
-          *out = roadmap::buildRoadmap(world, roadmap::queryOf(s, world, bodyFigures(s)),
-                                       s.planner.roadmap, rng,
-                                       limitWithStop(s.planner.time_limit_s, stop));
+          *out = roadmap::buildRoadmap(
+              world,
+              roadmap::queryOf(
+                  s, world, planner::bodyFigures(Tensegrity(s.robot.tensegrity), s, s.start.face)),
+              s.planner.roadmap, rng, limitWithStop(s.planner.time_limit_s, stop));
         });
         return out;
       },
