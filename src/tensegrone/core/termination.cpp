@@ -4,20 +4,6 @@
 
 namespace tensegrone {
 
-const char* toString(StopReason r) {
-  switch (r) {
-    case StopReason::kNone:
-      return "none";
-    case StopReason::kBudget:
-      return "budget";
-    case StopReason::kDeadline:
-      return "deadline";
-    case StopReason::kStopRequested:
-      return "stop";
-  }
-  return "none";
-}
-
 Termination::Termination(Clock::time_point deadline, std::function<Clock::time_point()> now)
     : has_deadline_(true), deadline_(deadline), now_(std::move(now)) {}
 
@@ -35,16 +21,19 @@ Termination Termination::withStopFlag(const std::atomic<bool>* flag) const {
 }
 
 bool Termination::expired() const {
-  if (*reason_ != StopReason::kNone) return true;
+  if (reason_->load(std::memory_order_acquire) != StopReason::kNone) return true;
+  StopReason found = StopReason::kNone;
   if (stop_ != nullptr && stop_->load(std::memory_order_relaxed)) {
-    *reason_ = StopReason::kStopRequested;
-    return true;
+    found = StopReason::kStopRequested;
+  } else if (has_deadline_ && now_() >= deadline_) {
+    found = StopReason::kDeadline;
+  } else {
+    return false;
   }
-  if (has_deadline_ && now_() >= deadline_) {
-    *reason_ = StopReason::kDeadline;
-    return true;
-  }
-  return false;
+  // The first reason found wins; a thread that loses the race keeps the winner's.
+  StopReason none = StopReason::kNone;
+  reason_->compare_exchange_strong(none, found, std::memory_order_acq_rel);
+  return true;
 }
 
 double Termination::secondsLeft() const {

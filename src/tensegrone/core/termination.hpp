@@ -1,17 +1,16 @@
 #pragma once
 // Termination conditions in the spirit of OMPL's PlannerTerminationCondition: algorithms are
 // bounded by their own work budgets (samples, iterations, expansions); this object is the safety
-// net on top: a deadline on a clock that the caller hands in, and a stop flag.
+// net on top: a deadline on a clock that the caller hands in, and a stop flag. Copies share one
+// reason; every member is safe to call from several threads at once (the first reason found wins).
 #include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
 
+#include "tensegrone/core/status.hpp"
+
 namespace tensegrone {
-
-enum class StopReason { kNone, kBudget, kDeadline, kStopRequested };
-
-const char* toString(StopReason r);
 
 class Termination {
  public:
@@ -27,10 +26,11 @@ class Termination {
   /// Also expires when `*flag` becomes true (owned by the caller, must outlive this object).
   Termination withStopFlag(const std::atomic<bool>* flag) const;
 
-  /// True once the deadline passed or a stop was requested; remembers why.
+  /// True once the deadline passed or a stop was requested; remembers why (atomically: threads
+  /// that share this object, or copies of it, may all poll it).
   bool expired() const;
   /// Why it expired (kNone while it has not).
-  StopReason reason() const { return *reason_; }
+  StopReason reason() const { return reason_->load(std::memory_order_acquire); }
   /// Seconds left before the deadline (infinity without one).
   double secondsLeft() const;
 
@@ -39,7 +39,8 @@ class Termination {
   Clock::time_point deadline_{};
   std::function<Clock::time_point()> now_;
   const std::atomic<bool>* stop_ = nullptr;
-  std::shared_ptr<StopReason> reason_ = std::make_shared<StopReason>(StopReason::kNone);
+  std::shared_ptr<std::atomic<StopReason>> reason_ =
+      std::make_shared<std::atomic<StopReason>>(StopReason::kNone);
 };
 
 }  // namespace tensegrone
