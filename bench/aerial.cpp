@@ -35,7 +35,7 @@ std::vector<LegCase> makeCases(double length) {
 }
 
 /// Each benchmark iteration plans every seed's leg once; the counters are medians over seeds.
-void BM_AerialLeg(benchmark::State& state, const std::string& collision) {
+void BM_AerialLeg(benchmark::State& state, CollisionMethod collision) {
   const double length = static_cast<double>(state.range(0));
   const std::vector<LegCase> cases = makeCases(length);
   AerialSettings settings;
@@ -53,8 +53,8 @@ void BM_AerialLeg(benchmark::State& state, const std::string& collision) {
       total.push_back(r.astar_cpu_ms + r.prune_cpu_ms + r.optimize_cpu_ms);
       cpu_total.push_back(r.esdf_cpu_ms + r.astar_cpu_ms + r.prune_cpu_ms + r.optimize_cpu_ms);
       wall_total.push_back(r.esdf_ms + r.astar_ms + r.prune_ms + r.optimize_ms);
-      if (r.ok) len.push_back(r.length_m / length);
-      solved += r.ok;
+      if (r.ok()) len.push_back(r.length_m / length);
+      solved += r.ok();
       ++runs;
     }
   }
@@ -75,8 +75,8 @@ void BM_AerialLeg(benchmark::State& state, const std::string& collision) {
 void legLengths(benchmark::internal::Benchmark* b) {
   b->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
 }
-BENCHMARK_CAPTURE(BM_AerialLeg, esdf, std::string("esdf"))->Apply(legLengths);
-BENCHMARK_CAPTURE(BM_AerialLeg, guided, std::string("guided"))->Apply(legLengths);
+BENCHMARK_CAPTURE(BM_AerialLeg, esdf, CollisionMethod::kEsdf)->Apply(legLengths);
+BENCHMARK_CAPTURE(BM_AerialLeg, guided, CollisionMethod::kGuided)->Apply(legLengths);
 
 }  // namespace
 }  // namespace tensegrone::bench

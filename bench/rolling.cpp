@@ -76,8 +76,8 @@ RollingSettings benchSettings() {
     s.visit([&](const char* field, auto& x) {
       using T = std::decay_t<decltype(x)>;
       if (name != field) return;
-      if constexpr (std::is_same_v<T, std::string>) {
-        x = value;
+      if constexpr (std::is_same_v<T, RollingMethod>) {
+        x = value == "reference" ? RollingMethod::kReference : RollingMethod::kSst;
       } else {
         x = static_cast<T>(std::atof(value.c_str()));
       }
@@ -183,7 +183,7 @@ void judgeFailure(const WorldSpec& spec, const world::World& w, const Tensegrity
     return;
   }
   RollingSettings rs;
-  rs.planner = "reference";
+  rs.planner = RollingMethod::kReference;
   rs.reference_max_expansions = 600000;
   const rolling::RollingPlanner reference(w, t, ts, rs);
   Rng rng(1);
@@ -235,7 +235,7 @@ void rollingLegs(benchmark::State& state) {
       row.over_bound.push_back(r.rolls / ((d - req.tolerance) / (0.2934 * t.rodLength())));
       if (!with_reference) continue;
       RollingSettings rs;
-      rs.planner = "reference";
+      rs.planner = RollingMethod::kReference;
       rs.reference_max_expansions = refExpansions();
       const rolling::RollingPlanner reference(w, t, ts, rs);
       const double c1 = cpuMs();

@@ -101,9 +101,9 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   row.cpu_ms = threadCpuMs() - cpu0;
   row.t = out.plan.timing;
-  row.solved = out.solved;
+  row.solved = out.solved();
   row.reason = out.reason;
-  if (out.solved) {
+  if (out.solved()) {
     const auto v = verify::verifyPlan(sc, jp.world(), out.plan);
     row.valid = v.empty();
     if (!row.valid) row.reason = "invalid: " + v.front().str();

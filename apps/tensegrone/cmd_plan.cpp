@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "scenario_loading.hpp"
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/plan_json.hpp"
 #include "tensegrone/io/roadmap_json.hpp"
@@ -38,20 +39,20 @@ void printSummary(const Plan& plan, std::ostream& os) {
      << fixed(plan.cost.duration_s, 1) << " s\n";
   for (std::size_t i = 0; i < plan.segments.size(); ++i) {
     const Segment& s = plan.segments[i];
-    if (s.mode == Mode::kRoll) {
+    if (s.mode() == Mode::kRoll) {
       os << "  " << i << " roll on "
-         << (s.roll.on == kGround ? std::string("ground") : std::to_string(s.roll.on)) << ": "
-         << (s.roll.steps.size() - 1) << " rolls\n";
+         << (s.roll().on == kGround ? std::string("ground") : std::to_string(s.roll().on)) << ": "
+         << (s.roll().steps.size() - 1) << " rolls\n";
     } else {
-      os << "  " << i << " fly: " << s.fly.control_points.size() << " control points, "
-         << fixed((s.fly.control_points.size() - s.fly.degree) * s.fly.knot_interval_s, 1)
+      os << "  " << i << " fly: " << s.fly().control_points.size() << " control points, "
+         << fixed((s.fly().control_points.size() - s.fly().degree) * s.fly().knot_interval_s, 1)
          << " s\n";
     }
   }
   const auto& t = plan.timing;
   os << "time (ms): world " << fixed(t.world) << ", roadmap " << fixed(t.roadmap) << ", rolling "
      << fixed(t.rolling) << ", aerial " << fixed(t.aerial) << ", total " << fixed(t.total)
-     << " (stopped by " << plan.stopped_by << ")\n";
+     << " (stopped by " << io::toText(plan.stopped_by) << ")\n";
 }
 
 /// Controller setpoints: the rolling step sequence and the flight samples on the plan's clock.
@@ -64,17 +65,17 @@ void writeCsv(const Plan& plan, const std::string& dir) {
   fly.precision(17);
   for (std::size_t i = 0; i < plan.segments.size(); ++i) {
     const Segment& s = plan.segments[i];
-    if (s.mode == Mode::kRoll) {
-      for (std::size_t k = 0; k < s.roll.steps.size(); ++k) {
-        const RollStep& st = s.roll.steps[k];
+    if (s.mode() == Mode::kRoll) {
+      for (std::size_t k = 0; k < s.roll().steps.size(); ++k) {
+        const RollStep& st = s.roll().steps[k];
         roll << i << ',' << k << ',' << st.t << ',' << st.primitive << ',' << st.face[0] << ','
              << st.face[1] << ',' << st.face[2] << ',' << st.center.x() << ',' << st.center.y()
              << ',' << st.center.z() << ',' << st.rotation.w() << ',' << st.rotation.x() << ','
              << st.rotation.y() << ',' << st.rotation.z() << '\n';
       }
     } else {
-      for (const FlySample& x : s.fly.samples) {
-        fly << i << ',' << s.fly.t0 + x.t;
+      for (const FlySample& x : s.fly().samples) {
+        fly << i << ',' << s.fly().t0 + x.t;
         for (const Vec3* v : {&x.p, &x.v, &x.a})
           fly << ',' << v->x() << ',' << v->y() << ',' << v->z();
         fly << '\n';
@@ -102,7 +103,7 @@ int runPlan(const PlanArgs& args) {
   }
   if (!args.roadmap.empty())
     io::writeRoadmapFile(args.roadmap, out.roadmap, sc.name, sc.planner.seed);
-  if (!out.solved) {
+  if (!out.solved()) {
     std::cerr << "tensegrone plan: no plan: " << out.reason << '\n';
     return kExitNoPlan;
   }

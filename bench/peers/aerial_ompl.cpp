@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
       const auto ours =
           tensegrone::aerial::planFlight(w, req, tensegrone::bench::kAerialRobot,
                                          tensegrone::AerialSettings(), tensegrone::Termination());
-      if (!ours.ok || ours.key_points.size() < 4) continue;
+      if (!ours.ok() || ours.key_points.size() < 4) continue;
       // Our reduced path between the climb and descent tops (key points without the rest centres).
       const std::vector<Vec3> keys(ours.key_points.begin() + 1, ours.key_points.end() - 1);
       const Vec3 a = keys.front(), b = keys.back();

@@ -173,8 +173,8 @@ void expectValidFlight(const world::World& w, const AerialRequest& req, const Ae
   EXPECT_GE(res.length_m, (req.end - req.start).norm() - 1e-6) << tag;
 }
 
-void runRandomLegs(const std::string& collision, int worlds, double min_success) {
-  Rng rng(collision == "esdf" ? 2026 : 77);
+void runRandomLegs(CollisionMethod collision, int worlds, double min_success) {
+  Rng rng(collision == CollisionMethod::kEsdf ? 2026 : 77);
   AerialSettings settings;
   settings.collision = collision;
   int planned = 0, solved = 0;
@@ -185,23 +185,28 @@ void runRandomLegs(const std::string& collision, int worlds, double min_success)
     if (!leg.valid) continue;
     ++planned;
     const AerialResult res = planFlight(w, leg.request, kRobot, settings, Termination());
-    const std::string tag = collision + (city ? " city " : " forest ") + std::to_string(i);
-    if (!res.ok) {
+    const std::string tag = std::string(collision == CollisionMethod::kEsdf ? "esdf" : "guided") +
+                            (city ? " city " : " forest ") + std::to_string(i);
+    if (!res.ok()) {
       std::printf("%s not solved: %s\n", tag.c_str(),
                   res.reason.c_str());  // the rate below decides
       continue;
     }
     ++solved;
-    EXPECT_FALSE(res.truncated) << tag;
+    EXPECT_EQ(res.status, PlannerStatus::kExactSolution) << tag;
     expectValidFlight(w, leg.request, res, tag);
   }
   EXPECT_GE(planned, worlds * 8 / 10);
   EXPECT_GE(solved, min_success * planned) << solved << " of " << planned;
 }
 
-TEST(PlanFlight, RandomForestAndCityWorldsEsdf) { runRandomLegs("esdf", 200, 0.97); }
+TEST(PlanFlight, RandomForestAndCityWorldsEsdf) {
+  runRandomLegs(CollisionMethod::kEsdf, 200, 0.97);
+}
 
-TEST(PlanFlight, RandomForestAndCityWorldsGuided) { runRandomLegs("guided", 40, 0.9); }
+TEST(PlanFlight, RandomForestAndCityWorldsGuided) {
+  runRandomLegs(CollisionMethod::kGuided, 40, 0.9);
+}
 
 /// A 20 x 10 x 8 m room with the given obstacles, and a ground-to-ground leg across it at y = 5.
 WorldSpec room(std::vector<Obstacle> obstacles) {
@@ -226,7 +231,7 @@ TEST(PlanFlight, FliesOverAWallAndLands) {
   const world::World w(room({box(10, 5, 1, 10, 5, 0)}));
   const AerialRequest req = acrossRoom();
   const AerialResult res = planFlight(w, req, kRobot, AerialSettings(), Termination());
-  ASSERT_TRUE(res.ok) << res.reason;
+  ASSERT_TRUE(res.ok()) << res.reason;
   EXPECT_TRUE(res.used_esdf);
   expectValidFlight(w, req, res, "wall");
   EXPECT_GT(res.climb_m, 5.0 + 0.64 - kRestHeight);  // over the wall with clearance
@@ -241,7 +246,7 @@ TEST(PlanFlight, DeterministicForTheSameInput) {
   ASSERT_TRUE(leg.valid);
   const AerialResult a = planFlight(w, leg.request, kRobot, AerialSettings(), Termination());
   const AerialResult b = planFlight(w, leg.request, kRobot, AerialSettings(), Termination());
-  ASSERT_EQ(a.ok, b.ok);
+  ASSERT_EQ(a.ok(), b.ok());
   EXPECT_EQ(a.segment.control_points, b.segment.control_points);
   EXPECT_EQ(a.segment.knot_interval_s, b.segment.knot_interval_s);
 }
@@ -252,8 +257,8 @@ TEST(PlanFlight, EndInsideAnObstacleIsTruncated) {
   req.end = Vec3(15, 5, 3.0);
   req.hover_goal = true;
   const AerialResult res = planFlight(w, req, kRobot, AerialSettings(), Termination());
-  ASSERT_TRUE(res.ok) << res.reason;
-  EXPECT_TRUE(res.truncated);
+  ASSERT_TRUE(res.ok()) << res.reason;
+  EXPECT_EQ(res.status, PlannerStatus::kApproximateSolution);
   EXPECT_NE(res.reason.find("truncated"), std::string::npos);
   const Vec3 last = res.segment.control_points.back();
   EXPECT_GE(w.signedDistance(last), kRobot.bounding_radius + kRobot.limits.clearance);
@@ -265,22 +270,20 @@ TEST(PlanFlight, ReportsNoPathAndFlightTimeLimit) {
   const world::World walled(room({box(10, 5, 1, 10, 8, 0)}));  // a wall as high as the bounds
   const AerialRequest req = acrossRoom();
   const AerialResult blocked = planFlight(walled, req, kRobot, AerialSettings(), Termination());
-  EXPECT_FALSE(blocked.ok);
+  EXPECT_FALSE(blocked.ok());
+  EXPECT_EQ(blocked.status, PlannerStatus::kNoSolution);
   EXPECT_EQ(blocked.reason, "no free path");
 
   const world::World open(room({}));
   AerialRobot slow = kRobot;
   slow.limits.max_flight_s = 3.0;  // 14 m at <= 2 m/s needs more than 7 s
   const AerialResult late = planFlight(open, req, slow, AerialSettings(), Termination());
-  EXPECT_FALSE(late.ok);
+  EXPECT_FALSE(late.ok());
   EXPECT_EQ(late.reason, "flight exceeds max_flight_s");
   slow.limits.max_flight_s = 60.0;
   const AerialResult fine = planFlight(open, req, slow, AerialSettings(), Termination());
-  ASSERT_TRUE(fine.ok) << fine.reason;
+  ASSERT_TRUE(fine.ok()) << fine.reason;
   expectValidFlight(open, req, fine, "open");
-  AerialSettings bad;
-  bad.collision = "magic";
-  EXPECT_THROW(planFlight(open, req, kRobot, bad, Termination()), std::invalid_argument);
 }
 
 /// A clock that moves 1 ms forward each time it is read: a Termination on it expires after a
@@ -297,11 +300,12 @@ TEST(PlanFlight, ADeadlineStopsTheLegWithTimeLimit) {
   const AerialRequest req = acrossRoom();
   for (int polls : {1, 3, 20, 60}) {  // within the ESDF build
     const AerialResult res = planFlight(w, req, kRobot, AerialSettings(), expiresAfterPolls(polls));
-    EXPECT_FALSE(res.ok) << polls;
+    EXPECT_FALSE(res.ok()) << polls;
     EXPECT_EQ(res.reason, "time limit") << polls;
+    EXPECT_EQ(res.status, PlannerStatus::kTimeout) << polls;
   }
   // Polled often enough, never expiring: the same leg plans.
-  EXPECT_TRUE(planFlight(w, req, kRobot, AerialSettings(), expiresAfterPolls(1 << 30)).ok);
+  EXPECT_TRUE(planFlight(w, req, kRobot, AerialSettings(), expiresAfterPolls(1 << 30)).ok());
 }
 
 //  Top view: a 200 x 200 m field, a 6 m wall across the diagonal; the leg's box would hold
@@ -317,7 +321,7 @@ TEST(PlanFlight, ALegTooLargeForAnEsdfUsesTheLazyField) {
   AerialRobot robot = kRobot;
   robot.limits.max_flight_s = 600.0;
   const AerialResult res = planFlight(w, req, robot, AerialSettings(), Termination());
-  ASSERT_TRUE(res.ok) << res.reason;
+  ASSERT_TRUE(res.ok()) << res.reason;
   EXPECT_FALSE(res.used_esdf);
   EXPECT_TRUE(res.used_lazy_field);
   expectValidFlight(w, req, res, "field");

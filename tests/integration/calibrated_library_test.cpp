@@ -62,13 +62,13 @@ bool has(const std::vector<std::string>& v, const std::string& rule) {
 TEST_F(CalibratedLibrary, PlanFollowsTheLibraryAndVerifies) {
   const Scenario sc = scenario();
   const planner::PlanOutcome out = planner::JointPlanner(sc).plan(Termination());
-  ASSERT_TRUE(out.solved) << out.reason;
+  ASSERT_TRUE(out.solved()) << out.reason;
   EXPECT_EQ(out.plan.robot.primitives, "measured.json");
   EXPECT_EQ(out.plan.robot.primitives_sha256, sc.robot.tensegrity.primitives_sha256);
   EXPECT_EQ(out.plan.robot.primitives_sha256.size(), 64u);
   EXPECT_TRUE(rules(sc, out.plan).empty());
   // Rolls last the library's 1.3 s, not the robot's roll_s.
-  const auto& steps = out.plan.segments.at(0).roll.steps;
+  const auto& steps = out.plan.segments.at(0).roll().steps;
   ASSERT_GE(steps.size(), 3u);
   EXPECT_NEAR(steps[2].t - steps[1].t, 1.3, 1e-9);
 }
@@ -76,7 +76,7 @@ TEST_F(CalibratedLibrary, PlanFollowsTheLibraryAndVerifies) {
 TEST_F(CalibratedLibrary, CalibratedStepsAreNotExactRolls) {
   Scenario sc = scenario();
   planner::PlanOutcome out = planner::JointPlanner(sc).plan(Termination());
-  ASSERT_TRUE(out.solved) << out.reason;
+  ASSERT_TRUE(out.solved()) << out.reason;
   // Judged as exact rolls of the 45-degree body, the 31.89-degree outcomes move the shared edge.
   sc.robot.tensegrity.primitives = "geometric";
   sc.robot.tensegrity.primitives_sha256.clear();
@@ -88,8 +88,8 @@ TEST_F(CalibratedLibrary, CalibratedStepsAreNotExactRolls) {
 TEST_F(CalibratedLibrary, AStepTwoMillimetresOffTheLibraryIsRejected) {
   const Scenario sc = scenario();
   planner::PlanOutcome out = planner::JointPlanner(sc).plan(Termination());
-  ASSERT_TRUE(out.solved) << out.reason;
-  auto& steps = out.plan.segments.at(0).roll.steps;
+  ASSERT_TRUE(out.solved()) << out.reason;
+  auto& steps = out.plan.segments.at(0).roll().steps;
   ASSERT_GE(steps.size(), 3u);
   steps[2].center.x() += 0.002;
   EXPECT_TRUE(has(rules(sc, out.plan), "roll.library"));
@@ -100,7 +100,7 @@ TEST_F(CalibratedLibrary, AStepTwoMillimetresOffTheLibraryIsRejected) {
 TEST_F(CalibratedLibrary, AChangedLibraryFileIsNamed) {
   const Scenario planned = scenario();
   const planner::PlanOutcome out = planner::JointPlanner(planned).plan(Termination());
-  ASSERT_TRUE(out.solved) << out.reason;
+  ASSERT_TRUE(out.solved()) << out.reason;
   write("measured.json", PrimitiveLibrary::geometric(Tensegrity(0.8, 45.0), 1.3).toJson());
   EXPECT_TRUE(has(rules(scenario(), out.plan), "robot"));
   // Checked against the new file's outcomes but with the old file's digest, the steps are off too.

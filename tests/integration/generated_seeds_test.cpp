@@ -38,7 +38,7 @@ TEST_P(GeneratedSeeds, EveryPlanVerifiesEveryFailureHasAReason) {
     SCOPED_TRACE(std::string(block.family) + " seed " + std::to_string(seed));
     const generate::Generated g = generate::generateScenario(block.family, seed);
     const planner::PlanOutcome out = planner::JointPlanner(g.scenario).plan(Termination());
-    if (!out.solved) {
+    if (!out.solved()) {
       EXPECT_FALSE(out.reason.empty());
       continue;
     }

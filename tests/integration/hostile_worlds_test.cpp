@@ -99,9 +99,9 @@ struct HostileWorlds : ::testing::Test {
     const planner::PlanOutcome out = jp.plan(Termination::afterSeconds(kTimeLimitS));
     plan.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_LE(plan.plan_s, kTimeLimitS + kMarginS) << out.reason;
-    plan.code = out.solved ? 0 : 3;
-    plan.message = out.solved ? "plan verifies" : out.reason;
-    if (out.solved) {
+    plan.code = out.solved() ? 0 : 3;
+    plan.message = out.solved() ? "plan verifies" : out.reason;
+    if (out.solved()) {
       for (const auto& v : verify::verifyPlan(sc, jp.world(), out.plan))
         ADD_FAILURE() << "the plan fails the verifier: " << v.str();
     } else {

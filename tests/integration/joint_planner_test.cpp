@@ -46,7 +46,7 @@ TEST(JointPlanner, EveryBundledScenarioPlansAndVerifies) {
     SCOPED_TRACE(entry.path().string());
     const Scenario sc = io::readScenarioFile(entry.path().string());
     const auto out = planScenario(sc);
-    ASSERT_TRUE(out.solved) << out.reason;
+    ASSERT_TRUE(out.solved()) << out.reason;
     EXPECT_EQ(violations(sc, out.plan), "");
     ++count;
   }
@@ -55,17 +55,17 @@ TEST(JointPlanner, EveryBundledScenarioPlansAndVerifies) {
 
 TEST(JointPlanner, PlateauNeedsAFlightGroundOnlyHasNone) {
   const auto plateau = planScenario(io::readScenarioFile(scenarioPath("plateau")));
-  ASSERT_TRUE(plateau.solved) << plateau.reason;
+  ASSERT_TRUE(plateau.solved()) << plateau.reason;
   EXPECT_TRUE(flies(plateau.plan));
   const auto ground = planScenario(io::readScenarioFile(scenarioPath("ground_only")));
-  ASSERT_TRUE(ground.solved) << ground.reason;
+  ASSERT_TRUE(ground.solved()) << ground.reason;
   EXPECT_FALSE(flies(ground.plan));
   EXPECT_GT(ground.plan.cost.rolls, 0);
 }
 
 TEST(JointPlanner, AerialOnlyRobotNeverRolls) {
   const auto out = planScenario(io::readScenarioFile(scenarioPath("air_only")));
-  ASSERT_TRUE(out.solved) << out.reason;
+  ASSERT_TRUE(out.solved()) << out.reason;
   EXPECT_EQ(out.plan.cost.rolls, 0);
   EXPECT_GT(out.plan.cost.flights, 0);
 }
@@ -76,11 +76,11 @@ TEST(JointPlanner, Fig9JointPlanIsCheaperThanRollingOnlyWhenFlyingPays) {
   sc.robot.energy.takeoff = 1.0;
   sc.robot.energy.landing = 1.0;
   const auto joint = planScenario(sc);
-  ASSERT_TRUE(joint.solved) << joint.reason;
+  ASSERT_TRUE(joint.solved()) << joint.reason;
   Scenario roll_only = sc;
   roll_only.robot.can_fly = false;
   const auto rolling = planScenario(roll_only);
-  ASSERT_TRUE(rolling.solved) << rolling.reason;
+  ASSERT_TRUE(rolling.solved()) << rolling.reason;
   EXPECT_FALSE(flies(rolling.plan));
   EXPECT_LT(joint.plan.cost.energy, rolling.plan.cost.energy);
   EXPECT_EQ(violations(sc, joint.plan), "");
@@ -89,9 +89,9 @@ TEST(JointPlanner, Fig9JointPlanIsCheaperThanRollingOnlyWhenFlyingPays) {
 TEST(JointPlanner, SameSeedSamePlanBytes) {
   const Scenario sc = io::readScenarioFile(scenarioPath("default"));
   const auto a = planScenario(sc), b = planScenario(sc);
-  ASSERT_TRUE(a.solved) << a.reason;
+  ASSERT_TRUE(a.solved()) << a.reason;
   EXPECT_EQ(withoutTimings(a.plan), withoutTimings(b.plan));
-  EXPECT_EQ(a.plan.stopped_by, "budget");
+  EXPECT_EQ(a.plan.stopped_by, StopReason::kBudget);
 }
 
 // The roadmap's max_time_s is a wall-clock limit: a roadmap it cut short makes the run a
@@ -100,9 +100,10 @@ TEST(JointPlanner, TheRoadmapsOwnTimeBudgetIsReportedAsADeadline) {
   Scenario sc = io::readScenarioFile(scenarioPath("default"));
   sc.planner.roadmap.max_time_s = 1e-9;  // expired at the first draw
   const auto out = planScenario(sc);
-  EXPECT_EQ(out.roadmap.stopped_by, "deadline");
-  EXPECT_FALSE(out.solved);
-  EXPECT_EQ(out.plan.stopped_by, "deadline");
+  EXPECT_EQ(out.roadmap.stopped_by, StopReason::kDeadline);
+  EXPECT_FALSE(out.solved());
+  EXPECT_EQ(out.status, PlannerStatus::kTimeout);
+  EXPECT_EQ(out.plan.stopped_by, StopReason::kDeadline);
   EXPECT_NE(out.reason.find("planner.roadmap.max_time_s"), std::string::npos) << out.reason;
 }
 
@@ -121,7 +122,8 @@ TEST(JointPlanner, WallAroundTheStartIsNoPlanWithAReason) {
     sc.world.obstacles.push_back(wall);
   }
   const auto out = planScenario(sc);
-  EXPECT_FALSE(out.solved);
+  EXPECT_FALSE(out.solved());
+  EXPECT_EQ(out.status, PlannerStatus::kNoSolution);
   EXPECT_FALSE(out.reason.empty());
 }
 
@@ -148,8 +150,8 @@ TEST(JointPlanner, AnytimeKeepsTheCheaperPlanOfALaterGuidePath) {
   const auto first = planScenario(sc);
   sc.planner.improve_attempts = 3;
   const auto best = planScenario(sc);
-  ASSERT_TRUE(first.solved) << first.reason;
-  ASSERT_TRUE(best.solved) << best.reason;
+  ASSERT_TRUE(first.solved()) << first.reason;
+  ASSERT_TRUE(best.solved()) << best.reason;
   EXPECT_EQ(violations(sc, first.plan), "");
   EXPECT_EQ(violations(sc, best.plan), "");
   EXPECT_LT(best.plan.cost.energy, first.plan.cost.energy - 1e-6);
@@ -159,7 +161,7 @@ TEST(JointPlanner, AnytimeKeepsTheCheaperPlanOfALaterGuidePath) {
   EXPECT_LT(best.plan.guide.cost, first.plan.cost.energy);  // the rule let it be tried
   EXPECT_EQ(countOf(first.plan.attempts, "plan with energy"), 1);
   EXPECT_GE(countOf(best.plan.attempts, "the best so far"), 2);
-  EXPECT_EQ(best.plan.stopped_by, "budget");
+  EXPECT_EQ(best.plan.stopped_by, StopReason::kBudget);
   EXPECT_EQ(best.plan.attempts.back().rfind("stopped before guide path", 0), 0u)
       << best.plan.attempts.back();
   EXPECT_EQ(withoutTimings(best.plan), withoutTimings(planScenario(sc).plan));  // deterministic
@@ -171,7 +173,7 @@ TEST(JointPlanner, AnytimeTriesAtMostImproveAttemptsFurtherGuidePaths) {
   for (int n : {0, 1, 2}) {
     sc.planner.improve_attempts = n;
     const auto out = planScenario(sc);
-    ASSERT_TRUE(out.solved) << out.reason;
+    ASSERT_TRUE(out.solved()) << out.reason;
     const auto& a = out.plan.attempts;
     std::size_t first = 0;
     while (first < a.size() && a[first].find("plan with energy") == std::string::npos) ++first;

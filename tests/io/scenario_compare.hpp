@@ -5,8 +5,10 @@
 
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/io/enum_text.hpp"
 
 namespace tensegrone::testing {
 
@@ -43,7 +45,13 @@ inline std::string fieldDump(Scenario s) {
     << s.goal.face[0] << "," << s.goal.face[1] << "," << s.goal.face[2];
   o << "\nplanner " << s.planner.seed << " " << s.planner.time_limit_s << " "
     << s.planner.improve_attempts;
-  auto dump = [&o](const char* key, const auto& v) { o << "\n" << key << " " << v; };
+  auto dump = [&o](const char* key, const auto& v) {
+    if constexpr (std::is_enum_v<std::decay_t<decltype(v)>>) {
+      o << "\n" << key << " " << io::toText(v);
+    } else {
+      o << "\n" << key << " " << v;
+    }
+  };
   s.planner.roadmap.visit(dump);
   s.planner.rolling.visit(dump);
   s.planner.aerial.visit(dump);

@@ -68,8 +68,8 @@ TEST(ScenarioYaml, ReadsEveryField) {
   EXPECT_EQ(s.planner.improve_attempts, 5);
   EXPECT_EQ(s.planner.roadmap.max_samples, 800);
   EXPECT_EQ(s.planner.roadmap.k_paths, RoadmapSettings{}.k_paths);  // default kept
-  EXPECT_EQ(s.planner.rolling.planner, "reference");
-  EXPECT_EQ(s.planner.aerial.collision, "guided");
+  EXPECT_EQ(s.planner.rolling.planner, RollingMethod::kReference);
+  EXPECT_EQ(s.planner.aerial.collision, CollisionMethod::kGuided);
   EXPECT_DOUBLE_EQ(s.planner.aerial.resolution, 0.15);
 }
 

@@ -7,9 +7,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "tensegrone/core/settings.hpp"
+#include "tensegrone/io/enum_text.hpp"
 
 namespace tensegrone {
 namespace {
@@ -37,8 +39,11 @@ struct Expected {
   std::vector<std::string> items;
   void operator()(const char* key, double v) { add(key, format(v)); }
   void operator()(const char* key, int v) { add(key, std::to_string(v)); }
-  void operator()(const char* key, bool v) { add(key, v ? "true" : "false"); }
-  void operator()(const char* key, const std::string& v) { add(key, "`" + v + "`"); }
+  void operator()(const char* key, bool v) { add(key, v ? "1" : "0"); }  // as scenarios write it
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void operator()(const char* key, E v) {
+    add(key, std::string("`") + io::toText(v) + "`");
+  }
   static std::string format(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);

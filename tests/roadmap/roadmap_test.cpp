@@ -306,12 +306,12 @@ TEST_F(Wall, ABudgetOfZeroSamplesStopsAtOnceAndAnExpiredDeadlineSaysSo) {
   const Roadmap none = buildRoadmap(world, query, s, rng, Termination{});
   EXPECT_EQ(none.samples, 0);
   EXPECT_EQ(none.nodes.size(), 2u);
-  EXPECT_EQ(none.stopped_by, "budget");
+  EXPECT_EQ(none.stopped_by, StopReason::kBudget);
   const auto now = [] { return Termination::Clock::time_point{}; };
   const Termination expired(Termination::Clock::time_point{}, now);
   const Roadmap cut = buildRoadmap(world, query, RoadmapSettings{}, rng, expired);
   EXPECT_EQ(cut.samples, 0);
-  EXPECT_EQ(cut.stopped_by, "deadline");
+  EXPECT_EQ(cut.stopped_by, StopReason::kDeadline);
 }
 
 // The budget: samples_per_m3 per cubic metre of the bounds, between min_samples and max_samples.
@@ -334,14 +334,14 @@ TEST_F(Wall, TheStallRuleStopsEarlyWithAConnectedRoadmap) {
   flying.can_roll = false;  // connected through the air: nothing more to wait for
   Rng rng(3);
   const Roadmap stalled = buildRoadmap(world, flying, s, rng, Termination{});
-  EXPECT_EQ(stalled.stopped_by, "stall");
+  EXPECT_EQ(stalled.stopped_by, StopReason::kStall);
   EXPECT_GE(stalled.samples, s.min_samples);
   EXPECT_LT(stalled.samples, sampleBudget(s, world.bounds()));
   EXPECT_FALSE(pathsOf(stalled, "air").empty());
   s.stall_draws = 0;
   Rng again(3);
   const Roadmap full = buildRoadmap(world, flying, s, again, Termination{});
-  EXPECT_EQ(full.stopped_by, "budget");
+  EXPECT_EQ(full.stopped_by, StopReason::kBudget);
   EXPECT_EQ(full.samples, sampleBudget(s, world.bounds()));
   EXPECT_GE(full.nodes.size(), stalled.nodes.size());  // the air was already covered
 }
@@ -355,7 +355,7 @@ TEST_F(Wall, TheStallRuleWaitsForTheTerrestrialGraphOfARollingRobot) {
   s.samples_per_m3 = 1.0;  // a budget of 4800 draws: the rule, not the budget, stops it
   Rng rng(3);
   const Roadmap r = buildRoadmap(world, query, s, rng, Termination{});
-  EXPECT_EQ(r.stopped_by, "stall");
+  EXPECT_EQ(r.stopped_by, StopReason::kStall);
   EXPECT_GE(r.samples, 4 * s.stall_draws);
   EXPECT_FALSE(pathsOf(r, "joint").empty());
   EXPECT_TRUE(pathsOf(r, "ground").empty());

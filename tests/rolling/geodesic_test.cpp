@@ -127,14 +127,15 @@ TEST(GeodesicField, ProvesAnEnclosedGoal) {
   req.goal = Vec2(3, 3);
   req.tolerance = 0.3;
   req.final_faces = t.takeoffFaces(ts);
-  for (const char* planner : {"sst", "reference"}) {
+  for (const RollingMethod planner : {RollingMethod::kSst, RollingMethod::kReference}) {
     RollingSettings settings;
     settings.planner = planner;
+    const char* name = planner == RollingMethod::kSst ? "sst" : "reference";
     Rng rng(1);
     const RollResult r = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
-    EXPECT_FALSE(r.ok) << planner;
-    EXPECT_EQ(r.reason, "goal enclosed") << planner;
-    EXPECT_EQ(r.reference_expansions, 0) << planner;
+    EXPECT_FALSE(r.ok) << name;
+    EXPECT_EQ(r.reason, "goal enclosed") << name;
+    EXPECT_EQ(r.reference_expansions, 0) << name;
   }
 }
 

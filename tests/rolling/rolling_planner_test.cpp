@@ -122,7 +122,7 @@ TEST(RollingPlanner, EnclosedGoalAndReferenceByName) {
   EXPECT_EQ(r.reason, "goal enclosed");
 
   // The reference search by name: a short open leg, optimal in rolls, and SST within 1.3x of it.
-  settings.planner = "reference";
+  settings.planner = RollingMethod::kReference;
   const RollingPlanner reference(w, t, ts, settings);
   req.goal = Vec2(3.5, 2.5);
   req.final_faces = t.takeoffFaces(ts);
@@ -134,10 +134,6 @@ TEST(RollingPlanner, EnclosedGoalAndReferenceByName) {
   ASSERT_TRUE(s.ok) << s.reason;
   EXPECT_GE(s.rolls, ref.rolls);
   EXPECT_LE(s.rolls, ref.rolls * 1.3 + 2);
-
-  settings.planner = "nonsense";
-  const RollResult bad = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
-  EXPECT_FALSE(bad.ok);
 }
 
 // A wall of posts across the leg with one gap off the straight line: with a stage 1 too short to
@@ -174,7 +170,7 @@ TEST(RollingPlanner, GuideFallbackThroughAGap) {
   ASSERT_TRUE(own.ok) << own.reason;
   expectValidSteps(w, t, own, ts.clearance);
   // ... and with none of the additions, SST's two iterations do not.
-  settings.geodesic_guide = 0;
+  settings.geodesic_guide = false;
   settings.fallback_max_expansions = 0;
   EXPECT_FALSE(RollingPlanner(w, t, ts, settings).plan(straight, rng, Termination()).ok);
   settings.guide_fallback_spacing = 0.0;
@@ -189,7 +185,7 @@ TEST(RollingPlanner, LastResortThroughAGapWithoutGuide) {
   const TensegritySpec ts;
   RollingSettings settings;
   settings.sst_iterations = 2;
-  settings.geodesic_guide = 0;
+  settings.geodesic_guide = false;
   RollRequest req;
   req.start = t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(3, 4), 0.0);
   req.goal = Vec2(9, 4);

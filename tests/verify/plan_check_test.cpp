@@ -32,26 +32,28 @@ void fillCosts(const Scenario& sc, Plan& plan) {
   int landings = 0;
   for (std::size_t i = 0; i < plan.segments.size(); ++i) {
     const auto& s = plan.segments[i];
-    if (s.mode == Mode::kRoll) {
-      for (std::size_t k = 1; k < s.roll.steps.size(); ++k) {
-        c.roll_length_m += (s.roll.steps[k].center - s.roll.steps[k - 1].center).head<2>().norm();
+    if (s.mode() == Mode::kRoll) {
+      for (std::size_t k = 1; k < s.roll().steps.size(); ++k) {
+        c.roll_length_m +=
+            (s.roll().steps[k].center - s.roll().steps[k - 1].center).head<2>().norm();
         ++c.rolls;
       }
-      end = s.roll.steps.back().t + (s.roll.steps.size() > 1 ? sc.robot.tensegrity.roll_s : 0.0);
+      end =
+          s.roll().steps.back().t + (s.roll().steps.size() > 1 ? sc.robot.tensegrity.roll_s : 0.0);
     } else {
-      const double T = verify::flightDuration(s.fly);
+      const double T = verify::flightDuration(s.fly());
       const int n = 200000;
-      Vec3 prev = s.fly.control_points.front();
+      Vec3 prev = s.fly().control_points.front();
       for (int j = 1; j <= n; ++j) {
-        const Vec3 p =
-            verify::evalUniformBspline(s.fly.control_points, 3, s.fly.knot_interval_s, T * j / n);
+        const Vec3 p = verify::evalUniformBspline(s.fly().control_points, 3,
+                                                  s.fly().knot_interval_s, T * j / n);
         c.fly_length_m += (p - prev).norm();
         climb += std::max(0.0, p.z() - prev.z());
         prev = p;
       }
       ++c.flights;
       landings += i + 1 < plan.segments.size();
-      end = s.fly.t0 + T;
+      end = s.fly().t0 + T;
     }
   }
   const auto& e = sc.robot.energy;
@@ -70,7 +72,7 @@ struct Fixture : ::testing::Test {
     p.scenario = sc.name;
     p.robot = testing::robotOf(sc, g);
     Segment s;
-    s.roll = rollEast(g, start(), rolls, 0.0, sc.robot.tensegrity.roll_s);
+    s.roll() = rollEast(g, start(), rolls, 0.0, sc.robot.tensegrity.roll_s);
     p.segments.push_back(s);
     fillCosts(sc, p);
     return p;
@@ -82,12 +84,12 @@ struct Fixture : ::testing::Test {
     const Pose a = start();
     const Pose b = g.restingPose(kGround, 0.0, a.face, to_xy.head<2>(), g.yawOf(a));
     Segment f;
-    f.mode = Mode::kFly;
-    f.fly = hop(a.center, b.center, top_z, dt);
+    f.motion = FlySegment{};
+    f.fly() = hop(a.center, b.center, top_z, dt);
     Segment land;
-    land.roll.on = kGround;
-    land.roll.steps.push_back({verify::flightDuration(f.fly), "landing", b.face, b.center,
-                               testing::canonical(b.rotation)});
+    land.roll().on = kGround;
+    land.roll().steps.push_back({verify::flightDuration(f.fly()), "landing", b.face, b.center,
+                                 testing::canonical(b.rotation)});
     p.segments = {f, land};
     fillCosts(sc, p);
     return p;
@@ -132,14 +134,14 @@ TEST_F(Fixture, ExactRollsVerify) {
 
 TEST_F(Fixture, MovedNodeIsRejected) {
   Plan p = rollingPlan(5);
-  p.segments[0].roll.steps[3].center.x() += 0.01;
+  p.segments[0].roll().steps[3].center.x() += 0.01;
   EXPECT_TRUE(hasRule(check(p), "roll.edge-fixed"));
 }
 
 TEST_F(Fixture, SwappedFaceIsRejected) {
   Plan p = rollingPlan(5);
-  auto& st = p.segments[0].roll.steps[2];
-  st.face = p.segments[0].roll.steps[4].face;
+  auto& st = p.segments[0].roll().steps[2];
+  st.face = p.segments[0].roll().steps[4].face;
   const auto v = check(p);
   EXPECT_FALSE(v.empty());
   EXPECT_TRUE(hasRule(v, "roll.contact") || hasRule(v, "roll.adjacent")) << dump(v);
@@ -149,8 +151,8 @@ TEST_F(Fixture, ObstacleInTheRollIsRejected) {
   Plan p = rollingPlan(8);
   Obstacle post;
   post.type = ShapeType::kCylinder;
-  post.center =
-      Vec3(p.segments[0].roll.steps[4].center.x() + 0.3, p.segments[0].roll.steps[4].center.y(), 0);
+  post.center = Vec3(p.segments[0].roll().steps[4].center.x() + 0.3,
+                     p.segments[0].roll().steps[4].center.y(), 0);
   post.radius = 0.05;
   post.z_min = 0;
   post.z_max = 1;
@@ -165,7 +167,7 @@ TEST_F(Fixture, ObstacleInsideTheBodyIsRejected) {
   Plan p = rollingPlan(8);
   Obstacle pebble;
   pebble.type = ShapeType::kSphere;
-  pebble.center = p.segments[0].roll.steps[4].center;
+  pebble.center = p.segments[0].roll().steps[4].center;
   pebble.radius = 0.05;
   sc.world.obstacles.push_back(pebble);
   const auto v = check(p);
@@ -200,7 +202,7 @@ TEST_F(Fixture, LowHopOverTheBoxCollides) {
 
 TEST_F(Fixture, SamplePushedOffTheCurveIsRejected) {
   Plan p = flyingPlan(1.5, 3.0, Vec3(6, 2, 0));
-  p.segments[0].fly.samples[10].p.x() += 0.5;
+  p.segments[0].fly().samples[10].p.x() += 0.5;
   EXPECT_TRUE(hasRule(check(p), "fly.samples"));
 }
 
@@ -212,7 +214,7 @@ TEST_F(Fixture, TakeoffFromAnOrdinaryFaceIsRejected) {
 
 TEST_F(Fixture, DiagonalTakeoffLeavesTheCorridor) {
   Plan p = flyingPlan(1.5, 3.0, Vec3(6, 2, 0));
-  auto& f = p.segments[0].fly;
+  auto& f = p.segments[0].fly();
   f.control_points[3].x() += 0.5;  // climbs sideways while still near the ground
   f = hop(f.control_points[0], f.control_points.back(), 3.0, 1.5);
   f.control_points[3].x() += 0.5;

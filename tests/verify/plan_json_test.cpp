@@ -17,11 +17,11 @@ Plan samplePlan() {
   p.robot = testing::robotOf(sc, g);
   const Pose a = g.restingPose(kGround, 0.0, sc.start.face, sc.start.position, 0.3);
   Segment r;
-  r.roll = testing::rollEast(g, a, 3, 0.0, 1.0);
+  r.roll() = testing::rollEast(g, a, 3, 0.0, 1.0);
   Segment f;
-  f.mode = Mode::kFly;
-  f.fly = testing::hop(r.roll.steps.back().center, Vec3(8, 3, 0.34), 3.0, 1.0);
-  f.fly.t0 = 3.0;
+  f.motion = FlySegment{};
+  f.fly() = testing::hop(r.roll().steps.back().center, Vec3(8, 3, 0.34), 3.0, 1.0);
+  f.fly().t0 = 3.0;
   p.segments = {r, f};
   p.cost.energy = 12.5;
   p.cost.rolls = 3;
@@ -36,10 +36,10 @@ TEST(PlanJson, RoundTripIsExact) {
   EXPECT_EQ(io::writePlanJson(q).substr(0, text.find("\"guide\"")),
             text.substr(0, text.find("\"guide\"")));
   ASSERT_EQ(q.segments.size(), 2u);
-  EXPECT_EQ(q.segments[0].roll.steps[2].center, p.segments[0].roll.steps[2].center);
-  EXPECT_EQ(q.segments[0].roll.steps[2].rotation.coeffs(),
-            p.segments[0].roll.steps[2].rotation.coeffs());
-  EXPECT_EQ(q.segments[1].fly.control_points, p.segments[1].fly.control_points);
+  EXPECT_EQ(q.segments[0].roll().steps[2].center, p.segments[0].roll().steps[2].center);
+  EXPECT_EQ(q.segments[0].roll().steps[2].rotation.coeffs(),
+            p.segments[0].roll().steps[2].rotation.coeffs());
+  EXPECT_EQ(q.segments[1].fly().control_points, p.segments[1].fly().control_points);
   EXPECT_EQ(q.robot.takeoff_faces, p.robot.takeoff_faces);
 }
 

@@ -39,9 +39,9 @@ TEST(Footprints, LieOnTheirSupportAndMatchTheFaces) {
   int takeoff = 0;
   std::size_t k = 0;
   for (const auto& seg : plan.segments) {
-    if (seg.mode != Mode::kRoll) continue;
-    const double support = seg.roll.on == kGround ? 0.0 : f.world.surface(seg.roll.on)->height;
-    for (const auto& st : seg.roll.steps) {
+    if (seg.mode() != Mode::kRoll) continue;
+    const double support = seg.roll().on == kGround ? 0.0 : f.world.surface(seg.roll().on)->height;
+    for (const auto& st : seg.roll().steps) {
       const Footprint& fp = feet[k++];
       for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(fp.corners[i].z(), support, 1e-5) << "step " << k;
@@ -152,12 +152,12 @@ TEST(DefaultSliceHeight, IsTheFlightsMedianElseOneMetreUp) {
   EXPECT_DOUBLE_EQ(defaultSliceHeight(nullptr, bounds), 1.0);
   Plan plan;
   Segment s;
-  s.mode = Mode::kFly;
+  s.motion = FlySegment{};
   for (double z : {1.0, 4.0, 2.0, 9.0, 3.0})
-    s.fly.samples.push_back({0.0, Vec3(0, 0, z), Vec3::Zero(), Vec3::Zero()});
+    s.fly().samples.push_back({0.0, Vec3(0, 0, z), Vec3::Zero(), Vec3::Zero()});
   plan.segments.push_back(s);
   EXPECT_DOUBLE_EQ(defaultSliceHeight(&plan, bounds), 3.0);
-  plan.segments[0].fly.samples = {{0.0, Vec3(0, 0, 9.0), Vec3::Zero(), Vec3::Zero()}};
+  plan.segments[0].fly().samples = {{0.0, Vec3(0, 0, 9.0), Vec3::Zero(), Vec3::Zero()}};
   EXPECT_DOUBLE_EQ(defaultSliceHeight(&plan, bounds), 5.0);  // clamped into the bounds
 }
 

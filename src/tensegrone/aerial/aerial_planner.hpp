@@ -1,7 +1,7 @@
 #pragma once
-// The aerial leg (paper Sec. 4.1): take-off climb, guided weighted A* over the leg's ESDF,
-// longest-visible- path pruning, B-spline initial solution, L-BFGS optimization, time reallocation,
-// landing descent.
+// The aerial leg (paper Sec. 4.1, docs/aerial.md): take-off climb, then the front end (guided
+// weighted A* over the leg's ESDF, longest-visible-path pruning), the back end (B-spline initial
+// solution, L-BFGS optimization, time reallocation) and the exact flight check; landing descent.
 #include <string>
 #include <vector>
 
@@ -9,6 +9,7 @@
 #include "tensegrone/core/plan.hpp"
 #include "tensegrone/core/scenario.hpp"
 #include "tensegrone/core/settings.hpp"
+#include "tensegrone/core/status.hpp"
 #include "tensegrone/core/termination.hpp"
 
 namespace tensegrone::world {
@@ -32,14 +33,14 @@ struct AerialRobot {
 };
 
 struct AerialResult {
-  bool ok = false;
-  std::string
-      reason;  ///< why not ok, or what was noticed ("end point in an obstacle: truncated ...")
+  /// kExactSolution: the flight ends at `end`; kApproximateSolution: `end` lay in an obstacle and
+  /// the flight ends hovering at the last safe point; kTimeout: `stop` fired first; kNoSolution:
+  /// no safe flight (reason says why).
+  PlannerStatus status = PlannerStatus::kNoSolution;
+  std::string reason;     ///< why no flight, or what was noticed ("end point in an obstacle: ...")
   FlySegment segment;     ///< t0 left 0: the caller sets it
   double length_m = 0.0;  ///< arc length
   double climb_m = 0.0;   ///< sum of rises
-  bool truncated =
-      false;  ///< the end point lay in an obstacle: the flight ends hovering at the last safe point
   double esdf_ms = 0.0, astar_ms = 0.0, prune_ms = 0.0, optimize_ms = 0.0;
   /// The same stages in this thread's CPU time (what a loaded machine's wall clock hides).
   double esdf_cpu_ms = 0.0, astar_cpu_ms = 0.0, prune_cpu_ms = 0.0, optimize_cpu_ms = 0.0;
@@ -51,6 +52,7 @@ struct AerialResult {
   bool used_lazy_field = false;
   std::vector<Vec3> astar_path;  ///< voxel centres of the A* path
   std::vector<Vec3> key_points;  ///< the reduced path (Sec. 4.1.2), climb and descent included
+  bool ok() const { return hasSolution(status); }  ///< with a flight (exact or approximate)
 };
 
 /// Plans one flight leg. The curve starts at rest at `start`, climbs vertically (within 0.01 m of
@@ -58,9 +60,8 @@ struct AerialResult {
 /// and descends vertically onto `end` (or stops at rest at a hover goal). Builds its own ESDF over
 /// the leg's box plus settings.esdf_margin (collision "esdf", up to 2^20 voxels; a larger box
 /// gets a lazy exact field over the same voxels), or none (collision "guided"). The ESDF build, A*
-/// and the optimizer poll `stop`; when it fires the result is not ok and its reason is "time
-/// limit". Every returned trajectory has been checked against the exact shapes; settings.collision
-/// other than esdf|guided throws std::invalid_argument.
+/// and the optimizer poll `stop`; when it fires the status is kTimeout and the reason "time
+/// limit". Every returned trajectory has been checked against the exact shapes.
 AerialResult planFlight(const world::World& world, const AerialRequest& request,
                         const AerialRobot& robot, const AerialSettings& settings,
                         const Termination& stop);

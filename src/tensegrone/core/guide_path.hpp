@@ -5,6 +5,7 @@
 
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/status.hpp"
 
 namespace tensegrone {
 
@@ -49,8 +50,9 @@ struct Roadmap {
   std::vector<GuidePath> guide_paths;  ///< all graphs' paths, cheapest first
   int samples = 0;
   double build_ms = 0.0;
-  double search_ms = 0.0;             ///< guide-path search part of build_ms
-  std::string stopped_by = "budget";  ///< budget | deadline | stop (why sampling ended)
+  double search_ms = 0.0;  ///< guide-path search part of build_ms
+  StopReason stopped_by =
+      StopReason::kBudget;  ///< why sampling ended: budget, stall, deadline, stop
 };
 
 }  // namespace tensegrone

@@ -1,11 +1,14 @@
 #pragma once
-// A plan as plain data (shared/spec/plan.md, tensegrone-plan/1).
+// A plan as plain data (docs/plan.md, tensegrone-plan/1).
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "tensegrone/core/guide_path.hpp"
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/status.hpp"
 
 namespace tensegrone {
 
@@ -38,10 +41,22 @@ struct FlySegment {
   std::vector<FlySample> samples;
 };
 
+/// One part of a plan: a roll or a flight, never both.
 struct Segment {
-  Mode mode = Mode::kRoll;
-  RollSegment roll;  ///< when mode == kRoll
-  FlySegment fly;    ///< when mode == kFly
+  std::variant<RollSegment, FlySegment> motion;
+
+  Segment() = default;                                    ///< an empty roll on the ground
+  Segment(RollSegment roll) : motion(std::move(roll)) {}  // NOLINT: a roll is a segment
+  Segment(FlySegment fly) : motion(std::move(fly)) {}     // NOLINT: a flight is a segment
+
+  Mode mode() const {
+    return std::holds_alternative<FlySegment>(motion) ? Mode::kFly : Mode::kRoll;
+  }
+  /// The roll or the flight; @throws std::bad_variant_access for the other mode.
+  const RollSegment& roll() const { return std::get<RollSegment>(motion); }
+  RollSegment& roll() { return std::get<RollSegment>(motion); }
+  const FlySegment& fly() const { return std::get<FlySegment>(motion); }
+  FlySegment& fly() { return std::get<FlySegment>(motion); }
 };
 
 struct PlanCost {
@@ -74,9 +89,9 @@ struct RobotSummary {
 struct Plan {
   std::string scenario;
   std::string scenario_sha256;
-  std::string status = "solved";
+  PlannerStatus status = PlannerStatus::kExactSolution;  ///< a plan file holds solved plans only
   std::uint64_t seed = 1;
-  std::string stopped_by = "budget";
+  StopReason stopped_by = StopReason::kBudget;  ///< kBudget, or kDeadline if a clock cut a stage
   RobotSummary robot;
   PlanCost cost;
   PlanTiming timing;

@@ -1,18 +1,30 @@
 #pragma once
 // Planner settings with names and documented defaults (docs/scenario.md lists them).
-// Each struct's visit() names its fields, so io reads and writes them without knowing each one.
+// Each struct's visit() names its fields, so io reads and writes them without knowing each one;
+// the settings that choose a method are enums (their scenario texts are io's).
 #include <cstdint>
-#include <string>
 
 namespace tensegrone {
+
+/// How a rolling leg is searched (docs/rolling.md); scenario text `sst` | `reference`.
+enum class RollingMethod {
+  kSst,       ///< the paper's two stages (Alg. 7-10)
+  kReference  ///< exact best-first search over the primitives
+};
+
+/// The aerial back end's collision term (docs/scenario.md); scenario text `esdf` | `guided`.
+enum class CollisionMethod {
+  kEsdf,   ///< eq. 11's ESDF term over the leg's box
+  kGuided  ///< no ESDF: pushes away along the A* path (Fig. 10b)
+};
 
 /// Roadmap (paper Sec. 3, Alg. 1-5).
 struct RoadmapSettings {
   int max_samples = 60000;       ///< N_max: the explicit cap on sampler draws
   double samples_per_m3 = 0.12;  ///< budget: draws per m^3 of the bounds (at most N_max)
   int min_samples = 600;         ///< draws made at least (budget floor; before the stall rule)
-  int stall_draws = 60;  ///< M: stop after M draws without a new guard or joined components
-  double max_time_s = 0.5;          ///< t_max: safety net on top of the sample budget
+  int stall_draws = 60;          ///< M: stop after M draws without a new guard or joined components
+  double max_time_s = 0.5;       ///< t_max: safety net on top of the sample budget
   double visibility_radius = 12.0;  ///< delta: guards farther than this are not seen
   double theta_local = 1.0;         ///< a sample this close to a rollable top is projected onto it
   double uvd_delta_t = 0.1;         ///< UVD: step along the normalized paths
@@ -35,8 +47,7 @@ struct RoadmapSettings {
 
 /// Rolling legs (paper Sec. 4.2, Alg. 7-10).
 struct RollingSettings {
-  std::string planner =
-      "sst";  ///< sst (the paper's two stages) | reference (exact best-first search)
+  RollingMethod planner = RollingMethod::kSst;
   int sst_iterations = 4000;     ///< N of Alg. 9
   int lead_t = 3000;             ///< Alg. 7: iterations guided by the guide path
   double guide_radius = 1.5;     ///< Alg. 7: r
@@ -53,16 +64,16 @@ struct RollingSettings {
   int sst_refine_iterations = 300;  ///< Alg. 9 is anytime: iterations kept after the first solution
   double goal_bias = 0.1;           ///< Alg. 7 addition: share of samples drawn at the goal
   double stage2_random = 0.2;       ///< Alg. 10: share of random (not greedy) control choices
-  double stage2_ellipse_slack = 1.0;  ///< Alg. 10: information ellipse, |F1F2| + 2 (tol + slack)
+  double stage2_ellipse_slack = 1.0;    ///< Alg. 10: information ellipse, |F1F2| + 2 (tol + slack)
   int shortcut_window = 14;             ///< post-pass: rolls per re-planned window (0 = off)
   double shortcut_radius = 0.7;         ///< post-pass: a window ends within this of the old path
   double shortcut_resolution_m = 0.05;  ///< post-pass: the window search's state merging
   double shortcut_resolution_deg = 5.0;
-  int shortcut_max_expansions = 6000;  ///< post-pass: per window search
+  int shortcut_max_expansions = 6000;   ///< post-pass: per window search
   double guide_fallback_spacing = 2.0;  ///< stage-1 fallback: waypoints along the guide (0 = off)
   double guide_fallback_radius = 0.5;   ///< stage-1 fallback: a waypoint is reached within this
   double geodesic_cell = 0.1;           ///< flood-fill grid of the ground, m (0 = no field)
-  int geodesic_guide = 1;               ///< stage 1 without a guide: the geodesic path (0 = straight)
+  bool geodesic_guide = true;  ///< stage 1 without a guide: the geodesic path (else straight)
   int fallback_max_expansions = 60000;  ///< last resort: weighted best-first search (0 = off)
   double fallback_weight = 2.0;         ///< last resort: f = g + weight * h
   double fallback_resolution_m = 0.05;  ///< last resort: state merging
@@ -114,8 +125,7 @@ struct AerialSettings {
   double lambda_c = 10.0;  ///< eq. 11: collision
   double lambda_d = 1.0;   ///< eq. 11: feasibility
   double d_min = 0.3;      ///< eq. 11: wanted ESDF margin beyond the inflated radius
-  std::string collision =
-      "esdf";  ///< esdf | guided (no ESDF: pushes away along the A* path, Fig. 10b)
+  CollisionMethod collision = CollisionMethod::kEsdf;
   int optimizer_iterations = 200;
   int time_reallocations = 8;
   double control_point_spacing =

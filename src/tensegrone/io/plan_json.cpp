@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/files.hpp"
 
 namespace tensegrone::io {
@@ -113,6 +114,18 @@ class Reader {
       return "";
     }
     return j->get<std::string>();
+  }
+  /// One of E's texts (io/enum_text.hpp); `fallback` after a fault.
+  template <class E>
+  E enumerated(const Json& obj, const std::string& key, E fallback) {
+    const Json* j = field(obj, key, "");
+    if (j == nullptr) return fallback;
+    if (const auto e = j->is_string() ? fromText<E>(j->get<std::string>()) : std::nullopt)
+      return *e;
+    std::string all;
+    for (const std::string& t : textsOf<E>()) all += (all.empty() ? "\"" : ", \"") + t + "\"";
+    fault(key, "must be one of " + all);
+    return fallback;
   }
   Eigen::VectorXd numbers(const Json& j, int n, const std::string& path) {
     Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
@@ -277,15 +290,15 @@ std::pair<int, int> lineColumn(const std::string& text, std::size_t offset) {
 std::string writePlanJson(const Plan& plan) {
   Json segments = Json::array();
   for (const auto& s : plan.segments)
-    segments.push_back(s.mode == Mode::kRoll ? rollJson(s.roll) : flyJson(s.fly));
+    segments.push_back(s.mode() == Mode::kRoll ? rollJson(s.roll()) : flyJson(s.fly()));
   Json attempts = Json::array();
   for (const auto& a : plan.attempts) attempts.push_back(a);
   Json j = {{"format", kPlanFormat},
             {"scenario", plan.scenario},
             {"scenario_sha256", plan.scenario_sha256},
-            {"status", plan.status},
+            {"status", toText(plan.status)},
             {"seed", plan.seed},
-            {"stopped_by", plan.stopped_by},
+            {"stopped_by", toText(plan.stopped_by)},
             {"robot", robotJson(plan.robot)},
             {"cost",
              {{"energy", plan.cost.energy},
@@ -329,12 +342,12 @@ Plan parsePlanJson(const std::string& text, const std::string& file_label) {
   }
   plan.scenario = r.text(j, "scenario", "");
   plan.scenario_sha256 = r.text(j, "scenario_sha256", "");
-  plan.status = r.text(j, "status", "");
+  plan.status = r.enumerated(j, "status", plan.status);
   const double seed = r.number(j, "seed", "");
   if (!(seed >= 0 && seed < 1.8e19 && seed == std::floor(seed)))
     r.fault("seed", "must be a whole number >= 0");
   plan.seed = r.faults().empty() ? static_cast<std::uint64_t>(seed) : 0;
-  plan.stopped_by = r.text(j, "stopped_by", "");
+  plan.stopped_by = r.enumerated(j, "stopped_by", plan.stopped_by);
   if (const Json* robot = r.field(j, "robot", "")) readRobot(r, *robot, plan.robot);
   if (const Json* cost = r.field(j, "cost", "")) readCost(r, *cost, plan.cost);
   if (const Json* segs = r.array(j, "segments", "")) {
@@ -344,11 +357,11 @@ Plan parsePlanJson(const std::string& text, const std::string& file_label) {
       Segment seg;
       const std::string mode = r.text(s, "mode", p);
       if (mode == "roll") {
-        seg.mode = Mode::kRoll;
-        readRoll(r, s, p, seg.roll);
+        seg.motion = RollSegment{};
+        readRoll(r, s, p, seg.roll());
       } else if (mode == "fly") {
-        seg.mode = Mode::kFly;
-        readFly(r, s, p, seg.fly);
+        seg.motion = FlySegment{};
+        readFly(r, s, p, seg.fly());
       } else if (!mode.empty()) {
         r.fault(p + ".mode", "must be \"roll\" or \"fly\"");
       }

@@ -1,5 +1,5 @@
 #pragma once
-// The plan file, tensegrone-plan/1 (shared/spec/plan.md; every field in docs/plan.md).
+// The plan file, tensegrone-plan/1 (every field in docs/plan.md).
 #include <string>
 
 #include "tensegrone/core/plan.hpp"

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/files.hpp"
 
 namespace tensegrone::io {
@@ -70,7 +71,7 @@ std::string writeRoadmapJson(const Roadmap& roadmap, const std::string& scenario
                     {"scenario", scenario_name},
                     {"seed", seed},
                     {"samples", roadmap.samples},
-                    {"stopped_by", roadmap.stopped_by},
+                    {"stopped_by", toText(roadmap.stopped_by)},
                     {"timing_ms", {{"build", roadmap.build_ms}, {"search", roadmap.search_ms}}},
                     {"nodes", nodes},
                     {"edges", edges},

@@ -7,7 +7,9 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <type_traits>
 
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/polygon_check.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/sha256.hpp"
@@ -31,15 +33,6 @@ using Kind = YNode::Kind;
 constexpr std::size_t kMaxPolygonVertices = 1000;
 constexpr std::size_t kMaxObstacles = 100000;
 
-/// The allowed values of string settings (others are free text).
-const std::map<std::string, std::vector<std::string>>& settingChoices() {
-  static const std::map<std::string, std::vector<std::string>> choices = {
-      {"planner.rolling.planner", {"sst", "reference"}},
-      {"planner.aerial.collision", {"esdf", "guided"}},
-  };
-  return choices;
-}
-
 /// Reads one settings struct through its visit() (core/settings.hpp): each field is optional and
 /// keeps its default; numbers must be >= 0.
 struct SettingReader {
@@ -56,18 +49,21 @@ struct SettingReader {
   void operator()(const char* key, std::uint64_t& v) {
     if (const YNode* n = f.get(key)) r.unsignedInteger(*n, v);
   }
+  /// A flag: 1 | 0 as scenario files write it, or true | false.
   void operator()(const char* key, bool& v) {
-    if (const YNode* n = f.get(key)) r.boolean(*n, v);
-  }
-  void operator()(const char* key, std::string& v) {
     const YNode* n = f.get(key);
     if (n == nullptr) return;
-    const auto it = settingChoices().find(path + "." + key);
-    if (it != settingChoices().end()) {
-      r.choice(*n, it->second, v);
+    if (n->kind == Kind::kScalar && (n->value == "1" || n->value == "0")) {
+      v = n->value == "1";
     } else {
-      r.text(*n, v);
+      r.boolean(*n, v);
     }
+  }
+  /// A method choice: one of its texts (io/enum_text.hpp).
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void operator()(const char* key, E& v) {
+    std::string text;
+    if (const YNode* n = f.get(key); n && r.choice(*n, textsOf<E>(), text)) v = *fromText<E>(text);
   }
 };
 

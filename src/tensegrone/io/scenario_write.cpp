@@ -1,7 +1,9 @@
 // The scenario writer: every field written out, so that a written file reads back the same
 // Scenario.
 #include <sstream>
+#include <type_traits>
 
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/yaml_reader.hpp"
 
@@ -78,8 +80,11 @@ struct SettingWriter {
   void operator()(const char* key, double v) { add(key, num(v)); }
   void operator()(const char* key, int v) { add(key, std::to_string(v)); }
   void operator()(const char* key, std::uint64_t v) { add(key, std::to_string(v)); }
-  void operator()(const char* key, bool v) { add(key, v ? "true" : "false"); }
-  void operator()(const char* key, const std::string& v) { add(key, quoted(v)); }
+  void operator()(const char* key, bool v) { add(key, v ? "1" : "0"); }  // as files always had
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void operator()(const char* key, E v) {
+    add(key, quoted(toText(v)));
+  }
 };
 
 template <class Settings>

@@ -76,9 +76,7 @@ struct JointPlanner::Impl {
 };
 
 /// One roadmap build: its sample budget scales with the volume of the bounds (RoadmapSettings
-/// samples_per_m3), so a large world is covered without rebuilding (the 2x/4x rebuilds of earlier
-/// sessions never fired on a solvable suite seed, and only delayed the reason of an unsolvable
-/// one).
+/// samples_per_m3), so a large world is covered without rebuilding (docs/roadmap.md).
 Roadmap JointPlanner::roadmapWithGuidePaths(const Pose& start,
                                             const Termination& termination) const {
   const Scenario& sc = impl_->scenario;
@@ -101,7 +99,7 @@ std::string attemptName(std::size_t g, const GuidePath& guide) {
          std::to_string(guide.legs.size()) + " legs)";
 }
 
-bool roadmapTimedOut(const Roadmap& r) { return r.stopped_by == "deadline"; }
+bool roadmapTimedOut(const Roadmap& r) { return r.stopped_by == StopReason::kDeadline; }
 
 /// One number in a printf format, for the attempt and reason lines.
 std::string formatted(const char* format, double v) {
@@ -138,12 +136,12 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
   int further = 0;  // guide paths tried after the first plan
   for (std::size_t g = 0; g < out.roadmap.guide_paths.size(); ++g) {
     const GuidePath& guide = out.roadmap.guide_paths[g];
-    if (out.solved && !worthTrying(guide, out.plan.cost.energy, further, g, attempts)) break;
+    if (out.solved() && !worthTrying(guide, out.plan.cost.energy, further, g, attempts)) break;
     if (termination.expired()) {
       attempts.push_back("time limit reached before guide path " + std::to_string(g));
       break;
     }
-    if (out.solved) ++further;
+    if (out.solved()) ++further;
     Rng rng(sc.planner.seed, 100 + g);
     Attempt attempt = followGuidePath(ctx, guide, start, rng);
     timing.rolling += attempt.rolling_ms;
@@ -153,20 +151,22 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
       continue;
     }
     Plan plan = assemblePlan(ctx, std::move(attempt), guide);
-    const bool better = !out.solved || plan.cost.energy < out.plan.cost.energy;
+    const bool better = !out.solved() || plan.cost.energy < out.plan.cost.energy;
     attempts.push_back(attemptName(g, guide) + ": plan with energy " +
                        energyText(plan.cost.energy) + (better ? ", the best so far" : ""));
     if (better) out.plan = std::move(plan);
-    out.solved = true;
+    out.status = PlannerStatus::kExactSolution;
   }
   timing.total = impl_->world_ms + msSince(t0);
-  if (!out.solved) {
+  if (!out.solved()) {
     out.reason = out.roadmap.guide_paths.empty()
                      ? noGuidePathReason(ctx, out.roadmap)
                      : "no guide path could be followed: " + attempts.back();
     if (termination.reason() != StopReason::kNone) {
+      out.status = PlannerStatus::kTimeout;
       out.reason = stoppedReason(termination, out);
     } else if (roadmapTimedOut(out.roadmap) && out.roadmap.guide_paths.empty()) {
+      out.status = PlannerStatus::kTimeout;
       out.reason = "the roadmap's time budget (planner.roadmap.max_time_s = " +
                    formatted("%g", sc.planner.roadmap.max_time_s) +
                    " s) ran out with no guide path (" + std::to_string(out.roadmap.nodes.size()) +
@@ -179,7 +179,7 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
   // The roadmap's own max_time_s is a wall-clock limit too: a roadmap it cut short depends on the
   // machine's speed, so the plan is not a "budget" (byte-identical) one.
   const bool timed_out = termination.reason() != StopReason::kNone || roadmapTimedOut(out.roadmap);
-  out.plan.stopped_by = timed_out ? "deadline" : "budget";
+  out.plan.stopped_by = timed_out ? StopReason::kDeadline : StopReason::kBudget;
   return out;
 }
 

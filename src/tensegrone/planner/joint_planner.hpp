@@ -11,6 +11,7 @@
 #include "tensegrone/core/plan.hpp"
 #include "tensegrone/core/pose.hpp"
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/status.hpp"
 #include "tensegrone/core/termination.hpp"
 
 namespace tensegrone::world {
@@ -21,10 +22,13 @@ namespace tensegrone::planner {
 
 /// What a planning run gives back: a plan, or the reason there is none.
 struct PlanOutcome {
-  bool solved = false;
+  /// kExactSolution with a plan; kTimeout when the Termination or the roadmap's own
+  /// max_time_s cut the run short before a plan; else kNoSolution.
+  PlannerStatus status = PlannerStatus::kNoSolution;
   std::string reason;  ///< why no plan exists, e.g. "goal enclosed on surface 3"
-  Plan plan;           ///< valid when solved
+  Plan plan;           ///< valid when solved()
   Roadmap roadmap;     ///< the roadmap the run searched (for output and the viewer)
+  bool solved() const { return status == PlannerStatus::kExactSolution; }
 };
 
 class JointPlanner {

@@ -134,16 +134,16 @@ class LegRunner {
 
   /// The trailing roll segment on `surface`, or a new one whose step 0 is the current pose.
   RollSegment* openRollSegment(SurfaceId surface, const std::string& first) {
-    if (a_.segments.empty() || a_.segments.back().mode != Mode::kRoll ||
-        a_.segments.back().roll.on != surface) {
+    if (a_.segments.empty() || a_.segments.back().mode() != Mode::kRoll ||
+        a_.segments.back().roll().on != surface) {
       Segment s;
-      s.mode = Mode::kRoll;
-      s.roll.on = surface;
-      s.roll.steps.push_back(
+      s.motion = RollSegment{};
+      s.roll().on = surface;
+      s.roll().steps.push_back(
           RollStep{t_, first, sorted(pose_.face), pose_.center, canonical(pose_.rotation)});
       a_.segments.push_back(std::move(s));
     }
-    return &a_.segments.back().roll;
+    return &a_.segments.back().roll();
   }
 
   static Quat canonical(Quat q) {
@@ -195,7 +195,7 @@ class LegRunner {
     aerial::AerialResult res =
         aerial::planFlight(ctx_.world, req, robot, sc.planner.aerial, ctx_.termination);
     a_.aerial_ms += msSince(t0);
-    if (!res.ok || res.truncated) {
+    if (res.status != PlannerStatus::kExactSolution) {
       fail("flight from " + surfaceName(pose_.surface) + ": " + res.reason);
       return;
     }
@@ -208,10 +208,10 @@ class LegRunner {
       return;
     }
     Segment s;
-    s.mode = Mode::kFly;
-    s.fly = std::move(res.segment);
-    s.fly.t0 = t_;
-    t_ += (s.fly.control_points.size() - s.fly.degree) * s.fly.knot_interval_s;
+    s.motion = FlySegment{};
+    s.fly() = std::move(res.segment);
+    s.fly().t0 = t_;
+    t_ += (s.fly().control_points.size() - s.fly().degree) * s.fly().knot_interval_s;
     a_.segments.push_back(std::move(s));
     a_.fly_length_m += res.length_m;
     a_.climb_m += res.climb_m;

@@ -317,8 +317,9 @@ Roadmap RoadmapBuilder::finish() const {
   return out;
 }
 
-const char* stoppedBy(StopReason reason) {
-  return reason == StopReason::kStopRequested ? "stop" : "deadline";
+/// A caller's stop stays a stop; any clock's expiry is the deadline.
+StopReason stoppedBy(StopReason reason) {
+  return reason == StopReason::kStopRequested ? StopReason::kStopRequested : StopReason::kDeadline;
 }
 
 /// The stopping rule of visibility PRMs (Simeon et al.): M = stall_draws consecutive draws that
@@ -362,7 +363,7 @@ Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSe
   std::vector<LabeledSample> samples;
   int draws = 0;
   int stalled = 0;  // consecutive draws without progress
-  std::string stopped_by = "budget";
+  StopReason stopped_by = StopReason::kBudget;
   for (; draws < budget; ++draws) {
     if (termination.expired() || t_max.expired()) {
       stopped_by = stoppedBy(termination.expired() ? termination.reason() : t_max.reason());
@@ -372,7 +373,7 @@ Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSe
                              ? stalls(settings, draws, stalled)
                              : stalls(settings, draws, stalled / kTerrestrialWait);
     if (covered && builder.startMeetsGoal()) {
-      stopped_by = "stall";
+      stopped_by = StopReason::kStall;
       break;
     }
     samples.clear();

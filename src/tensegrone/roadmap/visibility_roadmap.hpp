@@ -15,13 +15,13 @@ namespace tensegrone::roadmap {
 /// same-space guard and each other one (Alg. 3): it is kept unless an existing bridge of the same
 /// label between the same two guards is in its deformation class (Alg. 4), in which case the
 /// shorter of the two stays. Edges join each bridge to the guards it connects. Sampling also ends
-/// (stopped_by "stall") once the start and goal are connected, at least settings.min_samples draws
-/// were made and the last settings.stall_draws draws added no guard and joined no components.
-/// Returns nodes (0 start, 1 goal), edges with their links and costs in both directions, the draws
-/// made (samples) and why sampling stopped; no guide paths.
-/// The draws allowed in `bounds`: samples_per_m3 per cubic metre of the bounds (the draws are
-/// uniform in the bounds, so this keeps the density of samples over every feasible space the same
-/// in any world), at least min_samples, at most max_samples (the explicit cap N_max).
+/// (stopped_by StopReason::kStall) once the start and goal are connected, at least
+/// settings.min_samples draws were made and the last settings.stall_draws draws added no guard and
+/// joined no components. Returns nodes (0 start, 1 goal), edges with their links and costs in both
+/// directions, the draws made (samples) and why sampling stopped; no guide paths. The draws allowed
+/// in `bounds`: samples_per_m3 per cubic metre of the bounds (the draws are uniform in the bounds,
+/// so this keeps the density of samples over every feasible space the same in any world), at least
+/// min_samples, at most max_samples (the explicit cap N_max).
 int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds);
 
 /// Whether the stopping rule waits 4 M fruitless draws instead of M while the terrestrial

@@ -172,7 +172,7 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
 
   RollResult r;
   LegFields fields(m.world, m.t, m.spec.clearance, req.surface, m.settings.geodesic_cell, goal);
-  if (m.settings.planner == "reference") {
+  if (m.settings.planner == RollingMethod::kReference) {
     const SearchResult s = referenceSearch(space, m.bound, start, goal, m.settings, termination,
                                            {fields.cover(), 1.0});
     if (!s.ok) {
@@ -185,8 +185,6 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     r.reference_expansions = s.expansions;
     return r;
   }
-  if (m.settings.planner != "sst")
-    return fail("unknown rolling planner \"" + m.settings.planner + "\"", StopReason::kBudget);
 
   // Stage 1 aims at the region around the goal (the goal itself when any face will do).
   RollGoal region = goal;
@@ -198,7 +196,7 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   // city block's dead end starved SST).
   std::vector<Vec2> guide{start.xy};
   for (const Vec3& p : req.guide) guide.push_back(p.head<2>());
-  if (req.guide.empty() && m.settings.geodesic_guide != 0)
+  if (req.guide.empty() && m.settings.geodesic_guide)
     for (const Vec2& p : fields.guide(start.xy, req.start.center.z())) guide.push_back(p);
   guide.push_back(goal.xy);
   const world::Surface* surf = m.world.surface(req.surface);

@@ -42,7 +42,7 @@ struct RolledStep {
 struct RollResult {
   bool ok = false;
   /// Why there is no plan: "goal enclosed", "no takeoff face reachable in the region",
-  /// "time limit", "start pose is not valid", "unknown rolling planner".
+  /// "time limit", "start pose is not valid".
   std::string reason;
   std::vector<RolledStep> steps;  ///< step 0 = start pose
   int rolls = 0;

@@ -102,10 +102,10 @@ class Checker {
         add(i, -1, "order", "nothing may follow a hover");
         break;
       }
-      if (s.mode == Mode::kRoll) {
-        pose = checkRoll(i, s.roll, pose);
+      if (s.mode() == Mode::kRoll) {
+        pose = checkRoll(i, s.roll(), pose);
       } else {
-        at_rest = checkFly(i, s.fly, &pose);
+        at_rest = checkFly(i, s.fly(), &pose);
       }
     }
     checkGoal(pose, at_rest);
@@ -123,8 +123,9 @@ class Checker {
     if (!sc_.sha256.empty() && plan_.scenario_sha256 != sc_.sha256) {
       add(-1, -1, "scenario", "scenario_sha256 does not match the scenario file");
     }
-    if (plan_.status != "solved") add(-1, -1, "status", "status must be \"solved\"");
-    if (plan_.stopped_by != "budget" && plan_.stopped_by != "deadline") {
+    if (plan_.status != PlannerStatus::kExactSolution)
+      add(-1, -1, "status", "status must be \"solved\"");
+    if (plan_.stopped_by != StopReason::kBudget && plan_.stopped_by != StopReason::kDeadline) {
       add(-1, -1, "stopped_by", "must be \"budget\" or \"deadline\"");
     }
     const auto& r = plan_.robot;
@@ -248,7 +249,7 @@ class Checker {
     // Equal up to a yaw: the start fixes the yaw too; after a flight any yaw is allowed.
     Quat rel = st.rotation * prev.rotation.inverse();
     const bool yaw_only = std::abs(rel.x()) < 1e-6 && std::abs(rel.y()) < 1e-6;
-    const bool first = seg == 0 || (seg > 0 && plan_.segments[seg - 1].mode == Mode::kRoll);
+    const bool first = seg == 0 || (seg > 0 && plan_.segments[seg - 1].mode() == Mode::kRoll);
     if (!yaw_only || (first && std::abs(rel.z()) > 1e-6)) {
       add(seg, 0, "continuity", "step 0's rotation is not the current attitude");
     }
@@ -467,12 +468,12 @@ class Checker {
     double landing_h = 0.0;
     Pose landed = *pose;
     if (!hover) {
-      if (last || plan_.segments[seg + 1].mode != Mode::kRoll ||
-          plan_.segments[seg + 1].roll.steps.empty()) {
+      if (last || plan_.segments[seg + 1].mode() != Mode::kRoll ||
+          plan_.segments[seg + 1].roll().steps.empty()) {
         add(seg, -1, "fly.landing",
             "a flight that does not end in a hover goal must be followed by the landing pose");
       } else {
-        const RollSegment& next = plan_.segments[seg + 1].roll;
+        const RollSegment& next = plan_.segments[seg + 1].roll();
         landing = next.on;
         landing_h = surfaceHeight(landing);
         landed = Pose{landing, pose->face, end, next.steps[0].rotation};
@@ -601,12 +602,12 @@ class Checker {
     const auto& g = sc_.goal;
     if (g.on == kAir) {
       const bool ends_in_flight =
-          !plan_.segments.empty() && plan_.segments.back().mode == Mode::kFly;
+          !plan_.segments.empty() && plan_.segments.back().mode() == Mode::kFly;
       if (!ends_in_flight || at_rest) {
         add(-1, -1, "goal", "a hover goal must end the plan in flight");
         return;
       }
-      const FlySegment& f = plan_.segments.back().fly;
+      const FlySegment& f = plan_.segments.back().fly();
       const Vec3 end =
           evalUniformBspline(f.control_points, f.degree, f.knot_interval_s, flightDuration(f));
       if ((end - g.position).norm() > g.tolerance + opt_.tol_m)

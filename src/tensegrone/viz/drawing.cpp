@@ -155,8 +155,8 @@ std::vector<Footprint> footprints(const Plan& plan, const RobotDrawing& robot) {
       plan.robot.takeoff_faces.empty() ? robot.takeoff_faces : plan.robot.takeoff_faces;
   std::vector<Footprint> out;
   for (const auto& seg : plan.segments) {
-    if (seg.mode != Mode::kRoll) continue;
-    for (const auto& st : seg.roll.steps) {
+    if (seg.mode() != Mode::kRoll) continue;
+    for (const auto& st : seg.roll().steps) {
       Footprint f;
       for (int k = 0; k < 3; ++k) {
         const int node = st.face[k];
@@ -176,13 +176,13 @@ std::vector<Footprint> footprints(const Plan& plan, const RobotDrawing& robot) {
 PlanCounts countPlan(const Plan& plan) {
   PlanCounts c;
   for (const auto& seg : plan.segments) {
-    if (seg.mode == Mode::kRoll) {
+    if (seg.mode() == Mode::kRoll) {
       ++c.roll_segments;
-      c.roll_steps += static_cast<int>(seg.roll.steps.size());
+      c.roll_steps += static_cast<int>(seg.roll().steps.size());
     } else {
       ++c.fly_segments;
-      c.flight_samples += static_cast<int>(seg.fly.samples.size());
-      c.control_points += static_cast<int>(seg.fly.control_points.size());
+      c.flight_samples += static_cast<int>(seg.fly().samples.size());
+      c.control_points += static_cast<int>(seg.fly().control_points.size());
     }
   }
   return c;
@@ -213,8 +213,8 @@ double defaultSliceHeight(const Plan* plan, const Aabb& bounds) {
   std::vector<double> zs;
   if (plan != nullptr)
     for (const auto& seg : plan->segments)
-      if (seg.mode == Mode::kFly)
-        for (const auto& x : seg.fly.samples) zs.push_back(x.p.z());
+      if (seg.mode() == Mode::kFly)
+        for (const auto& x : seg.fly().samples) zs.push_back(x.p.z());
   double z = bounds.min.z() + 1.0;
   if (!zs.empty()) {
     std::sort(zs.begin(), zs.end());

@@ -151,15 +151,15 @@ void drawPlan(std::ostream& out, const Canvas& cv, const Plan& plan, const Robot
   }
   out << "</g>\n<g id=\"flight\">\n";
   for (const auto& seg : plan.segments) {
-    if (seg.mode != Mode::kFly) continue;
+    if (seg.mode() != Mode::kFly) continue;
     std::vector<Vec2> path, control;
-    for (const auto& s : seg.fly.samples) path.push_back(s.p.head<2>());
-    for (const auto& q : seg.fly.control_points) control.push_back(q.head<2>());
+    for (const auto& s : seg.fly().samples) path.push_back(s.p.head<2>());
+    for (const auto& q : seg.fly().control_points) control.push_back(q.head<2>());
     out << "<polyline data-kind=\"control-polygon\" points=\"" << cv.points(control)
         << "\" fill=\"none\" stroke=\"#222\" stroke-dasharray=\"4 3\" stroke-width=\"0.8\"/>\n";
     out << "<polyline data-kind=\"flight\" points=\"" << cv.points(path)
         << "\" fill=\"none\" stroke=\"#e4572e\" stroke-width=\"2.5\"/>\n";
-    for (const auto& q : seg.fly.control_points)
+    for (const auto& q : seg.fly().control_points)
       out << circle(cv, q, 2.2, "data-kind=\"control-point\" fill=\"#222\"");
   }
   out << "</g>\n";
