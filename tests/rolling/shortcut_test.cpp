@@ -1,13 +1,15 @@
 // The shortening post-pass and the closed-form look-ahead against independent oracles: the exact
 // reference search's optimum (no valid path can beat it), every roll re-checked by the collision
 // model, and a brute-force look-ahead through the library's trigonometric apply().
-#include "tensegrone/rolling/shortcut.hpp"
+#include "tensegrone/rolling/detail/shortcut.hpp"
+#include "tensegrone/core/random.hpp"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <limits>
 
+#include "rolled_paths.hpp"
 #include "rolling_test_worlds.hpp"
 #include "tensegrone/world/world.hpp"
 
@@ -45,17 +47,7 @@ RolledPath wastefulPath(const RollSpace& space, const SearchResult& optimum) {
 }
 
 void expectValidPath(const RollSpace& space, const RolledPath& p, const RollGoal& goal) {
-  ASSERT_EQ(p.primitives.size() + 1, p.states.size());
-  for (std::size_t i = 1; i < p.states.size(); ++i) {
-    const PlanarState& a = p.states[i - 1];
-    const PlanarState exact = space.library().apply(a, p.states[i].face);
-    EXPECT_LT((exact.xy - p.states[i].xy).norm(), 1e-12) << i;
-    EXPECT_EQ(exact.yaw, p.states[i].yaw) << i;
-    EXPECT_TRUE(space.collision().rollValid(space.pose(a), p.states[i].face)) << i;
-    const Roll* r = space.tensegrity().findRoll(a.face, p.states[i].face);
-    ASSERT_NE(r, nullptr) << i;
-    EXPECT_EQ(p.primitives[i - 1], toString(r->kind)) << i;
-  }
+  testing::expectValidPath(space, p);
   EXPECT_TRUE(goal.reached(p.states.back()));
 }
 
@@ -77,14 +69,14 @@ TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
   std::sort(goal.faces.begin(), goal.faces.end());
   const PlanarState start =
       planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
-  RollingSettings s;
-  const SearchResult optimum = referenceSearch(space, bound, start, goal, s, Termination());
+  const SearchResult optimum = referenceSearch(space, bound, start, goal, {}, Termination());
   ASSERT_TRUE(optimum.ok);
   const int best = static_cast<int>(optimum.states.size()) - 1;
   const RolledPath input = wastefulPath(space, optimum);
   ASSERT_TRUE(goal.reached(input.states.back()));
   ASSERT_GT(input.rolls(), best + 5);  // there is something to gain
 
+  ShortcutOptions s;
   const ShortcutResult r = shortcut(space, bound, input, goal, s, Termination());
   EXPECT_TRUE(r.improved);
   EXPECT_LT(r.path.rolls(), input.rolls());
@@ -94,7 +86,7 @@ TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
   EXPECT_EQ(r.path.states[0].xy, start.xy);
 
   // Off: the input comes back unchanged.
-  s.shortcut_window = 0;
+  s.window = 0;
   const ShortcutResult off = shortcut(space, bound, input, goal, s, Termination());
   EXPECT_FALSE(off.improved);
   EXPECT_EQ(off.path.rolls(), input.rolls());
