@@ -91,9 +91,9 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
   row.wall_ms = watch.ms();
   row.cpu_ms = watch.cpuMs();
   row.t = out.plan.timing;
-  row.solved = out.solved;
+  row.solved = out.solved();
   row.reason = out.reason;
-  if (out.solved) {
+  if (out.solved()) {
     const auto v = verify::verifyPlan(sc, jp.world(), out.plan);
     row.valid = v.empty();
     if (!row.valid) row.reason = "invalid: " + v.front().str();

@@ -2,6 +2,7 @@
 // segments as numpy arrays, its JSON (io's plan format) and tensegrone.verify().
 #include "common.hpp"
 #include "tensegrone/core/bspline.hpp"
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/plan_json.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
@@ -28,7 +29,7 @@ Vec3 stepCentre(const RollStep& s) { return s.center; }
 FaceNodes stepFace(const RollStep& s) { return s.face; }
 
 py::object segmentObject(const Segment& s) {
-  return s.mode == Mode::kRoll ? py::cast(s.roll) : py::cast(s.fly);
+  return s.mode() == Mode::kRoll ? py::cast(s.roll()) : py::cast(s.fly());
 }
 
 py::dict costDict(const PlanCost& c) {
@@ -146,10 +147,12 @@ void bindPlan(py::module_& m) {
       .def_property_readonly("scenario", [](const PlanObject& p) { return p.plan.scenario; })
       .def_property_readonly("scenario_sha256",
                              [](const PlanObject& p) { return p.plan.scenario_sha256; })
-      .def_property_readonly("status", [](const PlanObject& p) { return p.plan.status; })
+      .def_property_readonly(
+          "status", [](const PlanObject& p) { return std::string(io::toText(p.plan.status)); })
       .def_property_readonly("seed", [](const PlanObject& p) { return p.plan.seed; })
       .def_property_readonly(
-          "stopped_by", [](const PlanObject& p) { return p.plan.stopped_by; },
+          "stopped_by",
+          [](const PlanObject& p) { return std::string(io::toText(p.plan.stopped_by)); },
           "budget (reproducible bytes) or deadline")
       .def_property_readonly("cost", [](const PlanObject& p) { return costDict(p.plan.cost); })
       .def_property_readonly(
@@ -210,12 +213,12 @@ void bindPlan(py::module_& m) {
           {
             const planner::JointPlanner jp(s);
             out = jp.plan(limit);
-            if (out.solved && check) violations = verify::verifyPlan(s, jp.world(), out.plan);
+            if (out.solved() && check) violations = verify::verifyPlan(s, jp.world(), out.plan);
           }
           cpu_s = threadCpuSeconds() - c0;  // the planner's teardown (and the check) included
         });
         auto roadmap = std::make_shared<const Roadmap>(std::move(out.roadmap));
-        if (!out.solved) {
+        if (!out.solved()) {
           py::object exc = noPlanError()(out.reason);
           exc.attr("reason") = out.reason;
           exc.attr("roadmap") = roadmap;
