@@ -26,7 +26,7 @@ TEST(JointPlannerWorld, APreparedWorldGivesTheSamePlan) {
     const JointPlanner jp(sc, std::move(world), 12.5);
     EXPECT_EQ(jp.world().obstacles().size(), obstacles) << name;
     const PlanOutcome handed = jp.plan(Termination());
-    ASSERT_TRUE(own.solved && handed.solved) << name << ": " << own.reason << handed.reason;
+    ASSERT_TRUE(own.solved() && handed.solved()) << name << ": " << own.reason << handed.reason;
     EXPECT_EQ(withoutTimings(handed.plan), withoutTimings(own.plan)) << name;
     EXPECT_GE(handed.plan.timing.world, 12.5) << name;  // the caller's figure counts
     EXPECT_LT(handed.plan.timing.world, 12.5 + 1e3) << name;
