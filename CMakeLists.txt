@@ -22,6 +22,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
+include(cmake/mujoco.cmake)  # MuJoCo 2.2.2 (libmujoco-dev) for sim, docs/sim.md
 
 # Determinism (shared/design/architecture.md): no fused multiply-add, no fast-math, no -march=native.
 set(TENSEGRONE_WARNINGS -Wall -Wextra -Wpedantic -Werror)
@@ -49,6 +50,8 @@ tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
 tensegrone_module(verify DEPS core world tensegrity)
 tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 tensegrone_module(viz DEPS core world tensegrity io)
+# The MuJoCo tensegrone that executes plans (docs/sim.md); below the planner, beside verify.
+tensegrone_module(sim DEPS core world tensegrity io PRIVATE_DEPS mujoco::mujoco)
 # Scenario suites of shared/design/targets.md (tensegrone generate): checked with verify's scenario rules.
 tensegrone_module(generate DEPS core world tensegrity verify)
 

@@ -9,5 +9,6 @@ install(EXPORT tensegroneTargets NAMESPACE tensegrone:: DESTINATION ${CMAKE_INST
 configure_package_config_file(cmake/tensegroneConfig.cmake.in
   ${CMAKE_BINARY_DIR}/tensegroneConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tensegrone)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/tensegroneConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES cmake/mujoco.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tensegrone RENAME tensegroneMujoco.cmake)
 install(FILES ${CMAKE_BINARY_DIR}/tensegroneConfig.cmake ${CMAKE_BINARY_DIR}/tensegroneConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tensegrone)
