@@ -182,6 +182,19 @@ SimBody::SimBody(const WorldSpec& world, const Tensegrity& body, const PhysicsSp
     const char* gname = mj_id2name(s.m, mjOBJ_GEOM, g);
     if (gname && gname[0] == 'o') s.geom_obstacle[g] = std::atoi(gname + 1);
   }
+  // The end caps' rolling resistance: damping of each rod's spin about its own axis (MuJoCo
+  // integrates joint damping implicitly). Without it a rod on the ground rolls like a wheel, a mode
+  // no cable damps (cables end on the axis), and the body never comes to rest. Free-joint angular
+  // dofs are in the rod's frame, whose axes are the body frame's: the rod lies along one of them.
+  const double spin = 0.5 * (physics.rod_mass_kg + 2.0 * physics.end_mass_kg) * body.rodLength() *
+                      body.rodLength();  // N m s/rad: (kg m^2) / (1 s)
+  for (int i = 0; i < 6; ++i) {
+    const int dof = s.m->jnt_dofadr[s.m->body_jntadr[s.rod_body[i]]];
+    const Edge& rod = Tensegrity::rods()[i];
+    const Vec3 axis = (body.nodesBody()[rod[1]] - body.nodesBody()[rod[0]]).normalized();
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(axis[k]) > 0.5) s.m->dof_damping[dof + 3 + k] = spin;
+  }
   s.nominal.fill(s.rest.cable_rest_length);
   s.current = s.target = s.nominal;
 }
@@ -193,11 +206,14 @@ void SimBody::place(const Pose& pose) {
   mj_resetData(s.m, s.d);
   const Mat3 r = pose.rotation.toRotationMatrix();
   const Quat q = pose.rotation.normalized();
+  // The rigid pose's nodes are the end caps' centres: resting, they sit one radius above the
+  // support.
+  const Vec3 lifted = pose.center + Vec3(0.0, 0.0, s.physics.rod_radius_m);
   for (int i = 0; i < 6; ++i) {
     const int adr = s.m->jnt_qposadr[s.m->body_jntadr[s.rod_body[i]]];
     const Vec3 c(s.m->body_pos[3 * s.rod_body[i]], s.m->body_pos[3 * s.rod_body[i] + 1],
                  s.m->body_pos[3 * s.rod_body[i] + 2]);
-    const Vec3 p = r * c + pose.center;
+    const Vec3 p = r * c + lifted;
     for (int k = 0; k < 3; ++k) s.d->qpos[adr + k] = p[k];
     s.d->qpos[adr + 3] = q.w();
     s.d->qpos[adr + 4] = q.x();

@@ -42,7 +42,8 @@ class SimBody {
   SimBody(const SimBody&) = delete;
   SimBody& operator=(const SimBody&) = delete;
 
-  /// Puts every rod where the rigid pose has it, at rest, rest lengths nominal.
+  /// Puts every rod where the rigid pose has it, raised by the rod radius (the end caps rest on the
+  /// support), at rest, rest lengths nominal.
   void place(const Pose& pose);
   /// One time step (cables, octocopter, contacts). @throws Unstable.
   void step();
