@@ -7,8 +7,9 @@
 #include <sstream>
 
 #include "tensegrone/core/random.hpp"
+#include "tensegrone/sim/gait.hpp"
+#include "tensegrone/sim/observer.hpp"
 #include "tensegrone/sim/roll.hpp"
-#include "tensegrone/sim/simulator.hpp"
 #include "tensegrone/sim/symmetry.hpp"
 
 namespace tensegrone::sim {
@@ -33,32 +34,32 @@ struct Candidate {
   double fraction = 0.0;  // contraction, a fraction of the cable length
 };
 
-// Near the tipping edge first (docs/sim.md, Gait search): the landing face's cables, then the
-// cables at its free node, then at the edge's nodes; in a seeded order within each group.
+// The two faces' own cables first (contracting an edge of the face down tips the body over the
+// next edge: docs/sim.md, Gait search), then the cables at the landing face's free node, then at
+// the edge's nodes, then the rest; in a seeded order within each group, for each contraction.
 std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng& rng) {
   const FaceNodes from = body.faces()[roll.from], to = body.faces()[roll.to];
-  const int q = third(to, roll.edge), p = third(from, roll.edge);
+  const int q = third(to, roll.edge);
+  const auto onFace = [](const FaceNodes& f, const Edge& c) {
+    const auto has = [&](int n) { return n == f[0] || n == f[1] || n == f[2]; };
+    return has(c[0]) && has(c[1]);
+  };
   std::vector<std::vector<int>> groups(4);
   for (int i = 0; i < kCables; ++i) {
     const Edge& c = Tensegrity::cables()[i];
     const auto has = [&](int n) { return c[0] == n || c[1] == n; };
-    const bool on_to = (has(q) && (has(roll.edge[0]) || has(roll.edge[1])));
-    if (on_to)
+    if (onFace(from, c) || onFace(to, c))
       groups[0].push_back(i);
     else if (has(q))
       groups[1].push_back(i);
     else if (has(roll.edge[0]) || has(roll.edge[1]))
       groups[2].push_back(i);
-    else if (!has(p))
+    else
       groups[3].push_back(i);
   }
   std::vector<Candidate> out;
-  const double fractions[] = {0.3, 0.45, 0.2, 0.6};
-  // Both cables of the landing face together (a closed face has two beside the edge).
-  if (groups[0].size() == 2)
-    for (double f : fractions) out.push_back({groups[0], f});
-  for (double f : fractions)
-    for (auto& g : groups) {
+  for (double f : {0.45, 0.3, 0.6})
+    for (const auto& g : groups) {
       std::vector<int> order = g;
       rng.shuffle(order);
       for (int c : order) out.push_back({{c}, f});
@@ -68,79 +69,105 @@ std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng&
 
 }  // namespace
 
+struct GaitSearch::Impl {
+  const Tensegrity& body;
+  PhysicsSpec physics;
+  GaitSearchSettings settings;
+  WorldSpec flat;
+  world::World world;
+  SimBody sim;
+  BodyObserver obs;
+  std::vector<Symmetry> symmetries;
+  Rng rng;
+
+  Impl(const Tensegrity& b, const PhysicsSpec& p, std::uint64_t seed, const GaitSearchSettings& s)
+      : body(b),
+        physics(p),
+        settings(s),
+        flat(flatWorld()),
+        world(flat),
+        sim(flat, b, p),
+        obs(b, world, p.rod_radius_m, kFaceEpsilon * b.rodLength()),
+        symmetries(bodySymmetries(b)),
+        rng(seed, 0x6a17) {}
+
+  static WorldSpec flatWorld() {
+    WorldSpec w;
+    w.bounds = Aabb{Vec3(-50, -50, 0), Vec3(50, 50, 10)};
+    return w;
+  }
+};
+
+GaitSearch::GaitSearch(const Tensegrity& body, const PhysicsSpec& physics, std::uint64_t seed,
+                       const GaitSearchSettings& settings)
+    : impl_(std::make_unique<Impl>(body, physics, seed, settings)) {}
+GaitSearch::~GaitSearch() = default;
+
+bool GaitSearch::verify(const GaitRoll& cmd) {
+  Impl& s = *impl_;
+  s.sim.place(s.body.restingPose(kGround, 0.0, cmd.from, Vec2::Zero(), 0.0));
+  try {
+    if (!settle(s.sim, s.obs, s.physics, 3.0)) return false;
+    const RollResult r = executeRoll(s.sim, s.obs, s.physics, cmd);
+    return r.landed && r.settled && r.end.face_known && r.end.face == cmd.to;
+  } catch (const Unstable&) {
+    return false;
+  }
+}
+
+GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
+  Impl& s = *impl_;
+  const Roll& roll = s.body.rolls()[index];
+  GaitRoll g;
+  g.from = s.body.faces()[roll.from];
+  g.to = s.body.faces()[roll.to];
+  g.speed_m_per_s = s.physics.motor_speed_m_per_s;
+  g.timeout_s = s.settings.max_roll_s;
+  int tried = 0;
+  const auto attempt = [&](GaitRoll c) {
+    if (tried >= s.settings.max_candidates_per_roll) return false;
+    ++tried;
+    if (!verify(c)) return false;
+    g = c;
+    g.verified = true;
+    return true;
+  };
+  for (const GaitRoll& k : known) {
+    if (!k.verified) continue;
+    for (const Symmetry& sym : s.symmetries) {
+      if (sym.face(k.from) != g.from || sym.face(k.to) != g.to) continue;
+      GaitRoll c = g;
+      for (int cable : k.cables) c.cables.push_back(sym.cable(cable));
+      c.rest_change_m = k.rest_change_m;
+      if (attempt(c)) return g;
+      break;  // one image per known command
+    }
+  }
+  for (const Candidate& cand : candidates(roll, s.body, s.rng)) {
+    GaitRoll c = g;
+    c.cables = cand.cables;
+    c.rest_change_m.assign(cand.cables.size(), -cand.fraction * s.body.cableLength());
+    if (attempt(c)) return g;
+  }
+  const int q = third(g.to, roll.edge);
+  const int c = cableIndex(roll.edge[0], q);
+  g.cables = {c >= 0 ? c : cableIndex(roll.edge[1], q)};
+  g.rest_change_m = {-0.3 * s.body.cableLength()};
+  return g;
+}
+
 GaitTable findGait(const Scenario& scenario, const PhysicsSpec& physics, std::uint64_t seed,
                    const GaitSearchSettings& settings) {
   const Tensegrity body(scenario.robot.tensegrity);
-  WorldSpec flat;
-  flat.bounds = Aabb{Vec3(-50, -50, 0), Vec3(50, 50, 10)};
-  const world::World world(flat);
-  SimBody sim(flat, body, physics);
-  const BodyObserver obs(body, world, physics.rod_radius_m, kFaceEpsilon * body.rodLength());
-  const std::vector<Symmetry> symmetries = bodySymmetries(body);
-  Rng rng(seed, 0x6a17);
-
+  GaitSearch search(body, physics, seed, settings);
   GaitTable table;
   table.seed = seed;
   std::ostringstream set;
   set << "max_candidates_per_roll=" << settings.max_candidates_per_roll
       << " max_roll_s=" << settings.max_roll_s;
   table.search_settings = set.str();
-
-  const auto tryCommand = [&](const Roll& roll, GaitRoll cmd) {
-    sim.place(body.restingPose(kGround, 0.0, body.faces()[roll.from], Vec2::Zero(), 0.0));
-    if (!settle(sim, obs, physics, 3.0)) return false;
-    try {
-      const RollResult r = executeRoll(sim, obs, physics, cmd);
-      return r.landed && r.settled && r.end.face_known && r.end.face == cmd.to;
-    } catch (const Unstable&) {
-      return false;
-    }
-  };
-
-  for (const Roll& roll : body.rolls()) {
-    GaitRoll g;
-    g.from = body.faces()[roll.from];
-    g.to = body.faces()[roll.to];
-    g.speed_m_per_s = physics.motor_speed_m_per_s;
-    g.timeout_s = settings.max_roll_s;
-    bool found = false;
-    int tried = 0;
-    // The images of the commands already found.
-    for (const GaitRoll& known : table.rolls) {
-      if (found || tried >= settings.max_candidates_per_roll) break;
-      if (!known.verified) continue;
-      for (const Symmetry& s : symmetries) {
-        if (s.face(known.from) != g.from || s.face(known.to) != g.to) continue;
-        GaitRoll c = g;
-        for (int k : known.cables) c.cables.push_back(s.cable(k));
-        c.rest_change_m = known.rest_change_m;
-        ++tried;
-        if (tryCommand(roll, c)) {
-          g = c;
-          found = true;
-        }
-        break;
-      }
-    }
-    for (const Candidate& cand : candidates(roll, body, rng)) {
-      if (found || tried >= settings.max_candidates_per_roll) break;
-      GaitRoll c = g;
-      c.cables = cand.cables;
-      c.rest_change_m.assign(cand.cables.size(), -cand.fraction * body.cableLength());
-      ++tried;
-      if (tryCommand(roll, c)) {
-        g = c;
-        found = true;
-      }
-    }
-    g.verified = found;
-    if (!found) {  // keep the landing face's cable as a best guess, marked unverified
-      const int c = cableIndex(roll.edge[0], third(g.to, roll.edge));
-      g.cables = {c >= 0 ? c : cableIndex(roll.edge[1], third(g.to, roll.edge))};
-      g.rest_change_m = {-0.3 * body.cableLength()};
-    }
-    table.rolls.push_back(g);
-  }
+  for (int r = 0; r < static_cast<int>(body.rolls().size()); ++r)
+    table.rolls.push_back(search.search(r, table.rolls));
   return table;
 }
 

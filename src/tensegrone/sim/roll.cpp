@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace tensegrone::sim {
 namespace {
@@ -52,7 +51,6 @@ RollResult executeRoll(SimBody& sim, const BodyObserver& obs, const PhysicsSpec&
       r.landed = true;
       break;
     }
-    if (std::getenv("TG_TIP") && (!m.face_known || m.face != roll.from)) break;
   }
   sim.commandRestLengths(sim.nominalRestLengths());
   // Restoring takes as long as contracting did; then the body comes to rest.
