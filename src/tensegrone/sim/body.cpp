@@ -269,6 +269,9 @@ double SimBody::time() const { return impl_->d->time; }
 long SimBody::steps() const { return impl_->steps; }
 double SimBody::timeStep() const { return impl_->m->opt.timestep; }
 double SimBody::totalMass() const { return mj_getTotalmass(impl_->m); }
+Vec3 SimBody::gravity() const {
+  return Vec3(impl_->m->opt.gravity[0], impl_->m->opt.gravity[1], impl_->m->opt.gravity[2]);
+}
 const RestLengths& SimBody::nominalRestLengths() const { return impl_->nominal; }
 const RestLengths& SimBody::restLengths() const { return impl_->current; }
 std::array<double, kCables> SimBody::tensions() const { return impl_->tension; }
@@ -290,12 +293,41 @@ Quat SimBody::droneRotation() const {
   return Quat(q[0], q[1], q[2], q[3]);
 }
 
+Vec3 SimBody::droneAngularVelocity() const {
+  mjtNum v[6];
+  mj_objectVelocity(impl_->m, impl_->d, mjOBJ_BODY, impl_->drone_body, v, 0);  // rotation first
+  return Vec3(v[0], v[1], v[2]);
+}
+
 void SimBody::setDroneWrench(const Vec3& force, const Vec3& torque) {
   impl_->drone_force = force;
   impl_->drone_torque = torque;
 }
 
-void SimBody::setMerged(bool merged) { impl_->m->eq_active[0] = merged ? 1 : 0; }
+void SimBody::setMerged(bool merged) {
+  Impl& s = *impl_;
+  if (merged && !s.m->eq_active[0]) {
+    // Weld as the two bodies are now (MuJoCo 2.2's weld data: anchor, then body2's pose in
+    // body1's frame, then the torque scale), so merging never jerks the body.
+    const int b1 = s.m->eq_obj1id[0], b2 = s.m->eq_obj2id[0];
+    const Vec3 x1(s.d->xpos[3 * b1], s.d->xpos[3 * b1 + 1], s.d->xpos[3 * b1 + 2]);
+    const Vec3 x2(s.d->xpos[3 * b2], s.d->xpos[3 * b2 + 1], s.d->xpos[3 * b2 + 2]);
+    const Quat q1(s.d->xquat[4 * b1], s.d->xquat[4 * b1 + 1], s.d->xquat[4 * b1 + 2],
+                  s.d->xquat[4 * b1 + 3]);
+    const Quat q2(s.d->xquat[4 * b2], s.d->xquat[4 * b2 + 1], s.d->xquat[4 * b2 + 2],
+                  s.d->xquat[4 * b2 + 3]);
+    const Vec3 rel = q1.conjugate() * (x2 - x1);
+    const Quat qr = (q1.conjugate() * q2).normalized();
+    mjtNum* data = s.m->eq_data;
+    for (int k = 0; k < 3; ++k) data[k] = 0.0;
+    for (int k = 0; k < 3; ++k) data[3 + k] = rel[k];
+    data[6] = qr.w();
+    data[7] = qr.x();
+    data[8] = qr.y();
+    data[9] = qr.z();
+  }
+  s.m->eq_active[0] = merged ? 1 : 0;
+}
 
 std::vector<RodContact> SimBody::obstacleContacts() const {
   const Impl& s = *impl_;

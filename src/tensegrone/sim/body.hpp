@@ -53,6 +53,8 @@ class SimBody {
   long steps() const;
   double timeStep() const;
   double totalMass() const;
+  /// m/s^2, world frame (tilted with the ground).
+  Vec3 gravity() const;
 
   /// The rest lengths that hold the scenario's shape (docs/sim.md, Rest shape).
   const RestLengths& nominalRestLengths() const;
@@ -67,6 +69,8 @@ class SimBody {
   /// frame).
   Vec3 dronePosition() const;
   Quat droneRotation() const;
+  /// Its gyro: angular velocity, world frame.
+  Vec3 droneAngularVelocity() const;
   void setDroneWrench(const Vec3& force, const Vec3& torque);
   /// Merged (flight): welded to both rods of its pair; separated (rolling): on one rod only.
   void setMerged(bool merged);
