@@ -24,7 +24,7 @@ find_package(CLI11 REQUIRED)
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
 include(cmake/mujoco.cmake)  # MuJoCo 2.2.2 (libmujoco-dev) for sim, docs/sim.md
 
-# Determinism (shared/design/architecture.md): no fused multiply-add, no fast-math, no -march=native.
+# Determinism (docs/architecture.md): no fused multiply-add, no fast-math, no -march=native.
 set(TENSEGRONE_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 add_compile_options(-ffp-contract=off)
 if(TENSEGRONE_SANITIZE)
@@ -39,7 +39,8 @@ endif()
 
 include(cmake/modules.cmake)
 
-# The pipeline, module by module; each may use only the modules to its left (architecture.md).
+# The pipeline, module by module; each may use only the modules to its left (docs/architecture.md;
+# scripts/module-graph.sh --check holds the #include lines to the same walls).
 tensegrone_module(core PUBLIC_DEPS Eigen3::Eigen)
 tensegrone_module(world DEPS core)
 tensegrone_module(tensegrity DEPS core)
@@ -52,7 +53,7 @@ tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_
 tensegrone_module(viz DEPS core world tensegrity io)
 # The MuJoCo tensegrone that executes plans (docs/sim.md); below the planner, beside verify.
 tensegrone_module(sim DEPS core world tensegrity io PRIVATE_DEPS mujoco::mujoco)
-# Scenario suites of shared/design/targets.md (tensegrone generate): checked with verify's scenario rules.
+# Scenario suites of docs/suites.md (tensegrone generate): checked with verify's scenario rules.
 tensegrone_module(generate DEPS core world tensegrity verify)
 
 add_library(tensegrone INTERFACE)
