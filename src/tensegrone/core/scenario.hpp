@@ -46,7 +46,7 @@ struct TensegritySpec {
   std::optional<Vec3> thrust_axis;  ///< with max_takeoff_tilt_deg, instead of takeoff_faces
   double max_takeoff_tilt_deg = 0.0;
   std::string primitives = "geometric";  ///< or a calibration file path, relative to the scenario
-  std::string primitives_sha256;          ///< of that file's bytes when read (plan.md names it)
+  std::string primitives_sha256;         ///< of that file's bytes when read (plan.md names it)
   double roll_s = 1.0;
   double clearance = 0.05;
 };
@@ -67,10 +67,15 @@ struct EnergyModel {
   double landing = 5.0;
 };
 
+/// robot.physics as the file gives it (docs/scenario.md): key -> value (three for
+/// drone_inertia_kgm2); a key not given takes physicsDefaults(rod_length) (io::applyPhysics).
+using PhysicsKeys = std::map<std::string, std::vector<double>>;
+
 struct RobotSpec {
   TensegritySpec tensegrity;
   AerialLimits aerial;
   EnergyModel energy;
+  PhysicsKeys physics;  ///< for simulation only: planning never reads it
   bool can_roll = true;
   bool can_fly = true;
 };

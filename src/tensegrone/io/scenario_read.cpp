@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "tensegrone/io/physics_read.hpp"
 #include "tensegrone/io/polygon_check.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/sha256.hpp"
@@ -269,6 +270,7 @@ class ScenarioReader {
     if (const YNode* a = f.get("aerial")) readAerial(*a);
     if (const YNode* e = f.get("energy")) readEnergy(*e);
     if (const YNode* m = f.get("modes")) readModes(*m);
+    if (const YNode* p = f.get("physics")) readPhysicsBlock(r_, *p, s_.robot.physics);
     f.finish();
   }
   void readTensegrity(const YNode& n) {
@@ -559,9 +561,9 @@ Scenario parseScenario(const std::string& text, const std::string& file_label,
   auto s = std::make_unique<Scenario>();
   s->source.file = file_label;
   s->base_dir = base_dir;
-  s->sha256 = sha256Hex(text);
   std::vector<Fault> faults;
   const YNode root = parseYamlTree(text, file_label, faults, s->source);
+  s->sha256 = scenarioSha256(text, root);
   if (faults.empty() || root.kind != Kind::kNull) {
     YamlReader r(file_label, faults);
     ScenarioReader reader(r, *s, base_dir);

@@ -2,6 +2,7 @@
 // Scenario.
 #include <sstream>
 
+#include "tensegrone/io/physics_read.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/yaml_reader.hpp"
 
@@ -124,6 +125,7 @@ void writeRobot(std::ostream& o, const RobotSpec& r) {
   std::string modes = r.can_roll ? "roll" : "";
   if (r.can_fly) modes += modes.empty() ? "fly" : ", fly";
   o << "  modes: [" << modes << "]\n";
+  if (!r.physics.empty()) o << "  physics:\n" << writePhysicsBlock(r.physics, "    ");
 }
 
 void writeStartGoal(std::ostream& o, const StartSpec& s, const GoalSpec& g) {

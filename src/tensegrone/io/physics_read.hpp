@@ -1,0 +1,41 @@
+#pragma once
+// The scenario's `robot.physics` block (docs/scenario.md): the simulator's parameters, one key per
+// PhysicsSpec field with its unit in the name. Planning never reads it, so the scenario's hash
+// leaves it out (scenarioSha256): a plan stays verifiable after a physics edit.
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/physics.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/io/yaml_reader.hpp"
+#include "tensegrone/io/yaml_tree.hpp"
+
+namespace tensegrone::io {
+
+struct PhysicsKey {
+  const char* name;
+  int count;      ///< values: 1, or 3 for a vector
+  double lo, hi;  ///< the accepted range
+  bool lo_open;   ///< lo itself refused (a positive quantity)
+  double* (*at)(PhysicsSpec& p, int i);
+};
+
+/// Every key of the block, in the documented order.
+const std::vector<PhysicsKey>& physicsKeys();
+
+/// Reads the block into `out` (strictly: unknown key, wrong type or a value out of range is a
+/// fault at its mark).
+void readPhysicsBlock(YamlReader& r, const YNode& n, PhysicsKeys& out);
+
+/// `base` (physicsDefaults(rod_length)) with the keys the file gives.
+PhysicsSpec applyPhysics(PhysicsSpec base, const PhysicsKeys& given);
+
+/// The block as YAML lines indented by `indent` ("" when nothing is given).
+std::string writePhysicsBlock(const PhysicsKeys& given, const std::string& indent);
+
+/// The scenario file's hash: SHA-256 of its bytes with the lines of a block-style
+/// `robot.physics` entry removed (its key line and every later line indented deeper, with the
+/// blank and comment lines between them). A file without the block hashes as its plain bytes.
+std::string scenarioSha256(const std::string& text, const YNode& root);
+
+}  // namespace tensegrone::io
