@@ -49,6 +49,7 @@ tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
 tensegrone_module(verify DEPS core world tensegrity)
 tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 tensegrone_module(viz DEPS core world tensegrity io)
+tensegrone_module(sim DEPS core world tensegrity io)
 # Scenario suites of shared/design/targets.md (tensegrone generate): checked with verify's scenario rules.
 tensegrone_module(generate DEPS core world tensegrity verify)
 

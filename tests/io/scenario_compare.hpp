@@ -35,6 +35,10 @@ inline std::string fieldDump(Scenario s) {
   const EnergyModel& e = s.robot.energy;
   o << "\nenergy " << e.roll_per_m << " " << e.fly_per_m << " " << e.climb_per_m << " " << e.takeoff
     << " " << e.landing << "\nmodes " << s.robot.can_roll << s.robot.can_fly;
+  for (const auto& [key, values] : s.robot.physics) {
+    o << "\nphysics " << key;
+    for (double v : values) o << " " << v;
+  }
   o << "\nstart " << s.start.position.transpose() << " on " << s.start.on << " face "
     << s.start.face[0] << "," << s.start.face[1] << "," << s.start.face[2] << " yaw "
     << s.start.yaw_deg;

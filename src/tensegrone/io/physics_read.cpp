@@ -114,7 +114,9 @@ const YNode* physicsKeyNode(const YNode& root) {
 // Column (1-based) of a line's first character that is not a space; 0 for a blank or comment line.
 int indentOf(const std::string& line) {
   const auto first = line.find_first_not_of(' ');
-  if (first == std::string::npos || line[first] == '#' || line[first] == '\r') return 0;
+  if (first == std::string::npos || line[first] == '#' || line[first] == '\r' || line[first] == '\n') {
+    return 0;
+  }
   return static_cast<int>(first) + 1;
 }
 
