@@ -1,5 +1,6 @@
 #include "tensegrone/io/json_tree.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -244,7 +245,11 @@ void JsonReader::fault(const JNode& n, const std::string& message) {
 }
 
 void JsonReader::throwIfFaults() {
-  if (!faults_.empty()) throw InputError(std::move(faults_));
+  if (faults_.empty()) return;
+  std::stable_sort(faults_.begin(), faults_.end(), [](const Fault& a, const Fault& b) {
+    return std::make_pair(a.line, a.column) < std::make_pair(b.line, b.column);
+  });
+  throw InputError(std::move(faults_));
 }
 
 bool JsonReader::number(const JNode& n, double& out) {
