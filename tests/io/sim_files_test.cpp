@@ -104,7 +104,7 @@ TEST(GaitFile, StrictFaultsNameLineColumnAndField) {
       << what;
 }
 
-TEST(GaitFile, RefusesARollGivenTwiceAndFacesOffTheHull) {
+TEST(GaitFile, RefusesARollGivenTwiceAndRepeatedNodes) {
   GaitTable g = sampleGait();
   g.rolls[1] = g.rolls[0];
   g.rolls[1].from = {8, 4, 0};  // the same face, in another order
@@ -113,10 +113,10 @@ TEST(GaitFile, RefusesARollGivenTwiceAndFacesOffTheHull) {
             }).find("rolls[1]: the roll from this face to that one is given twice"),
             std::string::npos);
   g = sampleGait();
-  g.rolls[0].from = {0, 1, 2};
+  g.rolls[0].from = {0, 2, 2};
   EXPECT_NE(faultsOf([&] {
               parseGaitJson(writeGaitJson(g), "g.json");
-            }).find("rolls[0].from: is not a face of the robot's hull"),
+            }).find("rolls[0].from: must name three different nodes"),
             std::string::npos);
 }
 

@@ -234,5 +234,22 @@ TEST(Campaign, RefusesBadCounts) {
   EXPECT_THROW(runCampaign({}, twoStepPlan(), {}, nominal(), cs, fakeRunPlan), InputError);
 }
 
+TEST(Campaign, GaitFacesMustBeAdjacentHullFaces) {
+  Scenario sc;
+  GaitTable g;
+  g.rolls.push_back({{0, 4, 8}, {0, 4, 10}, {3}, {-0.1}, 0.05, 5.0, true});
+  EXPECT_NO_THROW(checkGait(g, sc, "g.json"));
+  g.rolls.push_back({{0, 1, 2}, {0, 4, 10}, {3}, {-0.1}, 0.05, 5.0, true});
+  g.rolls.push_back({{0, 4, 8}, {7, 9, 11}, {3}, {-0.1}, 0.05, 5.0, true});
+  try {
+    checkGait(g, sc, "g.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "g.json: rolls[1].from: is not a face of the robot's hull\n"
+              "g.json: rolls[2]: from and to are not adjacent faces");
+  }
+}
+
 }  // namespace
 }  // namespace tensegrone::sim

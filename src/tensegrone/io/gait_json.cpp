@@ -7,7 +7,6 @@
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/json_tree.hpp"
 #include "tensegrone/io/physics_read.hpp"
-#include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/sha256.hpp"
 
 namespace tensegrone::io {
@@ -26,15 +25,29 @@ bool isSha256(const std::string& s) {
          });
 }
 
+FaceNodes sorted(FaceNodes f) {
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+// Three distinct node numbers; whether they make a face of the hull is the body's question
+// (sim::checkGait).
+bool readFace(JsonReader& r, const JNode& n, FaceNodes& out) {
+  if (!r.face(n, out)) return false;
+  const FaceNodes s = sorted(out);
+  if (s[0] == s[1] || s[1] == s[2]) {
+    r.fault(n, "must name three different nodes");
+    return false;
+  }
+  return true;
+}
+
 void readRoll(JsonReader& r, const JNode& n, GaitRoll& roll) {
   JFields f(r, n);
   if (!f.ok()) return;
-  if (const JNode* v = f.require("from"); v && r.face(*v, roll.from) && !isHullFace(roll.from)) {
-    r.fault(*v, "is not a face of the robot's hull");
-  }
-  if (const JNode* v = f.require("to"); v && r.face(*v, roll.to)) {
-    if (!isHullFace(roll.to)) r.fault(*v, "is not a face of the robot's hull");
-    if (canonicalFace(roll.to) == canonicalFace(roll.from)) r.fault(*v, "must differ from from");
+  if (const JNode* v = f.require("from")) readFace(r, *v, roll.from);
+  if (const JNode* v = f.require("to"); v && readFace(r, *v, roll.to)) {
+    if (sorted(roll.to) == sorted(roll.from)) r.fault(*v, "must differ from from");
   }
   const JNode* cables = f.require("cables");
   if (cables && r.array(*cables, 1, kCables)) {
@@ -111,7 +124,7 @@ GaitTable parseGaitJson(const std::string& text, const std::string& file_label) 
       const std::size_t before = r.faults().size();
       readRoll(r, item, roll);
       if (r.faults().size() == before &&
-          !seen.insert({canonicalFace(roll.from), canonicalFace(roll.to)}).second) {
+          !seen.insert({sorted(roll.from), sorted(roll.to)}).second) {
         r.fault(item, "the roll from this face to that one is given twice");
       }
       g.rolls.push_back(std::move(roll));

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
 
 namespace tensegrone::sim {
 namespace {
@@ -19,6 +20,21 @@ double wrapDeg(double d) {
 }
 
 }  // namespace
+
+void checkGait(const GaitTable& gait, const Scenario& scenario, const std::string& file) {
+  const Tensegrity body(scenario.robot.tensegrity);
+  std::vector<Fault> faults;
+  for (std::size_t i = 0; i < gait.rolls.size(); ++i) {
+    const std::string p = "rolls[" + std::to_string(i) + "]";
+    const int from = body.faceIndex(gait.rolls[i].from), to = body.faceIndex(gait.rolls[i].to);
+    if (from < 0) faults.push_back({file, 0, 0, p + ".from", "is not a face of the robot's hull"});
+    if (to < 0) faults.push_back({file, 0, 0, p + ".to", "is not a face of the robot's hull"});
+    if (from >= 0 && to >= 0 && body.findRoll(from, to) == nullptr) {
+      faults.push_back({file, 0, 0, p, "from and to are not adjacent faces"});
+    }
+  }
+  if (!faults.empty()) throw InputError(std::move(faults));
+}
 
 Quantiles quantiles(std::vector<double> v) {
   if (v.empty()) return {};

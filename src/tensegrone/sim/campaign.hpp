@@ -31,6 +31,10 @@ Trace runCampaign(const Scenario& scenario, const Plan& plan, const GaitTable& g
                   const PhysicsSpec& nominal, const CampaignSettings& settings,
                   const RunPlanFn& run);
 
+/// The table's meaning for this robot: every roll's faces are faces of the hull and adjacent.
+/// @throws InputError naming `file` and rolls[i] of each fault.
+void checkGait(const GaitTable& gait, const Scenario& scenario, const std::string& file);
+
 /// Median and 95th percentile, linearly interpolated between order statistics (0 for none).
 Quantiles quantiles(std::vector<double> values);
 
