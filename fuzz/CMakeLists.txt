@@ -1,8 +1,8 @@
-# libFuzzer targets (clang): the scenario reader and the plan reader used by verify.
+# libFuzzer targets (clang): the scenario reader, the plan reader used by verify, the gait and trace readers.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TENSEGRONE_FUZZ needs clang (CXX=clang++)")
 endif()
-foreach(name scenario_reader plan_reader)
+foreach(name scenario_reader plan_reader sim_readers)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_compile_options(fuzz_${name} PRIVATE ${TENSEGRONE_WARNINGS} -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

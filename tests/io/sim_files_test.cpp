@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/io/files.hpp"
 #include "tensegrone/io/gait_json.hpp"
 #include "tensegrone/io/json_tree.hpp"
 #include "tensegrone/io/trace_json.hpp"
@@ -204,6 +205,25 @@ TEST(TraceFile, StrictFaultsNameLineColumnAndField) {
               parseTraceJson("{\"format\": \"tensegrone-plan/1\"}", "p.json");
             }).find("p.json:1:2: format: must be \"tensegrone-trace/1\""),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace tensegrone::io
+
+namespace tensegrone::io {
+namespace {
+
+// The sample files (the fuzzer's seeds) were written by another JSON writer (Python's json module,
+// indent 1): reading and writing them back gives their very bytes.
+TEST(SimFiles, SampleFilesReadAndWriteBackIdentically) {
+  const std::string dir = std::string(TENSEGRONE_SOURCE_DIR) + "/tests/data/sim/";
+  const std::string gait = readFile(dir + "gait_small.json");
+  EXPECT_EQ(writeGaitJson(parseGaitJson(gait, "gait_small.json")), gait);
+  const std::string trace = readFile(dir + "trace_small.json");
+  const Trace t = parseTraceJson(trace, "trace_small.json");
+  EXPECT_EQ(writeTraceJson(t), trace);
+  EXPECT_FALSE(t.runs[0].rolls[1].measured.face_known);
+  EXPECT_EQ(t.runs[0].verdict, Verdict::kOffTolerance);
 }
 
 }  // namespace
