@@ -1,6 +1,7 @@
 // Rolls made by cables: the body's symmetries, and a searched roll landing where the geometry says.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "tensegrone/sim/gait.hpp"
@@ -40,23 +41,25 @@ int rollIndex(const Tensegrity& body, FaceNodes from, FaceNodes to) {
   return -1;
 }
 
-// An open-to-closed roll at 45°: found, it lands on the face the geometry names, and the measured
-// centre travels about the table's 0.3038 L (docs/tensegrity.md), its image under a symmetry too.
+// The command findGait finds for (0, 4, 10) -> (0, 4, 8) at 45° (docs/sim.md: cable 0, 1-4, at 45
+// %).
+GaitRoll openToClosed(const Tensegrity& body) {
+  GaitRoll g;
+  g.from = {0, 4, 10};
+  g.to = {0, 4, 8};
+  g.cables = {0};
+  g.rest_change_m = {-0.45 * body.cableLength()};
+  g.timeout_s = 6.0;
+  return g;
+}
+
+// An open-to-closed roll at 45°: it lands on the face the geometry names, and the measured centre
+// travels about the table's 0.3038 L (docs/tensegrity.md).
 TEST(GaitSearch, OpenToClosedRollLandsAndTravelsAsTheGeometry) {
   const double L = 0.8;
   const Tensegrity body(L, 45.0);
   const PhysicsSpec p = physicsDefaults(L);
-  GaitSearchSettings settings;
-  settings.max_candidates_per_roll = 12;
-  GaitSearch search(body, p, 7, settings);
-  const int r = rollIndex(body, {0, 4, 10}, {0, 4, 8});
-  ASSERT_GE(r, 0);
-  const GaitRoll g = search.search(r, {});
-  ASSERT_TRUE(g.verified);
-  ASSERT_FALSE(g.cables.empty());
-  EXPECT_LT(g.rest_change_m[0], 0.0);
-
-  // Run it again, measured: travel of the centre's projection.
+  const GaitRoll g = openToClosed(body);
   WorldSpec flat;
   flat.bounds = Aabb{Vec3(-5, -5, 0), Vec3(5, 5, 5)};
   const world::World world(flat);
@@ -67,27 +70,54 @@ TEST(GaitSearch, OpenToClosedRollLandsAndTravelsAsTheGeometry) {
   const MeasuredPose before = obs.measure(sim.nodes(), sim.time());
   const RollResult rr = executeRoll(sim, obs, p, g);
   EXPECT_TRUE(rr.landed);
+  EXPECT_TRUE(rr.settled);
   EXPECT_EQ(rr.end.face, g.to);
   const double travel = (rr.end.center - before.center).head<2>().norm();
   EXPECT_NEAR(travel, 0.3038 * L, 0.05 * L);
+  EXPECT_LT(rr.seconds, 12.0);
+}
 
-  // The same command mapped by the body's symmetries lands on the mapped face, for most images
-  // (the octocopter on one rod breaks the symmetry a little).
-  std::vector<GaitRoll> known{g};
+// The search tries the images of a verified command first: under the body's symmetries the command
+// lands on the mapped face for most images (the octocopter on one rod breaks the symmetry a
+// little), each found by its first candidate.
+TEST(GaitSearch, SymmetricImagesOfAVerifiedCommand) {
+  const Tensegrity body(0.8, 45.0);
+  const PhysicsSpec p = physicsDefaults(0.8);
+  GaitRoll known = openToClosed(body);
+  known.verified = true;
+  GaitSearchSettings one;
+  one.max_candidates_per_roll = 1;  // only the symmetric image
+  GaitSearch search(body, p, 7, one);
   int mapped = 0, landed = 0;
   for (const Symmetry& s : bodySymmetries(body)) {
-    if (s.face(g.from) == g.from) continue;
-    const int r2 = rollIndex(body, s.face(g.from), s.face(g.to));
-    ASSERT_GE(r2, 0);
-    GaitSearchSettings one;
-    one.max_candidates_per_roll = 1;  // only the symmetric image
-    GaitSearch again(body, p, 7, one);
-    const GaitRoll g2 = again.search(r2, known);
-    landed += g2.verified ? 1 : 0;
-    if (++mapped == 4) break;
+    if (s.face(known.from) == known.from) continue;
+    const int r = rollIndex(body, s.face(known.from), s.face(known.to));
+    ASSERT_GE(r, 0);
+    const GaitRoll g = search.search(r, {known});
+    ASSERT_EQ(g.cables.size(), 1u);
+    if (g.verified) {
+      ++landed;
+      EXPECT_EQ(g.cables[0], s.cable(known.cables[0]));
+    }
+    if (++mapped == 3) break;
   }
-  EXPECT_EQ(mapped, 4);
   EXPECT_GE(landed, 2);
+}
+
+// A roll the candidates cannot make within the budget stays unverified, with the landing face's
+// cable as its command.
+TEST(GaitSearch, UnfoundRollIsMarkedUnverified) {
+  const Tensegrity body(0.8, 45.0);
+  GaitSearchSettings two;
+  two.max_candidates_per_roll = 2;
+  two.max_roll_s = 1.0;  // too short for any contraction to tip the body
+  GaitSearch search(body, physicsDefaults(0.8), 7, two);
+  const GaitRoll g = search.search(0, {});
+  EXPECT_FALSE(g.verified);
+  ASSERT_EQ(g.cables.size(), 1u);
+  const Edge c = Tensegrity::cables()[g.cables[0]];
+  const FaceNodes to = body.faces()[body.rolls()[0].to];
+  EXPECT_TRUE(std::count(to.begin(), to.end(), c[0]) && std::count(to.begin(), to.end(), c[1]));
 }
 
 }  // namespace

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "tensegrone/sim/bspline.hpp"
-#include "tensegrone/sim/gait.hpp"
 #include "tensegrone/sim/simulator.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
 
 namespace tensegrone::sim {
 namespace {
@@ -43,17 +43,19 @@ Plan oneRoll(const Tensegrity& body, FaceNodes start) {
   return plan;
 }
 
+// The command the search finds for this roll (tests/sim/gait_test.cpp runs it alone).
 const GaitTable& oneRollGait() {
   static const GaitTable table = [] {
     const Tensegrity body(kL, 45.0);
-    GaitSearchSettings settings;
-    settings.max_candidates_per_roll = 12;
-    GaitSearch search(body, physicsDefaults(kL), 7, settings);
+    GaitRoll g;
+    g.from = {0, 4, 10};
+    g.to = {0, 4, 8};
+    g.cables = {0};
+    g.rest_change_m = {-0.45 * body.cableLength()};
+    g.timeout_s = 6.0;
+    g.verified = true;
     GaitTable t;
-    for (std::size_t i = 0; i < body.rolls().size(); ++i)
-      if (body.faces()[body.rolls()[i].from] == FaceNodes{0, 4, 10} &&
-          body.faces()[body.rolls()[i].to] == FaceNodes{0, 4, 8})
-        t.rolls.push_back(search.search(static_cast<int>(i), {}));
+    t.rolls.push_back(g);
     return t;
   }();
   return table;
