@@ -276,6 +276,7 @@ const RestLengths& SimBody::nominalRestLengths() const { return impl_->nominal; 
 const RestLengths& SimBody::restLengths() const { return impl_->current; }
 std::array<double, kCables> SimBody::tensions() const { return impl_->tension; }
 const std::string& SimBody::xml() const { return impl_->xml; }
+double SimBody::actuatorDelay() const { return impl_->delay; }
 
 void SimBody::commandRestLengths(const RestLengths& target) {
   RestLengths t = target;

@@ -62,6 +62,8 @@ class SimBody {
   const RestLengths& restLengths() const;
   /// New targets; they take effect after the actuator delay.
   void commandRestLengths(const RestLengths& target);
+  /// Seconds between a command and the motors starting to move.
+  double actuatorDelay() const;
   /// Cable tensions of the last step (N, >= 0).
   std::array<double, kCables> tensions() const;
 

@@ -31,12 +31,15 @@ int third(const FaceNodes& f, const Edge& e) {
 
 struct Candidate {
   std::vector<int> cables;
-  double fraction = 0.0;  // contraction, a fraction of the cable length
+  std::vector<double> fractions;  // rest-length change per cable, a fraction of the cable length
 };
 
-// The two faces' own cables first (contracting an edge of the face down tips the body over the
-// next edge: docs/sim.md, Gait search), then the cables at the landing face's free node, then at
-// the edge's nodes, then the rest; in a seeded order within each group, for each contraction.
+// The two faces' own cables first (contracting an edge of the face that is down tips the body over
+// the next edge of that face: docs/sim.md, Gait search), then the cables at the landing face's free
+// node, then at the edge's nodes, then the rest; in a seeded order within each group. Singles at
+// 45 % of the two faces' cables; then pairs: one of those contracted by 45 % with a cable at the
+// landing face's free node (not on that face) let out by 20 %, which keeps the body from rolling on
+// past an open face; then the remaining singles at 45 %, 30 % and 60 %.
 std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng& rng) {
   const FaceNodes from = body.faces()[roll.from], to = body.faces()[roll.to];
   const int q = third(to, roll.edge);
@@ -45,9 +48,11 @@ std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng&
     return has(c[0]) && has(c[1]);
   };
   std::vector<std::vector<int>> groups(4);
+  std::vector<int> at_q;
   for (int i = 0; i < kCables; ++i) {
     const Edge& c = Tensegrity::cables()[i];
     const auto has = [&](int n) { return c[0] == n || c[1] == n; };
+    if (has(q) && !onFace(to, c)) at_q.push_back(i);
     if (onFace(from, c) || onFace(to, c))
       groups[0].push_back(i);
     else if (has(q))
@@ -57,13 +62,16 @@ std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng&
     else
       groups[3].push_back(i);
   }
+  for (auto& g : groups) rng.shuffle(g);
+  rng.shuffle(at_q);
   std::vector<Candidate> out;
+  for (int c : groups[0]) out.push_back({{c}, {-0.45}});
+  for (int c : groups[0])
+    for (int d : at_q) out.push_back({{c, d}, {-0.45, 0.2}});
   for (double f : {0.45, 0.3, 0.6})
-    for (const auto& g : groups) {
-      std::vector<int> order = g;
-      rng.shuffle(order);
-      for (int c : order) out.push_back({{c}, f});
-    }
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      if (g > 0 || f != 0.45)
+        for (int c : groups[g]) out.push_back({{c}, {-f}});
   return out;
 }
 
@@ -146,7 +154,8 @@ GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
   for (const Candidate& cand : candidates(roll, s.body, s.rng)) {
     GaitRoll c = g;
     c.cables = cand.cables;
-    c.rest_change_m.assign(cand.cables.size(), -cand.fraction * s.body.cableLength());
+    c.rest_change_m.clear();
+    for (double f : cand.fractions) c.rest_change_m.push_back(f * s.body.cableLength());
     if (attempt(c)) return g;
   }
   const int q = third(g.to, roll.edge);

@@ -56,7 +56,7 @@ RollResult executeRoll(SimBody& sim, const BodyObserver& obs, const PhysicsSpec&
   // Restoring takes as long as contracting did; then the body comes to rest.
   double most = 0.0;
   for (double d : roll.rest_change_m) most = std::max(most, std::abs(d));
-  const double restore_s = most / physics.motor_speed_m_per_s;
+  const double restore_s = most / physics.motor_speed_m_per_s + sim.actuatorDelay();
   const double restored = sim.time() + restore_s;
   while (sim.time() < restored) advance(sim, obs, watch, nodes);
   r.settled = settle(sim, obs, physics, 4.0 * physics.settle_time_s + 2.0, watch);

@@ -77,9 +77,9 @@ Pose poseOf(const RollStep& s, SurfaceId on) {
   return p;
 }
 
-double distanceToGoal(const Scenario& sc, const Vec3& c, const Tensegrity& body) {
+// A hover goal in 3-D, a surface goal in the plane (the goal's tolerance is a disc there).
+double distanceToGoal(const Scenario& sc, const Vec3& c) {
   if (sc.goal.on == kAir) return (c - sc.goal.position).norm();
-  (void)body;
   return (c.head<2>() - sc.goal.position.head<2>()).norm();
 }
 
@@ -205,7 +205,7 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
     finish(current, Verdict::kUnstable, 0.0, e.what());
   }
   const MeasuredPose end = obs.measure(sim.nodes(), sim.time());
-  trace.end_error_m = distanceToGoal(scenario, end.center, body);
+  trace.end_error_m = distanceToGoal(scenario, end.center);
   if (trace.verdict == Verdict::kReached && trace.end_error_m > tol) {
     trace.verdict = Verdict::kOffTolerance;
     trace.reason = "ended farther than the goal's tolerance from the goal";
