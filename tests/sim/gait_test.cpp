@@ -104,6 +104,23 @@ TEST(GaitSearch, SymmetricImagesOfAVerifiedCommand) {
   EXPECT_GE(landed, 2);
 }
 
+// A closed-to-open roll needs two cables: one of the closed face's contracted alone tips the body
+// on past the open face; letting out a cable at the open face's free node keeps it there.
+TEST(GaitSearch, ClosedToOpenRollNeedsACableLetOut) {
+  const Tensegrity body(0.8, 45.0);
+  GaitSearch search(body, physicsDefaults(0.8), 7, {});
+  GaitRoll g;
+  g.from = {0, 4, 8};
+  g.to = {2, 4, 8};
+  g.timeout_s = 6.0;
+  g.cables = {13};  // 0-4, an edge of the closed face
+  g.rest_change_m = {-0.45 * body.cableLength()};
+  EXPECT_FALSE(search.verify(g));  // lands on (2, 4, 8), rolls on to (1, 2, 4)
+  g.cables = {13, 11};             // and 2-5 let out: 2 is the open face's free node
+  g.rest_change_m = {-0.45 * body.cableLength(), 0.2 * body.cableLength()};
+  EXPECT_TRUE(search.verify(g));
+}
+
 // A roll the candidates cannot make within the budget stays unverified, with the landing face's
 // cable as its command.
 TEST(GaitSearch, UnfoundRollIsMarkedUnverified) {
