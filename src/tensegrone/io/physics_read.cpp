@@ -84,6 +84,11 @@ PhysicsSpec applyPhysics(PhysicsSpec base, const PhysicsKeys& given) {
   return base;
 }
 
+PhysicsSpec scenarioPhysics(const Scenario& scenario) {
+  return applyPhysics(physicsDefaults(scenario.robot.tensegrity.rod_length),
+                      scenario.robot.physics);
+}
+
 std::string writePhysicsBlock(const PhysicsKeys& given, const std::string& indent) {
   std::string out;
   for (const PhysicsKey& k : physicsKeys()) {
@@ -114,7 +119,8 @@ const YNode* physicsKeyNode(const YNode& root) {
 // Column (1-based) of a line's first character that is not a space; 0 for a blank or comment line.
 int indentOf(const std::string& line) {
   const auto first = line.find_first_not_of(' ');
-  if (first == std::string::npos || line[first] == '#' || line[first] == '\r' || line[first] == '\n') {
+  if (first == std::string::npos || line[first] == '#' || line[first] == '\r' ||
+      line[first] == '\n') {
     return 0;
   }
   return static_cast<int>(first) + 1;

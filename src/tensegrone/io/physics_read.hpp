@@ -30,6 +30,9 @@ void readPhysicsBlock(YamlReader& r, const YNode& n, PhysicsKeys& out);
 /// `base` (physicsDefaults(rod_length)) with the keys the file gives.
 PhysicsSpec applyPhysics(PhysicsSpec base, const PhysicsKeys& given);
 
+/// The scenario's physics: physicsDefaults(rod_length) with the file's keys.
+PhysicsSpec scenarioPhysics(const Scenario& scenario);
+
 /// The block as YAML lines indented by `indent` ("" when nothing is given).
 std::string writePhysicsBlock(const PhysicsKeys& given, const std::string& indent);
 

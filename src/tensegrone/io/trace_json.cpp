@@ -32,7 +32,7 @@ Json runJson(const RunTrace& r) {
   Json legs = Json::array();
   for (const LegVerdict& l : r.legs) {
     legs.push_back({{"segment", l.segment},
-                    {"verdict", verdictName(l.verdict)},
+                    {"verdict", toString(l.verdict)},
                     {"end_error_m", l.end_error_m},
                     {"reason", l.reason}});
   }
@@ -64,7 +64,7 @@ Json runJson(const RunTrace& r) {
   return {{"run", r.run},
           {"seed", r.seed},
           {"parameters", params},
-          {"verdict", verdictName(r.verdict)},
+          {"verdict", toString(r.verdict)},
           {"reason", r.reason},
           {"end_error_m", r.end_error_m},
           {"rolled_m", r.rolled_m},
@@ -102,14 +102,14 @@ class TraceReader {
     std::string name;
     if (v == nullptr || !r_.text(*v, name)) return;
     for (Verdict candidate : kVerdicts) {
-      if (name == verdictName(candidate)) {
+      if (name == toString(candidate)) {
         out = candidate;
         return;
       }
     }
     std::string options;
     for (Verdict candidate : kVerdicts)
-      options += std::string(options.empty() ? "" : ", ") + verdictName(candidate);
+      options += std::string(options.empty() ? "" : ", ") + toString(candidate);
     r_.fault(*v, "must be one of " + options + ", got " + describe(*v));
   }
   template <class Item, class ReadItem>
@@ -210,24 +210,6 @@ class TraceReader {
 };
 
 }  // namespace
-
-const char* verdictName(Verdict v) {
-  switch (v) {
-    case Verdict::kReached:
-      return "reached";
-    case Verdict::kOffTolerance:
-      return "off_tolerance";
-    case Verdict::kWrongFace:
-      return "wrong_face";
-    case Verdict::kUnexpectedContact:
-      return "unexpected_contact";
-    case Verdict::kUnstable:
-      return "unstable";
-    case Verdict::kTimeout:
-      return "timeout";
-  }
-  return "?";
-}
 
 std::string writeTraceJson(const Trace& t, bool with_timing) {
   Json runs = Json::array();

@@ -10,9 +10,6 @@ namespace tensegrone::io {
 
 inline constexpr const char* kTraceFormat = "tensegrone-trace/1";
 
-/// The verdict's name in the file ("reached", "off_tolerance", ...).
-const char* verdictName(Verdict v);
-
 /// The trace as JSON text (1-space indent, keys in docs/trace.md's order, a trailing newline).
 /// `timing` is the last key, written only when `with_timing`: everything before it is the same
 /// bytes for the same inputs, seed and build.
