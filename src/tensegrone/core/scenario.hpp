@@ -1,5 +1,5 @@
 #pragma once
-// The scenario as plain data (shared/spec/scenario.md): world, robot, start, goal, planner
+// The scenario as plain data (docs/scenario.md): world, robot, start, goal, planner
 // settings. io reads and writes it; every later stage only reads it.
 #include <map>
 #include <optional>
