@@ -1,0 +1,50 @@
+#pragma once
+// Calibrating primitive outcomes in simulation (tensegrone calibrate, docs/sim.md): each roll of
+// the gait table from rest on its face on flat ground, sampled in perturbed worlds, its outcome
+// stated in the frame of docs/primitives.md and averaged.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/physics.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/io/calibration_json.hpp"
+#include "tensegrone/sim/perturb.hpp"
+#include "tensegrone/sim/simulator.hpp"
+
+namespace tensegrone::sim {
+
+/// One execution of a roll from rest on `roll.from` (at the origin, yaw 0).
+struct RollSample {
+  bool landed = false;               ///< at rest on roll.to at the end
+  Vec2 displacement = Vec2::Zero();  ///< the centre's move in the from-face's frame (m)
+  double yaw_change_deg = 0.0;       ///< measured yaw after minus before, in (-180, 180]
+  double duration_s = 0.0;           ///< from the command to at rest
+  std::string reason;                ///< why it did not land ("" when it did)
+};
+
+/// Executes one roll in MuJoCo on flat ground (tilted by settings.ground_tilt_deg).
+RollSample sampleRoll(const Scenario& scenario, const GaitRoll& roll, const RunSettings& settings);
+
+using io::CalibratedRoll;
+
+/// Mean and spread of one roll's samples (0 spread from fewer than two landed samples).
+CalibratedRoll aggregate(const GaitRoll& roll, const std::vector<RollSample>& samples);
+
+using SampleRollFn =
+    std::function<RollSample(const Scenario&, const GaitRoll&, const RunSettings&)>;
+
+struct CalibrationSettings {
+  int samples = 5;
+  std::uint64_t seed = 1;
+  PerturbSpec perturb;
+  std::function<void(int done, int total)> progress;
+};
+
+/// Every roll of `gait`, K samples each; sample j (from 0) of roll r (from 0) is run
+/// 60 * j + r + 1 of the seed (sim::drawRun), so adding samples keeps the earlier ones.
+std::vector<CalibratedRoll> calibrate(const Scenario& scenario, const GaitTable& gait,
+                                      const PhysicsSpec& nominal, const CalibrationSettings& s,
+                                      const SampleRollFn& sample);
+
+}  // namespace tensegrone::sim
