@@ -2,14 +2,13 @@
 // bytes for the same seed (timing aside), any run alone equals its record in a campaign, bad input
 // exits 2 naming what is wrong, and a robot.physics edit leaves a plan verifiable and simulatable.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "run_command.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/gait_json.hpp"
 #include "tensegrone/io/physics_read.hpp"
@@ -24,20 +23,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string output;
-};
+using CliRun = testing::CommandRun;
 
 CliRun cli(const std::string& args) {
-  const std::string cmd = std::string(TENSEGRONE_CLI) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (p && fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = p ? pclose(p) : -1;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::runCommand(std::string(TENSEGRONE_CLI) + " " + args);
 }
 
 // One roll on flat ground: from (0, 4, 10) onto (0, 4, 8), the goal where the exact roll ends.
@@ -184,6 +173,7 @@ TEST_F(SimulateCli, BadInputExitsTwoAndWritesNothing) {
   r = cli("simulate " + out("heavy.yaml") + " " + fixture().plan + " -o " + t + " --gait " +
           fixture().gait);
   EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output.find("scenario_sha256"), std::string::npos) << "a physics edit keeps the plan";
   EXPECT_NE(r.output.find("robot_sha256: the table was made for another robot"), std::string::npos)
       << r.output;
   r = cli(simulate("--runs 0", t));

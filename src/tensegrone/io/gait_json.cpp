@@ -106,12 +106,7 @@ GaitTable parseGaitJson(const std::string& text, const std::string& file_label) 
   GaitTable g;
   JFields f(r, root);
   if (!f.ok()) r.throwIfFaults();
-  if (const JNode* v = f.require("format")) {
-    std::string format;
-    if (r.text(*v, format) && format != kGaitFormat) {
-      r.fault(*v, std::string("must be \"") + kGaitFormat + "\", got " + describe(*v));
-    }
-  }
+  if (const JNode* v = f.require("format")) r.format(*v, kGaitFormat);
   if (const JNode* v = f.require("robot_sha256"); v && r.text(*v, g.robot_sha256)) {
     if (!isSha256(g.robot_sha256)) r.fault(*v, "must be 64 lower-case hex digits");
   }

@@ -324,6 +324,14 @@ bool JsonReader::text(const JNode& n, std::string& out) {
   return true;
 }
 
+bool JsonReader::format(const JNode& n, const char* expected) {
+  std::string v;
+  if (!text(n, v)) return false;
+  if (v == expected) return true;
+  fault(n, std::string("must be \"") + expected + "\", got " + describe(n));
+  return false;
+}
+
 bool JsonReader::array(const JNode& n, std::size_t lo, std::size_t hi) {
   if (n.kind != Kind::kArray) {
     fault(n, "expected an array, got " + describe(n));

@@ -51,6 +51,8 @@ class JsonReader {
   bool unsignedInteger(const JNode& n, std::uint64_t& out);
   bool boolean(const JNode& n, bool& out);
   bool text(const JNode& n, std::string& out);
+  /// The string `expected` (a file's format tag).
+  bool format(const JNode& n, const char* expected);
   /// An array with between lo and hi items.
   bool array(const JNode& n, std::size_t lo, std::size_t hi);
   bool vec3(const JNode& n, Vec3& out);

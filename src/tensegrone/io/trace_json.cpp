@@ -246,12 +246,7 @@ Trace parseTraceJson(const std::string& text, const std::string& file_label) {
   Trace t;
   JFields f(r, root);
   if (!f.ok()) r.throwIfFaults();
-  if (const JNode* v = f.require("format")) {
-    std::string format;
-    if (r.text(*v, format) && format != kTraceFormat) {
-      r.fault(*v, std::string("must be \"") + kTraceFormat + "\", got " + describe(*v));
-    }
-  }
+  if (const JNode* v = f.require("format")) r.format(*v, kTraceFormat);
   tr.text(f, "scenario", t.scenario);
   tr.text(f, "scenario_sha256", t.scenario_sha256);
   tr.text(f, "plan_sha256", t.plan_sha256);
