@@ -37,9 +37,9 @@ struct Candidate {
 // The two faces' own cables first (contracting an edge of the face that is down tips the body over
 // the next edge of that face: docs/sim.md, Gait search), then the cables at the landing face's free
 // node, then at the edge's nodes, then the rest; in a seeded order within each group. Singles at
-// 45 % of the two faces' cables; then pairs: one of those contracted by 45 % with a cable at the
-// landing face's free node (not on that face) let out by 20 %, which keeps the body from rolling on
-// past an open face; then the remaining singles at 45 %, 30 % and 60 %.
+// 45 % of the two faces' cables; then, onto an open face, pairs: one of those contracted by 45 %
+// with a cable at the landing face's free node (not on that face) let out by 20 %, which keeps the
+// body from rolling on past the open face; then the remaining singles at 45 %, 30 % and 60 %.
 std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng& rng) {
   const FaceNodes from = body.faces()[roll.from], to = body.faces()[roll.to];
   const int q = third(to, roll.edge);
@@ -66,8 +66,9 @@ std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng&
   rng.shuffle(at_q);
   std::vector<Candidate> out;
   for (int c : groups[0]) out.push_back({{c}, {-0.45}});
-  for (int c : groups[0])
-    for (int d : at_q) out.push_back({{c, d}, {-0.45, 0.2}});
+  if (!body.isClosed(roll.to))  // a closed face holds the body by itself
+    for (int c : groups[0])
+      for (int d : at_q) out.push_back({{c, d}, {-0.45, 0.2}});
   for (double f : {0.45, 0.3, 0.6})
     for (std::size_t g = 0; g < groups.size(); ++g)
       if (g > 0 || f != 0.45)
