@@ -67,8 +67,9 @@ std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng&
   std::vector<Candidate> out;
   for (int c : groups[0]) out.push_back({{c}, {-0.45}});
   if (!body.isClosed(roll.to))  // a closed face holds the body by itself
-    for (int c : groups[0])
-      for (int d : at_q) out.push_back({{c, d}, {-0.45, 0.2}});
+    for (double f : {0.45, 0.55})
+      for (int c : groups[0])
+        for (int d : at_q) out.push_back({{c, d}, {-f, 0.2}});
   for (double f : {0.45, 0.3, 0.6})
     for (std::size_t g = 0; g < groups.size(); ++g)
       if (g > 0 || f != 0.45)
