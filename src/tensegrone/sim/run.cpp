@@ -116,7 +116,7 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
     if (plan.segments.empty() || plan.segments.front().mode() != Mode::kRoll ||
         plan.segments.front().roll().steps.empty())
       throw InputError("the plan does not start with a roll segment's start pose");
-    const RollSegment& first = plan.segments.front().roll;
+    const RollSegment& first = plan.segments.front().roll();
     sim.place(poseOf(first.steps.front(), first.on));
     settle(sim, obs, physics, 3.0, &watch);
     last = obs.measure(sim.nodes(), sim.time());
