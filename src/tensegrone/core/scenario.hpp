@@ -67,10 +67,15 @@ struct EnergyModel {
   double landing = 5.0;
 };
 
+/// robot.physics as the file gives it (docs/scenario.md): key -> value (three for
+/// drone_inertia_kgm2); a key not given takes physicsDefaults(rod_length) (io::applyPhysics).
+using PhysicsKeys = std::map<std::string, std::vector<double>>;
+
 struct RobotSpec {
   TensegritySpec tensegrity;
   AerialLimits aerial;
   EnergyModel energy;
+  PhysicsKeys physics;  ///< for simulation only: planning never reads it
   bool can_roll = true;
   bool can_fly = true;
 };
