@@ -1,4 +1,5 @@
-// tensegrone view SCENARIO [PLAN.json] [--roadmap ROADMAP.json] -o view.html [--svg out.svg]
+// tensegrone view SCENARIO [PLAN.json] [--roadmap ROADMAP.json] [--trace TRACE.json [--run K]]
+// -o view.html [--svg out.svg]
 // [--esdf-z Z] Writes the self-contained HTML viewer (and optionally a top-down SVG) of a scenario,
 // plan and roadmap.
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/plan_json.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
+#include "tensegrone/io/trace_json.hpp"
 #include "tensegrone/viz/svg.hpp"
 #include "tensegrone/viz/viewer.hpp"
 #include "tensegrone/world/world.hpp"
@@ -18,13 +20,14 @@ namespace tensegrone::cli {
 namespace {
 
 struct ViewArgs {
-  std::string scenario, plan, roadmap, html, svg;
+  std::string scenario, plan, roadmap, html, svg, trace;
   double esdf_z = 0.0;
   int esdf_cells = 100;
+  int run = 1;
 };
 
 int runView(const ViewArgs& a, bool esdf_z_given) {
-  cli::refuseToOverwriteInputs({a.html, a.svg}, {a.scenario, a.plan, a.roadmap});
+  cli::refuseToOverwriteInputs({a.html, a.svg}, {a.scenario, a.plan, a.roadmap, a.trace});
   const Scenario scenario = io::readScenarioFile(a.scenario);
   const world::World world(scenario.world);
   const viz::RobotDrawing robot = viz::robotDrawing(scenario.robot.tensegrity);
@@ -34,6 +37,10 @@ int runView(const ViewArgs& a, bool esdf_z_given) {
     viz::ViewOptions options;
     if (esdf_z_given) options.esdf_z = a.esdf_z;
     options.esdf_cells = a.esdf_cells;
+    const Trace trace = a.trace.empty() ? Trace{} : io::readTraceFile(a.trace);
+    if (!a.trace.empty()) options.trace = &trace;
+    options.run = a.run;
+    options.trace_label = a.trace;
     io::writeFileAtomically(
         a.html, viz::viewerHtml(scenario, world, robot, plan_text, roadmap_text, options));
     std::cout << "wrote " << a.html << "\n";
@@ -61,6 +68,10 @@ const bool registered = registerCommand(
            ->check(CLI::ExistingFile);
        sub.add_option("--roadmap", a->roadmap, "roadmap JSON file (tensegrone roadmap)")
            ->check(CLI::ExistingFile);
+       sub.add_option("--trace", a->trace, "simulation trace to show beside the plan")
+           ->check(CLI::ExistingFile);
+       sub.add_option("--run", a->run, "the trace's run to show (default 1)")
+           ->check(CLI::PositiveNumber);
        sub.add_option("-o,--output", a->html, "HTML page to write");
        sub.add_option("--svg", a->svg, "top-down SVG to write");
        auto* z = sub.add_option("--esdf-z", a->esdf_z,

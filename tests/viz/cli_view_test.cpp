@@ -15,9 +15,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::dataPath;
 
-int runCli(const std::string& args) {
+int runCli(const std::string& args, const std::string& err = "/dev/null") {
   const std::string cmd =
-      std::string("'") + TENSEGRONE_CLI + "' view " + args + " > /dev/null 2>&1";
+      std::string("'") + TENSEGRONE_CLI + "' view " + args + " > /dev/null 2> '" + err + "'";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -61,6 +61,37 @@ TEST_F(ViewCommand, RefusesBadInputWithExitCode2) {
   EXPECT_EQ(runCli(scenario()), 2);  // nothing to write
   EXPECT_EQ(runCli("'" + dataPath("plan.json") + "' -o '" + html.string() + "'"),
             2);  // not a scenario
+  EXPECT_FALSE(fs::exists(html));
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST_F(ViewCommand, ShowsATraceRunBesideThePlan) {
+  const fs::path html = dir_ / "view.html";
+  EXPECT_EQ(runCli(scenario() + " '" + dataPath("plan.json") + "' --trace '" +
+                   dataPath("trace.json") + "' --run 2 -o '" + html.string() + "'"),
+            0);
+  const std::string text = slurp(html);
+  EXPECT_NE(text.find("id=\"tg-trace\">{"), std::string::npos);
+  EXPECT_NE(text.find("\"verdict\":\"wrong_face\""), std::string::npos);
+}
+
+TEST_F(ViewCommand, RefusesABadTraceNamingTheFileAndField) {
+  const fs::path bad = dir_ / "bad-trace.json", html = dir_ / "never.html", err = dir_ / "err";
+  std::string text = slurp(dataPath("trace.json"));
+  const std::string from = "\"verdict\": \"reached\"";
+  text.replace(text.find(from), from.size(), "\"verdict\": \"fine\"");
+  std::ofstream(bad) << text;
+  const std::string base =
+      scenario() + " '" + dataPath("plan.json") + "' -o '" + html.string() + "'";
+  EXPECT_EQ(runCli(base + " --trace '" + bad.string() + "'", err.string()), 2);
+  EXPECT_NE(slurp(err).find(bad.string() + ":"), std::string::npos) << slurp(err);
+  EXPECT_NE(slurp(err).find("verdict"), std::string::npos) << slurp(err);
+  EXPECT_EQ(runCli(base + " --trace '" + dataPath("trace.json") + "' --run 3", err.string()), 2);
+  EXPECT_NE(slurp(err).find("runs"), std::string::npos) << slurp(err);
   EXPECT_FALSE(fs::exists(html));
 }
 

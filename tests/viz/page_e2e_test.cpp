@@ -8,65 +8,17 @@
 #include <filesystem>
 #include <fstream>
 
+#include "chromium.hpp"
 #include "fixture.hpp"
+#include "tensegrone/io/trace_json.hpp"
 #include "tensegrone/viz/viewer.hpp"
 
 namespace tensegrone::viz {
 namespace {
 
 namespace fs = std::filesystem;
-using test::Fixture;
+using namespace test;  // NOLINT: the Chromium helpers
 using Json = nlohmann::json;
-
-const char* const kChromium = "/usr/bin/chromium";
-
-fs::path artifactDir() {
-  const fs::path dir = fs::path(TENSEGRONE_CLI).parent_path().parent_path() / "viz-artifacts";
-  fs::create_directories(dir);
-  return dir;
-}
-
-/// Runs Chromium headless on a file:// URL with the flags of docs/viewer.md (Headless Chromium); no
-/// network (every host unresolvable, a dead proxy). Returns the exit status.
-int chromium(const std::string& url, const std::string& mode, const fs::path& out,
-             const std::string& profile, const std::string& size = "1280,800",
-             int virtual_ms = 2000) {
-  fs::remove_all(profile);
-  const std::string cmd =
-      std::string("timeout 120 ") + kChromium +
-      " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-quic "
-      "--no-first-run"
-      " --disable-background-networking --disable-component-update --disable-sync"
-      " --host-resolver-rules='MAP * ~NOTFOUND' --proxy-server=127.0.0.1:9"
-      " --window-size=" +
-      size + " --hide-scrollbars --virtual-time-budget=" + std::to_string(virtual_ms) +
-      " --user-data-dir=" + profile + " " + mode + " '" + url + "' > '" + out.string() +
-      ".stdout' 2> '" + out.string() + ".stderr'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-/// The page's own report: the JSON inside <pre id="tg-status">, from the dumped DOM.
-Json statusOf(const std::string& dom) {
-  const std::string open = "<pre id=\"tg-status\"";
-  const auto a = dom.find(open);
-  if (a == std::string::npos) return Json();
-  const auto b = dom.find('>', a) + 1;
-  std::string text = dom.substr(b, dom.find("</pre>", b) - b);
-  for (auto [from, to] : {std::pair<std::string, std::string>{"&quot;", "\""},
-                          {"&lt;", "<"},
-                          {"&gt;", ">"},
-                          {"&amp;", "&"}}) {
-    for (auto p = text.find(from); p != std::string::npos; p = text.find(from, p + to.size()))
-      text.replace(p, from.size(), to);
-  }
-  return Json::parse(text, nullptr, false);
-}
 
 class PageInChromium : public ::testing::Test {
  protected:
@@ -142,6 +94,32 @@ TEST_F(PageInChromium, TakesAScreenshot) {
   const std::string png = slurp(shot);
   EXPECT_EQ(png.substr(1, 3), "PNG");
   EXPECT_GT(png.size(), 30000u) << "a nearly empty screenshot: the scene did not render";
+}
+
+// The trace layer: run 2 of the fixture trace drawn beside the plan, its path with every measured
+// point, its roll markers, its verdicts in the panel, and the simulated body animated.
+TEST_F(PageInChromium, ShowsATraceBesideThePlan) {
+  const Trace trace = io::readTraceFile(dataPath("trace.json"));
+  const Json file = Json::parse(slurp(dataPath("trace.json")));
+  ViewOptions o;
+  o.trace = &trace;
+  o.run = 2;
+  page_ = artifactDir() / "trace-view.html";
+  std::ofstream(page_) << viewerHtml(f_.scenario, f_.world, f_.robot, f_.plan_text, "", o);
+  const Json s = load("#t=3", "trace");
+  ASSERT_TRUE(s.is_object()) << "no status element in the dumped page";
+  EXPECT_TRUE(s["errors"].empty()) << s["errors"].dump(1);
+  const Json& run = file["runs"][1];
+  EXPECT_EQ(s["counts"]["trace_points"], run["path"].size());
+  EXPECT_EQ(s["counts"]["trace_rolls"], run["rolls"].size());
+  EXPECT_EQ(s["counts"]["trace_legs"], run["legs"].size());
+  EXPECT_EQ(s["counts"]["trace_contacts"], run["unexpected_contacts"].size());
+  EXPECT_EQ(s["trace"]["run"], 2);
+  EXPECT_EQ(s["trace"]["verdict"], "wrong_face");
+  ASSERT_EQ(s["trace"]["legs"].size(), run["legs"].size());
+  for (std::size_t i = 0; i < run["legs"].size(); ++i)
+    EXPECT_EQ(s["trace"]["legs"][i], run["legs"][i]["verdict"]);
+  EXPECT_GT(s["frames"].get<int>(), 2);
 }
 
 }  // namespace

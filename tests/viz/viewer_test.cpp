@@ -36,8 +36,8 @@ TEST(ViewerHtml, IsOnePageWithTheDataEmbeddedIntact) {
   EXPECT_EQ(Json::parse(dataScript(html, "tg-plan")), f.plan);
   EXPECT_EQ(Json::parse(dataScript(html, "tg-roadmap")), f.roadmap);
   const Json scene = Json::parse(dataScript(html, "tg-scene"));
-  EXPECT_EQ(scene["format"], "tensegrone-view/1");
-  EXPECT_EQ(scene["obstacles"].size(), f.scenario.world.obstacles.size());
+  EXPECT_EQ(scene["format"], "tensegrone-view/2");
+  EXPECT_EQ(scene["obstacles"]["count"], f.scenario.world.obstacles.size());
   EXPECT_EQ(scene["surfaces"].size(), f.world.surfaces().size());
   EXPECT_EQ(scene["robot"]["cables"].size(), 24u);
   EXPECT_EQ(scene["robot"]["rods"].size(), 6u);
@@ -46,6 +46,40 @@ TEST(ViewerHtml, IsOnePageWithTheDataEmbeddedIntact) {
   EXPECT_EQ(scene["three"], viewerThreeVersion());
   // The bundle sits in the page whole, in the last script element.
   EXPECT_NE(html.find(viewerBundle()), std::string::npos);
+}
+
+// Obstacles as flat numeric arrays per shape: every obstacle once, under its own index, with its
+// numbers; the page then grows by a few numbers per obstacle, not a JSON object.
+TEST(ViewerHtml, ObstaclesAreCompactArraysPerShape) {
+  const Fixture f;
+  const Json scene = Json::parse(
+      dataScript(viewerHtml(f.scenario, f.world, f.robot, "", ""), "tg-scene"))["obstacles"];
+  std::vector<int> seen(f.scenario.world.obstacles.size(), 0);
+  const Json& boxes = scene["boxes"];
+  ASSERT_EQ(boxes["center"].size(), 3 * boxes["index"].size());
+  ASSERT_EQ(boxes["size"].size(), 3 * boxes["index"].size());
+  for (std::size_t k = 0; k < boxes["index"].size(); ++k) {
+    const int i = boxes["index"][k];
+    ++seen.at(i);
+    const Obstacle& o = f.scenario.world.obstacles[i];
+    EXPECT_EQ(o.type, ShapeType::kBox);
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_NEAR(boxes["center"][3 * k + d], o.center[d], 1e-4);
+      EXPECT_NEAR(boxes["size"][3 * k + d], o.size[d], 1e-4);
+    }
+    EXPECT_NEAR(boxes["yaw_deg"][k], o.yaw_deg, 1e-4);
+    EXPECT_EQ(boxes["surface"][k].is_null(), !o.top_rollable);
+  }
+  const Json& cyl = scene["cylinders"];
+  for (std::size_t k = 0; k < cyl["index"].size(); ++k) {
+    const Obstacle& o = f.scenario.world.obstacles[cyl["index"][k].get<int>()];
+    ++seen.at(cyl["index"][k].get<int>());
+    EXPECT_NEAR(cyl["radius"][k], o.radius, 1e-4);
+    EXPECT_NEAR(cyl["z"][2 * k + 1], o.z_max, 1e-4);
+  }
+  for (const Json& i : scene["spheres"]["index"]) ++seen.at(i.get<int>());
+  for (const Json& p : scene["prisms"]) ++seen.at(p["index"].get<int>());
+  EXPECT_EQ(seen, std::vector<int>(seen.size(), 1));
 }
 
 TEST(ViewerHtml, SliceHeightDefaultsToTheFlightAndCanBeChosen) {

@@ -30,6 +30,9 @@ export const COLOURS = {
   cable: '#f0a030',
   obstacle: '#9aa0a6',
   bounds: '#888888',
+  measured: '#c2185b',
+  planned: '#1b5e20',
+  simRod: '#8e24aa',
 };
 
 /// Distance (m) to colour for the ESDF slice: inside obstacles dark red, then warm to cool.

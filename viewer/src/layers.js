@@ -9,114 +9,6 @@ function material(colour, extra = {}) {
   return new THREE.MeshStandardMaterial({ color: colour, roughness: 0.8, metalness: 0.0, ...extra });
 }
 
-function withEdges(mesh, colour = 0x555555) {
-  const lines = new THREE.LineSegments(
-    new THREE.EdgesGeometry(mesh.geometry, 20),
-    new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: 0.6 }),
-  );
-  mesh.add(lines);
-  return mesh;
-}
-
-function prismShape(polygon) {
-  const shape = new THREE.Shape();
-  polygon.forEach((p, i) => (i ? shape.lineTo(p[0], p[1]) : shape.moveTo(p[0], p[1])));
-  shape.closePath();
-  return shape;
-}
-
-/// Top height of a flat-topped obstacle.
-export function topHeight(o) {
-  if (o.type === 'box') return o.center[2] + o.size[2] / 2;
-  if (o.type === 'cylinder' || o.type === 'prism') return o.z[1];
-  return NaN;
-}
-
-function obstacleMesh(o, mat) {
-  let mesh;
-  if (o.type === 'box') {
-    mesh = new THREE.Mesh(new THREE.BoxGeometry(o.size[0], o.size[1], o.size[2]), mat);
-    mesh.position.copy(v3(o.center));
-    mesh.rotation.z = THREE.MathUtils.degToRad(o.yaw_deg || 0);
-  } else if (o.type === 'cylinder') {
-    const h = o.z[1] - o.z[0];
-    mesh = new THREE.Mesh(new THREE.CylinderGeometry(o.radius, o.radius, h, 48), mat);
-    mesh.rotation.x = Math.PI / 2; // three's cylinders stand on y; ours on z
-    mesh.position.set(o.center[0], o.center[1], (o.z[0] + o.z[1]) / 2);
-  } else if (o.type === 'prism') {
-    const g = new THREE.ExtrudeGeometry(prismShape(o.polygon), { depth: o.z[1] - o.z[0], bevelEnabled: false });
-    mesh = new THREE.Mesh(g, mat);
-    mesh.position.z = o.z[0];
-  } else {
-    mesh = new THREE.Mesh(new THREE.SphereGeometry(o.radius, 32, 16), mat);
-    mesh.position.copy(v3(o.center));
-  }
-  return withEdges(mesh);
-}
-
-function topCap(o, colour, lift) {
-  const mat = new THREE.MeshBasicMaterial({ color: colour, side: THREE.DoubleSide, polygonOffset: true,
-    polygonOffsetFactor: -2, polygonOffsetUnits: -2 });
-  let mesh;
-  if (o.type === 'box') {
-    mesh = new THREE.Mesh(new THREE.PlaneGeometry(o.size[0], o.size[1]), mat);
-    mesh.position.set(o.center[0], o.center[1], topHeight(o) + lift);
-    mesh.rotation.z = THREE.MathUtils.degToRad(o.yaw_deg || 0);
-  } else if (o.type === 'cylinder') {
-    mesh = new THREE.Mesh(new THREE.CircleGeometry(o.radius, 48), mat);
-    mesh.position.set(o.center[0], o.center[1], topHeight(o) + lift);
-  } else {
-    mesh = new THREE.Mesh(new THREE.ShapeGeometry(prismShape(o.polygon)), mat);
-    mesh.position.z = topHeight(o) + lift;
-  }
-  return mesh;
-}
-
-/// Obstacles (grey) and, apart, the rollable surfaces coloured by label (ground and tops).
-export function buildWorld(scene) {
-  const obstacles = new THREE.Group();
-  const surfaces = new THREE.Group();
-  const b = scene.bounds;
-  const size = [b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]];
-  const mat = material(COLOURS.obstacle, { transparent: true, opacity: 0.92 });
-  scene.obstacles.forEach((o) => obstacles.add(obstacleMesh(o, mat)));
-
-  const ground = new THREE.Mesh(
-    new THREE.PlaneGeometry(size[0], size[1]),
-    material(scene.ground_rollable ? '#dfe8f5' : '#e6e6e6', { side: THREE.DoubleSide }),
-  );
-  ground.position.set(b.min[0] + size[0] / 2, b.min[1] + size[1] / 2, b.min[2] - 0.002);
-  ground.receiveShadow = true;
-  obstacles.add(ground);
-  const boxGeom = new THREE.BoxGeometry(size[0], size[1], size[2]);
-  const bounds = new THREE.LineSegments(new THREE.EdgesGeometry(boxGeom),
-    new THREE.LineBasicMaterial({ color: COLOURS.bounds, transparent: true, opacity: 0.5 }));
-  bounds.position.set(b.min[0] + size[0] / 2, b.min[1] + size[1] / 2, b.min[2] + size[2] / 2);
-  obstacles.add(bounds);
-
-  let tops = 0;
-  if (scene.ground_rollable) {
-    const step = Math.pow(10, Math.floor(Math.log10(Math.max(size[0], size[1]) / 4)));
-    const grid = new THREE.Group();
-    const pts = [];
-    for (let x = Math.ceil(b.min[0] / step) * step; x <= b.max[0] + 1e-9; x += step)
-      pts.push(x, b.min[1], b.min[2], x, b.max[1], b.min[2]);
-    for (let y = Math.ceil(b.min[1] / step) * step; y <= b.max[1] + 1e-9; y += step)
-      pts.push(b.min[0], y, b.min[2], b.max[0], y, b.min[2]);
-    const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.Float32BufferAttribute(pts, 3));
-    grid.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: labelColour('ground'),
-      transparent: true, opacity: 0.35 })));
-    surfaces.add(grid);
-  }
-  scene.obstacles.forEach((o) => {
-    if (o.surface === null || o.surface === undefined) return;
-    surfaces.add(topCap(o, labelColour(o.surface), 0.004));
-    ++tops;
-  });
-  return { obstacles, surfaces, counts: { obstacles: scene.obstacles.length, tops } };
-}
-
 function roadmapNodes(roadmap) {
   const out = [];
   const add = (list, kind) =>
@@ -147,29 +39,40 @@ export function buildRoadmap(roadmap, radius) {
   if (!roadmap) return { group, nodes: [], edges: [], counts: { guards: 0, bridges: 0, edges: 0, guide_paths: 0 } };
   const nodes = roadmapNodes(roadmap);
   const edges = roadmapEdges(roadmap);
+  // One instanced mesh per kind, coloured per instance: thousands of nodes stay a few draw calls.
   const sphere = new THREE.SphereGeometry(radius, 16, 10);
   const octa = new THREE.OctahedronGeometry(radius * 1.5);
-  const mats = new Map();
-  const mat = (label, bridge) => {
-    const key = `${label}/${bridge}`;
-    if (!mats.has(key))
-      mats.set(key, material(labelColour(label), bridge ? { emissive: labelColour(label), emissiveIntensity: 0.25,
-        flatShading: true } : {}));
-    return mats.get(key);
+  const guardList = nodes.filter((n) => !n.bridge);
+  const bridgeList = nodes.filter((n) => n.bridge);
+  const m4 = new THREE.Matrix4();
+  const colour = new THREE.Color();
+  const nodeMesh = (geom, list, extra) => {
+    const mesh = new THREE.InstancedMesh(geom, material('#ffffff', extra), Math.max(list.length, 1));
+    list.forEach((n, i) => {
+      mesh.setMatrixAt(i, m4.makeTranslation(n.p.x, n.p.y, n.p.z));
+      mesh.setColorAt(i, colour.set(labelColour(n.label)));
+    });
+    mesh.count = list.length;
+    mesh.computeBoundingSphere();
+    group.add(mesh);
   };
-  let guards = 0;
-  let bridges = 0;
-  nodes.forEach((n) => {
-    const m = new THREE.Mesh(n.bridge ? octa : sphere, mat(n.label, n.bridge));
-    m.position.copy(n.p);
-    if (n.bridge) {
-      const ring = new THREE.LineSegments(new THREE.EdgesGeometry(octa),
-        new THREE.LineBasicMaterial({ color: 0xffffff }));
-      m.add(ring);
+  nodeMesh(sphere, guardList, {});
+  nodeMesh(octa, bridgeList, { emissive: '#333333', flatShading: true });
+  // The bridges' white outlines, merged into one line set.
+  const edgeOf = new THREE.EdgesGeometry(octa).attributes.position.array;
+  const rings = new Float32Array(edgeOf.length * bridgeList.length);
+  bridgeList.forEach((n, i) => {
+    for (let k = 0; k < edgeOf.length; k += 3) {
+      rings[i * edgeOf.length + k] = edgeOf[k] + n.p.x;
+      rings[i * edgeOf.length + k + 1] = edgeOf[k + 1] + n.p.y;
+      rings[i * edgeOf.length + k + 2] = edgeOf[k + 2] + n.p.z;
     }
-    group.add(m);
-    n.bridge ? ++bridges : ++guards;
   });
+  const ringGeom = new THREE.BufferGeometry();
+  ringGeom.setAttribute('position', new THREE.BufferAttribute(rings, 3));
+  group.add(new THREE.LineSegments(ringGeom, new THREE.LineBasicMaterial({ color: 0xffffff })));
+  const guards = guardList.length;
+  const bridges = bridgeList.length;
   const pos = [];
   const col = [];
   const c = new THREE.Color();
@@ -280,18 +183,19 @@ export function buildFootprints(plan, nodesBody, takeoffFaces) {
     true: new THREE.MeshBasicMaterial({ color: COLOURS.takeoff, side: THREE.DoubleSide, transparent: true, opacity: 0.85 }),
     false: new THREE.MeshBasicMaterial({ color: COLOURS.otherFace, side: THREE.DoubleSide, transparent: true, opacity: 0.55 }),
   };
-  const outline = new THREE.LineBasicMaterial({ color: 0x1a1a1a, transparent: true, opacity: 0.6 });
+  // Merged: one mesh per kind and one outline set, however many steps a plan has.
+  const tris = { true: [], false: [] };
+  const loops = [];
+  const lift = new THREE.Vector3(0, 0, 0.006);
   segments.filter((s) => s.mode === 'roll').forEach((s) => {
     const path = [];
     s.steps.forEach((st) => {
       ++steps;
       const q = new THREE.Quaternion(st.rotation[1], st.rotation[2], st.rotation[3], st.rotation[0]);
       const c = v3(st.center);
-      const pts = st.face.map((n) => v3(nodesBody[n]).applyQuaternion(q).add(c).add(new THREE.Vector3(0, 0, 0.006)));
-      const g = new THREE.BufferGeometry().setFromPoints(pts);
-      g.setIndex([0, 1, 2]);
-      group.add(new THREE.Mesh(g, mats[isTakeoff(st.face)]));
-      group.add(new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(pts), outline));
+      const pts = st.face.map((n) => v3(nodesBody[n]).applyQuaternion(q).add(c).add(lift));
+      pts.forEach((p) => tris[isTakeoff(st.face)].push(p.x, p.y, p.z));
+      [0, 1, 1, 2, 2, 0].forEach((k) => loops.push(pts[k].x, pts[k].y, pts[k].z));
       path.push(new THREE.Vector3(c.x, c.y, pts[0].z + 0.004));
       ++count;
     });
@@ -299,15 +203,26 @@ export function buildFootprints(plan, nodesBody, takeoffFaces) {
       group.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(path),
         new THREE.LineBasicMaterial({ color: 0x333333 })));
   });
+  const geometry = (list) => {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(list, 3));
+    return g;
+  };
+  [true, false].forEach((k) => tris[k].length && group.add(new THREE.Mesh(geometry(tris[k]), mats[k])));
+  if (loops.length)
+    group.add(new THREE.LineSegments(geometry(loops), new THREE.LineBasicMaterial({ color: 0x1a1a1a, transparent: true,
+      opacity: 0.6 })));
   return { group, counts: { footprints: count, roll_steps: steps } };
 }
 
 /// The six-bar robot: rods as cylinders, cables as lines, nodes as small spheres; update(pose) moves it.
-export function buildRobot(robot, rodLength) {
+/// `look` = {rod, cable, opacity} draws another body (the simulated one) apart from the planned one.
+export function buildRobot(robot, rodLength, look = {}) {
   const group = new THREE.Group();
   const rodRadius = rodLength * 0.025;
   const rodGeom = new THREE.CylinderGeometry(rodRadius, rodRadius, 1, 12);
-  const rodMat = material(COLOURS.rod, { roughness: 0.5 });
+  const seeThrough = look.opacity !== undefined ? { transparent: true, opacity: look.opacity } : {};
+  const rodMat = material(look.rod || COLOURS.rod, { roughness: 0.5, ...seeThrough });
   const rods = robot.rods.map(() => {
     const m = new THREE.Mesh(rodGeom, rodMat);
     group.add(m);
@@ -323,7 +238,7 @@ export function buildRobot(robot, rodLength) {
   const cableGeom = new THREE.BufferGeometry();
   const cablePos = new Float32Array(robot.cables.length * 6);
   cableGeom.setAttribute('position', new THREE.BufferAttribute(cablePos, 3));
-  const cables = new THREE.LineSegments(cableGeom, new THREE.LineBasicMaterial({ color: COLOURS.cable }));
+  const cables = new THREE.LineSegments(cableGeom, new THREE.LineBasicMaterial({ color: look.cable || COLOURS.cable, ...seeThrough }));
   cables.frustumCulled = false;
   group.add(cables);
   const up = new THREE.Vector3(0, 1, 0);

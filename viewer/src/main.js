@@ -1,12 +1,16 @@
 // The tensegrone viewer page (docs/viewer.md; paper Fig. 9-13). Reads the scene (computed by the C++ viz
 // module), the plan and the roadmap from the page's JSON script elements and draws them with three.js.
 // URL hash options: #t=SECONDS (start time), paused, speed=N, camera=X,Y,Z,TX,TY,TZ (eye and target),
-// on=LAYER,... and off=LAYER,... (layer names as in the layer panel's data-layer attributes).
+// on=LAYER,... and off=LAYER,... (layer names as in the layer panel's data-layer attributes), follow
+// (the camera follows the robot), nofollow.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { buildGraphPanel } from './graph_panel.js';
-import { buildEsdf, buildFlights, buildFootprints, buildRoadmap, buildRobot, buildWorld } from './layers.js';
+import { COLOURS } from './colours.js';
+import { buildEsdf, buildFlights, buildFootprints, buildRoadmap, buildRobot } from './layers.js';
 import { buildTimeline } from './timeline.js';
+import { buildTraceLayer, tracePoseAt } from './trace.js';
+import { buildWorld } from './world_layer.js';
 import * as ui from './ui.js';
 
 const errors = (window.__tgErrors = window.__tgErrors || []);
@@ -33,11 +37,21 @@ function layerOverrides(opts) {
   return force;
 }
 
-function makeRenderer() {
+/// Worlds wider than this (m) get a logarithmic depth buffer (no z-fighting from 5 cm to kilometres)
+/// and the camera following the robot by default.
+const BIG_WORLD_M = 300;
+
+function worldSpan(scene) {
+  const b = scene.bounds;
+  return Math.max(b.max[0] - b.min[0], b.max[1] - b.min[1]);
+}
+
+function makeRenderer(big) {
   const canvas = document.createElement('canvas');
   canvas.id = 'tg-canvas';
   document.body.appendChild(canvas);
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: !big, preserveDrawingBuffer: true,
+    logarithmicDepthBuffer: big });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setSize(window.innerWidth, window.innerHeight);
   return renderer;
@@ -78,7 +92,9 @@ function run() {
   const takeoff = plan && plan.robot && plan.robot.takeoff_faces ? plan.robot.takeoff_faces : robot.takeoff_faces;
   const rodLength = Math.hypot(...nodesBody[0].map((c, i) => c - nodesBody[1][i]));
 
-  const renderer = makeRenderer();
+  const trace = readJson('tg-trace');
+  const big = worldSpan(scene) > BIG_WORLD_M;
+  const renderer = makeRenderer(big);
   const root = new THREE.Scene();
   root.background = new THREE.Color('#f4f6f9');
   lights(root);
@@ -99,14 +115,34 @@ function run() {
   const esdf = buildEsdf(scene.esdf);
   const feet = buildFootprints(plan, nodesBody, takeoff);
   const body = buildRobot({ ...robot, nodes_body: nodesBody }, rodLength);
-  [world.obstacles, world.surfaces, map.group, flights.curves, flights.controls, esdf.group, feet.group, body.group]
-    .forEach((g) => root.add(g));
+  const traced = buildTraceLayer(trace, markRadius);
+  const simBody = trace ? buildRobot({ ...robot, nodes_body: nodesBody }, rodLength,
+    { rod: COLOURS.simRod, cable: COLOURS.measured, opacity: 0.55 }) : null;
+  [world.obstacles, world.surfaces, map.group, flights.curves, flights.controls, esdf.group, feet.group, body.group,
+    traced.group, simBody && simBody.group].filter(Boolean).forEach((g) => root.add(g));
 
-  const counts = { ...world.counts, ...map.counts, ...flights.counts, ...feet.counts, ...body.counts };
+  const counts = { ...world.counts, ...map.counts, ...flights.counts, ...feet.counts, ...body.counts, ...traced.counts };
   ui.buildHeader(scene, plan, counts);
   const graphHost = map.nodes.length ? ui.buildGraphHost() : null;
   counts.graph = graphHost ? buildGraphPanel(graphHost, map.nodes, map.edges) : null;
-  ui.buildLegend(scene, esdf.dMax);
+  if (trace) ui.buildTracePanel(trace);
+  let follow = false;
+  const ctl = ui.buildControls();
+  const findTop = (id) => {
+    const c = world.tops.get(Number(id));
+    if (!c) return false;
+    setFollow(false);
+    const d = Math.max(20, rodLength * 25);
+    camera.position.set(c.x - 0.3 * d, c.y - d, c.z + 0.8 * d);
+    controls.target.copy(c);
+    controls.update();
+    return true;
+  };
+  counts.legend_tops = ui.buildLegend(scene, esdf.dMax, findTop, !!trace);
+  const traceLayers = trace ? {
+    trace: { label: `simulation trace (run ${trace.run})`, objects: [traced.group] },
+    sim: { label: 'simulated robot', objects: [simBody.group] },
+  } : {};
   ui.buildLayerSwitches({
     obstacles: { label: 'obstacles', objects: [world.obstacles] },
     surfaces: { label: 'rollable surfaces', objects: [world.surfaces] },
@@ -117,6 +153,7 @@ function run() {
     esdf: { label: `ESDF slice (z ${scene.esdf.z.toFixed(1)} m)`, objects: [esdf.group], on: !plan },
     footprints: { label: 'footprints', objects: [feet.group] },
     robot: { label: 'robot', objects: [body.group] },
+    ...traceLayers,
   }, layerOverrides(opts));
 
   const start = scene.start.pose
@@ -125,11 +162,31 @@ function run() {
         scene.start.pose.rotation[3], scene.start.pose.rotation[0]) }
     : null;
   const timeline = buildTimeline(plan, nodesBody, robot.roll_s || 1, start);
-  const ctl = ui.buildControls();
+  // The clock runs to the later of the plan's end and the trace's last measured pose.
+  const end = Math.max(timeline.end, traced.poses.length ? traced.poses.at(-1).t : -Infinity);
   let t = opts.t !== undefined ? Number(opts.t) : timeline.start;
   let playing = !opts.paused;
   ctl.speed.value = opts.speed || ctl.speed.value;
-  const span = Math.max(timeline.end - timeline.start, 1e-9);
+  const span = Math.max(end - timeline.start, 1e-9);
+  // Following: the camera keeps its offset from the robot's centre (orbiting still works around it).
+  const followed = new THREE.Vector3();
+  function setFollow(on) {
+    follow = on;
+    ctl.follow.checked = on;
+    const pose = timeline.poseAt(t) || tracePoseAt(traced.poses, t);
+    if (!on || !pose) return;
+    if (big) {
+      const d = Math.max(12, rodLength * 15);
+      camera.position.copy(pose.center).add(new THREE.Vector3(-0.3 * d, -d, 0.7 * d));
+    } else {
+      camera.position.add(pose.center.clone().sub(controls.target));
+    }
+    controls.target.copy(pose.center);
+    followed.copy(pose.center);
+    controls.update();
+  }
+  ctl.follow.onchange = () => setFollow(ctl.follow.checked);
+  setFollow(!!opts.follow || (big && !opts.nofollow && !opts.camera && (plan || trace) !== null));
   const setPlaying = (p) => {
     playing = p;
     ctl.play.textContent = p ? '❚❚ pause' : '▶ play';
@@ -142,7 +199,8 @@ function run() {
   };
 
   const report = { ready: false, errors, counts, frames: 0, t: 0, t_first: null, webgl: renderer.capabilities.isWebGL2 ? 2 : 1,
-    duration_s: timeline.end, pieces: timeline.pieces.length };
+    duration_s: end, pieces: timeline.pieces.length, big, interactive_ms: null,
+    trace: trace ? { run: trace.run, runs: trace.runs, verdict: trace.verdict, legs: trace.legs.map((l) => l.verdict) } : null };
   let last = performance.now();
   function frame(now) {
     const dt = Math.min(Math.max((now - last) / 1000, 0), 0.1);
@@ -150,18 +208,29 @@ function run() {
     if (report.t_first === null) report.t_first = t;
     if (playing) {
       t += dt * Number(ctl.speed.value);
-      if (t > timeline.end + 1) t = timeline.start;
+      if (t > end + 1) t = timeline.start;
     }
     const pose = timeline.poseAt(t);
     body.update(pose);
+    const simPose = simBody ? tracePoseAt(traced.poses, t) : null;
+    if (simBody) simBody.update(simPose);
+    const lead = pose || simPose;
+    if (follow && lead) {
+      const d = lead.center.clone().sub(followed);
+      camera.position.add(d);
+      controls.target.add(d);
+      followed.copy(lead.center);
+    }
     const piece = timeline.pieceAt(t);
-    ctl.slider.value = String(Math.round(((Math.min(t, timeline.end) - timeline.start) / span) * 1000));
-    ctl.time.textContent = `t ${Math.min(t, timeline.end).toFixed(2)} / ${timeline.end.toFixed(2)} s${piece ? ` · ${piece.kind}` : ''}`;
+    ctl.slider.value = String(Math.round(((Math.min(t, end) - timeline.start) / span) * 1000));
+    ctl.time.textContent = `t ${Math.min(t, end).toFixed(2)} / ${end.toFixed(2)} s${piece ? ` · ${piece.kind}` : ''}`;
     controls.update();
     renderer.render(root, camera);
     report.frames += 1;
     report.t = t;
+    if (!report.ready) report.interactive_ms = Math.round(performance.now());
     report.ready = true;
+    report.following = follow;
     // Every early frame is reported: a slow renderer may draw only a few (the end-to-end test reads them).
     if (report.frames <= 30 || report.frames % 10 === 1 || !playing) status.textContent = JSON.stringify(report);
     requestAnimationFrame(frame);
@@ -171,7 +240,7 @@ function run() {
     camera.updateProjectionMatrix();
     renderer.setSize(window.innerWidth, window.innerHeight);
   });
-  window.tensegrone = { report, timeline, setTime: (x) => (t = x), setPlaying };
+  window.tensegrone = { report, timeline, setTime: (x) => (t = x), setPlaying, setFollow, findTop };
   status.textContent = JSON.stringify(report);
   requestAnimationFrame(frame);
 }

@@ -11,7 +11,10 @@ html,body{margin:0;height:100%;overflow:hidden;font:13px/1.35 system-ui,-apple-s
 #tg-head .sub{color:#555}
 #tg-layers{top:10px;right:10px;min-width:170px}
 #tg-layers label{display:block;cursor:pointer;white-space:nowrap}
-#tg-legend{bottom:66px;right:10px;min-width:170px}
+#tg-legend{bottom:66px;right:10px;min-width:170px;max-width:240px;max-height:calc(100vh - 360px);overflow:auto}
+#tg-find{width:100%;box-sizing:border-box;font:inherit;margin:3px 0}
+#tg-find-results button{font:inherit;font-size:11px;margin:1px 2px;border:1px solid #bbb;background:#fff;border-radius:4px;cursor:pointer}
+#tg-controls label{white-space:nowrap}
 .tg-key{display:flex;align-items:center;gap:6px;margin:1px 0}
 .tg-sw{display:inline-block;width:14px;height:10px;border-radius:2px;border:1px solid rgba(0,0,0,.25)}
 .tg-sw.dot{width:10px;border-radius:50%}
@@ -28,6 +31,11 @@ html,body{margin:0;height:100%;overflow:hidden;font:13px/1.35 system-ui,-apple-s
 #tg-controls button{font:inherit;width:70px;padding:3px 0;border-radius:5px;border:1px solid #888;background:#fff;cursor:pointer}
 #tg-slider{flex:1}
 #tg-time{font-variant-numeric:tabular-nums;min-width:150px;text-align:right}
+#tg-trace{top:10px;left:380px;max-width:330px;max-height:40vh;overflow:auto}
+#tg-trace table{border-collapse:collapse;font-size:12px}
+#tg-trace td{padding:0 6px 0 0}
+.tg-v-reached{color:#1b7a1b;font-weight:600}
+.tg-v-bad{color:#b00020;font-weight:600}
 #tg-error{top:50%;left:50%;transform:translate(-50%,-50%);color:#a00;display:none;max-width:60%}
 `;
 
@@ -93,12 +101,41 @@ function key(parent, swatchClass, colour, text) {
   row.append(text);
 }
 
-export function buildLegend(scene, dMax) {
+/// At most this many tops are listed in the legend; the others are summarized, with a search box.
+export const LEGEND_TOPS = 12;
+
+/// The legend; `find(id)` shows a top (the search box's results call it). Returns how many tops it lists.
+export function buildLegend(scene, dMax, find, withTrace) {
   const panel = div('tg-legend', 'tg-panel', null, '<h2>Legend</h2>');
   const labels = ['air'];
   if (scene.ground_rollable) labels.push('ground');
-  scene.surfaces.forEach((s) => s.id !== 'ground' && labels.push(s.id));
+  const tops = scene.surfaces.filter((s) => s.id !== 'ground');
+  tops.slice(0, LEGEND_TOPS).forEach((s) => labels.push(s.id));
   labels.forEach((l) => key(panel, '', labelColour(l), labelName(l)));
+  if (tops.length > LEGEND_TOPS) {
+    const more = div('tg-legend-more', 'tg-key', panel);
+    more.textContent = `… ${tops.length - LEGEND_TOPS} more tops (colours repeat by label)`;
+    const box = document.createElement('input');
+    box.id = 'tg-find';
+    box.type = 'search';
+    box.placeholder = `find a top (${tops.length} in all)`;
+    const results = div('tg-find-results', null, panel);
+    panel.insertBefore(box, results);
+    box.oninput = () => {
+      results.textContent = '';
+      const q = box.value.replace(/^\s*top\s*/i, '').trim();
+      if (!q) return;
+      tops.filter((s) => String(s.id).startsWith(q)).slice(0, 8).forEach((s) => {
+        const b = document.createElement('button');
+        b.textContent = `top ${s.id} · ${Number(s.height).toFixed(1)} m`;
+        b.onclick = () => find(s.id);
+        results.appendChild(b);
+      });
+    };
+    box.onkeydown = (e) => {
+      if (e.key === 'Enter' && results.firstChild) results.firstChild.click();
+    };
+  }
   key(panel, 'dot', '#888', 'guard');
   key(panel, 'dia', '#888', 'bridge');
   key(panel, '', COLOURS.takeoff, 'takeoff face');
@@ -114,6 +151,13 @@ export function buildLegend(scene, dMax) {
     row.appendChild(bar);
     row.append(` ESDF 0–${dMax.toFixed(1)} m at z ${scene.esdf.z.toFixed(2)}`);
   }
+  if (withTrace) {
+    key(panel, 'line', COLOURS.measured, 'measured path (trace)');
+    key(panel, 'dot', COLOURS.planned, 'planned roll step');
+    key(panel, 'dot', COLOURS.measured, 'measured roll step');
+    key(panel, 'line', COLOURS.simRod, 'simulated robot');
+  }
+  return Math.min(tops.length, LEGEND_TOPS);
 }
 
 export function buildGraphHost() {
@@ -142,8 +186,13 @@ export function buildControls() {
   speed.value = '2';
   const time = document.createElement('span');
   time.id = 'tg-time';
-  bar.append(play, slider, speed, time);
-  return { play, slider, speed, time };
+  const followLabel = document.createElement('label');
+  const follow = document.createElement('input');
+  follow.type = 'checkbox';
+  follow.id = 'tg-follow';
+  followLabel.append(follow, ' follow robot');
+  bar.append(play, slider, speed, followLabel, time);
+  return { play, slider, speed, time, follow };
 }
 
 export function showError(message) {
@@ -159,4 +208,32 @@ export function statusElement() {
   pre.hidden = true;
   document.body.appendChild(pre);
   return pre;
+}
+
+/// The trace panel: which run, its verdict and reason, end error, and each leg's verdict.
+export function buildTracePanel(trace) {
+  const panel = div('tg-trace', 'tg-panel', null, '<h2>Simulation trace</h2>');
+  const verdict = (v) => {
+    const span = document.createElement('span');
+    span.className = v === 'reached' ? 'tg-v-reached' : 'tg-v-bad';
+    span.textContent = v;
+    return span;
+  };
+  const head = div('tg-trace-run', null, panel);
+  head.append(`run ${trace.run} of ${trace.runs} (seed ${trace.seed}${trace.perturb ? `, ${trace.perturb}` : ''}): `,
+    verdict(trace.verdict));
+  const detail = div(null, 'sub', panel);
+  detail.textContent = `end error ${Number(trace.end_error_m).toFixed(3)} m · rolled ${Number(trace.rolled_m).toFixed(2)} m`
+    + ` · ${Number(trace.sim_s).toFixed(1)} s simulated${trace.reason ? ` · ${trace.reason}` : ''}`;
+  const table = document.createElement('table');
+  table.id = 'tg-trace-legs';
+  (trace.legs || []).forEach((l) => {
+    const tr = table.insertRow();
+    tr.insertCell().textContent = `leg ${l.segment}`;
+    tr.insertCell().appendChild(verdict(l.verdict));
+    tr.insertCell().textContent = `${Number(l.end_error_m).toFixed(3)} m`;
+    tr.insertCell().textContent = l.reason || '';
+  });
+  panel.appendChild(table);
+  return panel;
 }

@@ -7,6 +7,7 @@
 #include "tensegrone/io/plan_json.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/viz/bundle.hpp"
+#include "tensegrone/viz/trace_view.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::viz {
@@ -20,34 +21,67 @@ Json surfaceId(SurfaceId id) {
   return id == kGround ? Json("ground") : id == kAir ? Json("air") : Json(id);
 }
 
-Json obstacleJson(const Obstacle& o, const world::World& world, int index) {
-  Json j = {{"type", toString(o.type)}};
-  switch (o.type) {
-    case ShapeType::kBox:
-      j["center"] = vec(o.center);
-      j["size"] = vec(o.size);
-      j["yaw_deg"] = o.yaw_deg;
-      break;
-    case ShapeType::kCylinder:
-      j["center"] = vec2(o.center.head<2>());
-      j["radius"] = o.radius;
-      j["z"] = {o.z_min, o.z_max};
-      break;
-    case ShapeType::kPrism: {
-      Json poly = Json::array();
-      for (const auto& p : o.polygon) poly.push_back(vec2(p));
-      j["polygon"] = poly;
-      j["z"] = {o.z_min, o.z_max};
-      break;
+/// Rounded to 0.1 mm: the page's obstacles are drawn, not computed with.
+double mm(double v) { return std::round(v * 1e4) / 1e4; }
+void push(Json& list, std::initializer_list<double> values) {
+  for (double v : values) list.push_back(mm(v));
+}
+
+/// The obstacles as compact numeric arrays per shape (docs/viewer.md): `index` in the scenario,
+/// the shape's numbers flattened, and `surface` (the top's label, or null): a 50,000-obstacle
+/// world then costs bytes per number, not a JSON object per obstacle.
+Json obstaclesJson(const world::World& world) {
+  Json boxes = {{"index", Json::array()},
+                {"center", Json::array()},
+                {"size", Json::array()},
+                {"yaw_deg", Json::array()},
+                {"surface", Json::array()}};
+  Json cylinders = {{"index", Json::array()},
+                    {"center", Json::array()},
+                    {"radius", Json::array()},
+                    {"z", Json::array()},
+                    {"surface", Json::array()}};
+  Json spheres = {{"index", Json::array()}, {"center", Json::array()}, {"radius", Json::array()}};
+  Json prisms = Json::array();
+  const auto& all = world.obstacles();
+  for (int i = 0; i < static_cast<int>(all.size()); ++i) {
+    const Obstacle& o = all[i];
+    const SurfaceId s = world.surfaceOfObstacle(i);
+    const Json surface = s == kAir ? Json(nullptr) : Json(s);
+    switch (o.type) {
+      case ShapeType::kBox:
+        boxes["index"].push_back(i);
+        push(boxes["center"], {o.center.x(), o.center.y(), o.center.z()});
+        push(boxes["size"], {o.size.x(), o.size.y(), o.size.z()});
+        boxes["yaw_deg"].push_back(mm(o.yaw_deg));
+        boxes["surface"].push_back(surface);
+        break;
+      case ShapeType::kCylinder:
+        cylinders["index"].push_back(i);
+        push(cylinders["center"], {o.center.x(), o.center.y()});
+        cylinders["radius"].push_back(mm(o.radius));
+        push(cylinders["z"], {o.z_min, o.z_max});
+        cylinders["surface"].push_back(surface);
+        break;
+      case ShapeType::kPrism: {
+        Json poly = Json::array();
+        for (const auto& p : o.polygon) poly.push_back({mm(p.x()), mm(p.y())});
+        prisms.push_back(
+            {{"index", i}, {"polygon", poly}, {"z", {o.z_min, o.z_max}}, {"surface", surface}});
+        break;
+      }
+      case ShapeType::kSphere:
+        spheres["index"].push_back(i);
+        push(spheres["center"], {o.center.x(), o.center.y(), o.center.z()});
+        spheres["radius"].push_back(mm(o.radius));
+        break;
     }
-    case ShapeType::kSphere:
-      j["center"] = vec(o.center);
-      j["radius"] = o.radius;
-      break;
   }
-  const SurfaceId s = world.surfaceOfObstacle(index);
-  j["surface"] = s == kAir ? Json(nullptr) : Json(s);
-  return j;
+  return {{"count", all.size()},
+          {"boxes", boxes},
+          {"cylinders", cylinders},
+          {"spheres", spheres},
+          {"prisms", prisms}};
 }
 
 Json robotJson(const RobotDrawing& r) {
@@ -137,9 +171,6 @@ std::string scriptSafeJson(const std::string& json) {
 
 std::string sceneJson(const Scenario& scenario, const world::World& world,
                       const RobotDrawing& robot, double esdf_z, int esdf_cells) {
-  Json obstacles = Json::array();
-  for (int i = 0; i < static_cast<int>(world.obstacles().size()); ++i)
-    obstacles.push_back(obstacleJson(world.obstacles()[i], world, i));
   Json surfaces = Json::array();
   for (const auto& s : world.surfaces())
     surfaces.push_back({{"id", surfaceId(s.id)},
@@ -147,12 +178,12 @@ std::string sceneJson(const Scenario& scenario, const world::World& world,
                         {"obstacles", s.obstacles},
                         {"area", s.area}});
   const Aabb& b = world.bounds();
-  Json scene = {{"format", "tensegrone-view/1"},
+  Json scene = {{"format", "tensegrone-view/2"},
                 {"name", scenario.name},
                 {"three", viewerThreeVersion()},
                 {"bounds", {{"min", vec(b.min)}, {"max", vec(b.max)}}},
                 {"ground_rollable", world.spec().ground_rollable},
-                {"obstacles", obstacles},
+                {"obstacles", obstaclesJson(world)},
                 {"surfaces", surfaces},
                 {"robot", robotJson(robot)},
                 {"esdf", esdfJson(esdfSlice(world, esdf_z, esdf_cells))}};
@@ -175,6 +206,10 @@ std::string viewerHtml(const Scenario& scenario, const world::World& world,
   html += dataScript("tg-scene", sceneJson(scenario, world, robot, z, options.esdf_cells));
   html += dataScript("tg-plan", plan_json.empty() ? "null" : plan_json);
   html += dataScript("tg-roadmap", roadmap_json.empty() ? "null" : roadmap_json);
+  html += dataScript("tg-trace",
+                     options.trace != nullptr
+                         ? traceViewJson(*options.trace, options.run, scenario, options.trace_label)
+                         : "null");
   html += "<script>" + bundle + "</script>\n</body></html>\n";
   return html;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/trace.hpp"
 #include "tensegrone/viz/drawing.hpp"
 
 namespace tensegrone::world {
@@ -15,15 +16,20 @@ class World;
 namespace tensegrone::viz {
 
 struct ViewOptions {
-  std::optional<double> esdf_z;  ///< height of the ESDF slice; default: defaultSliceHeight()
-  int esdf_cells = 100;          ///< ESDF voxels along the bounds' longer horizontal side
+  std::optional<double> esdf_z;       ///< height of the ESDF slice; default: defaultSliceHeight()
+  int esdf_cells = 100;               ///< ESDF voxels along the bounds' longer horizontal side
+  const Trace* trace = nullptr;       ///< a simulation trace drawn beside the plan (docs/viewer.md)
+  int run = 1;                        ///< which of the trace's runs (1-based)
+  std::string trace_label = "trace";  ///< the trace's file, for messages
 };
 
 /// The page: obstacles, surfaces by label, roadmap (guards, bridges, edges, the 2-D connectivity
 /// panel), flight B-spline with control points, the ESDF slice, rolling footprints and the robot
 /// animated along the plan. `plan_json` and `roadmap_json` may be empty (nothing of that kind
 /// drawn).
-/// @throws InputError when the plan or roadmap text is malformed (labels name them in messages);
+/// With `options.trace`, its run `options.run` beside the plan (embedded as tg-trace).
+/// @throws InputError when the plan or roadmap text is malformed (labels name them in messages)
+/// or the trace has no such run;
 /// std::runtime_error when the build carries no viewer bundle.
 std::string viewerHtml(const Scenario& scenario, const world::World& world,
                        const RobotDrawing& robot, const std::string& plan_json,
