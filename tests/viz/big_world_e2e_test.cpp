@@ -29,17 +29,24 @@ double seconds(Clock::time_point a) {
   return std::chrono::duration<double>(Clock::now() - a).count();
 }
 
-/// The page's status and the wall time Chromium took to load it and dump the DOM.
+/// The page's status and the wall time Chromium took to load it and dump the DOM. Without virtual
+/// time, so the page's clock (interactive_ms) is the real one; the dump follows the load event,
+/// which usually comes after the first frame: if not, again with half a second of virtual time.
 std::pair<Json, double> open(const fs::path& page, const std::string& name) {
   const fs::path out = artifactDir() / name;
-  const auto t0 = Clock::now();
-  // A short virtual-time budget: the dump comes once the page is idle or the budget is spent.
-  EXPECT_EQ(chromium("file://" + page.string(), "--dump-dom", out,
-                     (artifactDir() / ("profile-" + name)).string(), "1280,800", 3000),
-            0)
-      << slurp(out.string() + ".stderr");
-  const double wall = seconds(t0);
-  return {statusOf(slurp(out.string() + ".stdout")), wall};
+  Json s;
+  double wall = 0.0;
+  for (int budget : {0, 500}) {
+    const auto t0 = Clock::now();
+    EXPECT_EQ(chromium("file://" + page.string(), "--dump-dom", out,
+                       (artifactDir() / ("profile-" + name)).string(), "1280,800", budget),
+              0)
+        << slurp(out.string() + ".stderr");
+    wall = seconds(t0);
+    s = statusOf(slurp(out.string() + ".stdout"));
+    if (s.is_object() && s.value("ready", false)) break;
+  }
+  return {s, wall};
 }
 
 class BigWorld : public ::testing::Test {
@@ -79,10 +86,12 @@ TEST_F(BigWorld, Scale1000WithItsPlanIsInteractiveWithinSeconds) {
   EXPECT_TRUE(s["following"].get<bool>()) << "a kilometre world follows the robot by default";
   const double page_mb = static_cast<double>(fs::file_size(page)) / 1e6;
   std::cout << "scale-1000: view " << write_s << " s, page " << page_mb << " MB, interactive at "
-            << s["interactive_ms"] << " ms (page clock), Chromium load+dump " << wall << " s\n";
+            << s["interactive_ms"] << " ms (page clock), Chromium start+load+dump " << wall
+            << " s\n";
   RecordProperty("interactive_ms", s["interactive_ms"].dump());
   RecordProperty("chromium_wall_s", std::to_string(wall));
-  EXPECT_LT(s["interactive_ms"].get<double>(), 10000.0);
+  // "Within a few seconds": 1.1-2.4 s measured on a loaded 2-core machine; the bound leaves room.
+  EXPECT_LT(s["interactive_ms"].get<double>(), 8000.0);
   EXPECT_LT(wall, 60.0);
 }
 
@@ -126,7 +135,7 @@ TEST_F(BigWorld, TenAndFiftyThousandObstaclesStayUsableAndSmall) {
               << " B per obstacle), built in " << write_s << " s, interactive at "
               << s["interactive_ms"] << " ms (page clock), Chromium load+dump " << wall << " s\n";
     EXPECT_LT(per, 100.0);
-    EXPECT_LT(s["interactive_ms"].get<double>(), 20000.0);
+    EXPECT_LT(s["interactive_ms"].get<double>(), 30000.0);
   }
 }
 

@@ -23,7 +23,8 @@ inline fs::path artifactDir() {
 }
 
 /// Runs Chromium headless on a file:// URL with the flags of docs/viewer.md (Headless Chromium); no
-/// network (every host unresolvable, a dead proxy). Returns the exit status.
+/// network (every host unresolvable, a dead proxy). `virtual_ms` 0: no virtual time (the page's
+/// clock is the real one; the DOM is dumped once the page has loaded). Returns the exit status.
 inline int chromium(const std::string& url, const std::string& mode, const fs::path& out,
                     const std::string& profile, const std::string& size = "1280,800",
                     int virtual_ms = 2000) {
@@ -35,7 +36,8 @@ inline int chromium(const std::string& url, const std::string& mode, const fs::p
       " --disable-background-networking --disable-component-update --disable-sync"
       " --host-resolver-rules='MAP * ~NOTFOUND' --proxy-server=127.0.0.1:9"
       " --window-size=" +
-      size + " --hide-scrollbars --virtual-time-budget=" + std::to_string(virtual_ms) +
+      size + " --hide-scrollbars" +
+      (virtual_ms > 0 ? " --virtual-time-budget=" + std::to_string(virtual_ms) : std::string()) +
       " --user-data-dir=" + profile + " " + mode + " '" + url + "' > '" + out.string() +
       ".stdout' 2> '" + out.string() + ".stderr'";
   const int status = std::system(cmd.c_str());

@@ -38,7 +38,17 @@ TEST(ViewerHtml, IsOnePageWithTheDataEmbeddedIntact) {
   const Json scene = Json::parse(dataScript(html, "tg-scene"));
   EXPECT_EQ(scene["format"], "tensegrone-view/2");
   EXPECT_EQ(scene["obstacles"]["count"], f.scenario.world.obstacles.size());
-  EXPECT_EQ(scene["surfaces"].size(), f.world.surfaces().size());
+  const Json& su = scene["surfaces"];
+  ASSERT_EQ(su["id"].size(), f.world.surfaces().size());
+  ASSERT_EQ(su["start"].size(), su["id"].size() + 1);
+  for (std::size_t k = 0; k < su["id"].size(); ++k) {
+    const auto& mine = f.world.surfaces()[k];
+    EXPECT_NEAR(su["height"][k], mine.height, 1e-3);
+    std::vector<int> obstacles;
+    for (int i = su["start"][k]; i < su["start"][k + 1]; ++i)
+      obstacles.push_back(su["obstacles"][i]);
+    EXPECT_EQ(obstacles, mine.obstacles);
+  }
   EXPECT_EQ(scene["robot"]["cables"].size(), 24u);
   EXPECT_EQ(scene["robot"]["rods"].size(), 6u);
   const Json& esdf = scene["esdf"];
@@ -64,21 +74,30 @@ TEST(ViewerHtml, ObstaclesAreCompactArraysPerShape) {
     const Obstacle& o = f.scenario.world.obstacles[i];
     EXPECT_EQ(o.type, ShapeType::kBox);
     for (int d = 0; d < 3; ++d) {
-      EXPECT_NEAR(boxes["center"][3 * k + d], o.center[d], 1e-4);
-      EXPECT_NEAR(boxes["size"][3 * k + d], o.size[d], 1e-4);
+      EXPECT_NEAR(boxes["center"][3 * k + d], o.center[d], 1e-3);
+      EXPECT_NEAR(boxes["size"][3 * k + d], o.size[d], 1e-3);
     }
-    EXPECT_NEAR(boxes["yaw_deg"][k], o.yaw_deg, 1e-4);
+    EXPECT_NEAR(boxes["yaw_deg"][k], o.yaw_deg, 1e-3);
     EXPECT_EQ(boxes["surface"][k].is_null(), !o.top_rollable);
   }
   const Json& cyl = scene["cylinders"];
   for (std::size_t k = 0; k < cyl["index"].size(); ++k) {
     const Obstacle& o = f.scenario.world.obstacles[cyl["index"][k].get<int>()];
     ++seen.at(cyl["index"][k].get<int>());
-    EXPECT_NEAR(cyl["radius"][k], o.radius, 1e-4);
-    EXPECT_NEAR(cyl["z"][2 * k + 1], o.z_max, 1e-4);
+    EXPECT_NEAR(cyl["radius"][k], o.radius, 1e-3);
+    EXPECT_NEAR(cyl["z"][2 * k + 1], o.z_max, 1e-3);
   }
   for (const Json& i : scene["spheres"]["index"]) ++seen.at(i.get<int>());
-  for (const Json& p : scene["prisms"]) ++seen.at(p["index"].get<int>());
+  const Json& prisms = scene["prisms"];
+  ASSERT_EQ(prisms["start"].size(), prisms["index"].size() + 1);
+  for (std::size_t k = 0; k < prisms["index"].size(); ++k) {
+    const Obstacle& o = f.scenario.world.obstacles[prisms["index"][k].get<int>()];
+    ++seen.at(prisms["index"][k].get<int>());
+    const int a = prisms["start"][k], b = prisms["start"][k + 1];
+    ASSERT_EQ(static_cast<std::size_t>(b - a), o.polygon.size());
+    for (int c = a; c < b; ++c) EXPECT_NEAR(prisms["xy"][2 * c + 1], o.polygon[c - a].y(), 1e-3);
+    EXPECT_NEAR(prisms["z"][2 * k], o.z_min, 1e-3);
+  }
   EXPECT_EQ(seen, std::vector<int>(seen.size(), 1));
 }
 

@@ -39,7 +39,7 @@ function layerOverrides(opts) {
 
 /// Worlds wider than this (m) get a logarithmic depth buffer (no z-fighting from 5 cm to kilometres)
 /// and the camera following the robot by default.
-const BIG_WORLD_M = 300;
+const BIG_WORLD_M = 100;
 
 function worldSpan(scene) {
   const b = scene.bounds;

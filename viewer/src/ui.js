@@ -33,7 +33,8 @@ html,body{margin:0;height:100%;overflow:hidden;font:13px/1.35 system-ui,-apple-s
 #tg-time{font-variant-numeric:tabular-nums;min-width:150px;text-align:right}
 #tg-trace{top:10px;left:380px;max-width:330px;max-height:40vh;overflow:auto}
 #tg-trace table{border-collapse:collapse;font-size:12px}
-#tg-trace td{padding:0 6px 0 0}
+#tg-trace td{padding:0 6px 0 0;vertical-align:top}
+#tg-trace td:not(:last-child){white-space:nowrap}
 .tg-v-reached{color:#1b7a1b;font-weight:600}
 .tg-v-bad{color:#b00020;font-weight:600}
 #tg-error{top:50%;left:50%;transform:translate(-50%,-50%);color:#a00;display:none;max-width:60%}
@@ -109,7 +110,8 @@ export function buildLegend(scene, dMax, find, withTrace) {
   const panel = div('tg-legend', 'tg-panel', null, '<h2>Legend</h2>');
   const labels = ['air'];
   if (scene.ground_rollable) labels.push('ground');
-  const tops = scene.surfaces.filter((s) => s.id !== 'ground');
+  const su = scene.surfaces;
+  const tops = su.id.map((id, k) => ({ id, height: su.height[k] })).filter((s) => s.id !== 'ground');
   tops.slice(0, LEGEND_TOPS).forEach((s) => labels.push(s.id));
   labels.forEach((l) => key(panel, '', labelColour(l), labelName(l)));
   if (tops.length > LEGEND_TOPS) {

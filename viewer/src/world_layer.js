@@ -2,6 +2,7 @@
 // THREE.InstancedMesh per shape (a 50,000-obstacle city is a handful of draw calls), prisms as meshes,
 // the rollable tops as instanced caps coloured by label, and box outlines merged into one line set.
 import * as THREE from 'three';
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import { COLOURS, labelColour } from './colours.js';
 
 /// Outlines cost 24 vertices per box: drawn up to this many obstacles.
@@ -9,6 +10,50 @@ const MAX_OUTLINED = 5000;
 
 function material(colour, extra = {}) {
   return new THREE.MeshStandardMaterial({ color: colour, roughness: 0.8, metalness: 0.0, ...extra });
+}
+
+/// Polygon k of the compact prism arrays, as [[x, y], ...].
+function prismPolygon(pr, k) {
+  const out = [];
+  for (let c = pr.start[k]; c < pr.start[k + 1]; ++c) out.push([pr.xy[2 * c], pr.xy[2 * c + 1]]);
+  return out;
+}
+
+/// Prisms merged into one geometry (each extruded, then joined): one draw call for thousands.
+function prismMesh(pr, mat) {
+  const parts = pr.index.map((_, k) => {
+    const g = new THREE.ExtrudeGeometry(prismShape(prismPolygon(pr, k)), { depth: pr.z[2 * k + 1] - pr.z[2 * k],
+      bevelEnabled: false });
+    g.translate(0, 0, pr.z[2 * k]);
+    g.clearGroups();
+    return g.deleteAttribute('uv');
+  });
+  return parts.length ? new THREE.Mesh(mergeGeometries(parts), mat) : null;
+}
+
+/// The prisms' rollable caps merged, coloured per vertex by label; records each cap's centre.
+function prismCaps(pr, lift, centres) {
+  const parts = [];
+  const c = new THREE.Color();
+  pr.index.forEach((_, k) => {
+    const s = pr.surface[k];
+    if (s === null || s === undefined) return;
+    const poly = prismPolygon(pr, k);
+    const g = new THREE.ShapeGeometry(prismShape(poly)).toNonIndexed();
+    g.translate(0, 0, pr.z[2 * k + 1] + lift);
+    g.deleteAttribute('uv');
+    c.set(labelColour(s));
+    const n = g.attributes.position.count;
+    g.setAttribute('color', new THREE.Float32BufferAttribute(new Array(n).fill(0).flatMap(() => [c.r, c.g, c.b]), 3));
+    parts.push(g);
+    const m = poly.reduce((a, q) => [a[0] + q[0] / poly.length, a[1] + q[1] / poly.length], [0, 0]);
+    if (!centres.has(s)) centres.set(s, []);
+    centres.get(s).push(new THREE.Vector3(m[0], m[1], pr.z[2 * k + 1]));
+  });
+  if (!parts.length) return { mesh: null, n: 0 };
+  const mat = capMaterial();
+  mat.vertexColors = true;
+  return { mesh: new THREE.Mesh(mergeGeometries(parts), mat), n: parts.length };
 }
 
 function prismShape(polygon) {
@@ -133,11 +178,8 @@ export function buildWorld(scene) {
   obstacles.add(instanced(cylGeom, mat, nc, cylAt));
   obstacles.add(instanced(new THREE.SphereGeometry(1, 24, 12), mat, sp.index.length, (i, m) =>
     compose(m, sp.center[3 * i], sp.center[3 * i + 1], sp.center[3 * i + 2], sp.radius[i], sp.radius[i], sp.radius[i])));
-  o.prisms.forEach((p) => {
-    const mesh = new THREE.Mesh(new THREE.ExtrudeGeometry(prismShape(p.polygon), { depth: p.z[1] - p.z[0], bevelEnabled: false }), mat);
-    mesh.position.z = p.z[0];
-    obstacles.add(mesh);
-  });
+  const prisms = prismMesh(o.prisms, mat);
+  if (prisms) obstacles.add(prisms);
   if (o.count <= MAX_OUTLINED && nb) obstacles.add(boxOutlines(bx));
   groundAndBounds(scene, obstacles, size);
 
@@ -150,17 +192,9 @@ export function buildWorld(scene) {
     cy.z[2 * i + 1] + lift, cy.radius[i], cy.radius[i], 1), centres);
   surfaces.add(boxCaps.mesh, cylCaps.mesh);
   let tops = boxCaps.n + cylCaps.n;
-  o.prisms.forEach((p) => {
-    if (p.surface === null || p.surface === undefined) return;
-    const mesh = new THREE.Mesh(new THREE.ShapeGeometry(prismShape(p.polygon)), capMaterial());
-    mesh.material.color.set(labelColour(p.surface));
-    mesh.position.z = p.z[1] + lift;
-    surfaces.add(mesh);
-    const c = p.polygon.reduce((a, q) => [a[0] + q[0] / p.polygon.length, a[1] + q[1] / p.polygon.length], [0, 0]);
-    if (!centres.has(p.surface)) centres.set(p.surface, []);
-    centres.get(p.surface).push(new THREE.Vector3(c[0], c[1], p.z[1]));
-    ++tops;
-  });
+  const prismTops = prismCaps(o.prisms, lift, centres);
+  if (prismTops.mesh) surfaces.add(prismTops.mesh);
+  tops += prismTops.n;
   const topCentres = new Map();
   centres.forEach((list, id) => topCentres.set(id, list.reduce((a, q) => a.add(q), new THREE.Vector3()).divideScalar(list.length)));
   return { obstacles, surfaces, tops: topCentres,

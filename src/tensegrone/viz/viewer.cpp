@@ -21,8 +21,8 @@ Json surfaceId(SurfaceId id) {
   return id == kGround ? Json("ground") : id == kAir ? Json("air") : Json(id);
 }
 
-/// Rounded to 0.1 mm: the page's obstacles are drawn, not computed with.
-double mm(double v) { return std::round(v * 1e4) / 1e4; }
+/// Rounded to the millimetre: the page's obstacles are drawn, not computed with.
+double mm(double v) { return std::round(v * 1e3) / 1e3; }
 void push(Json& list, std::initializer_list<double> values) {
   for (double v : values) list.push_back(mm(v));
 }
@@ -42,7 +42,11 @@ Json obstaclesJson(const world::World& world) {
                     {"z", Json::array()},
                     {"surface", Json::array()}};
   Json spheres = {{"index", Json::array()}, {"center", Json::array()}, {"radius", Json::array()}};
-  Json prisms = Json::array();
+  Json prisms = {{"index", Json::array()},
+                 {"start", Json::array()},
+                 {"xy", Json::array()},
+                 {"z", Json::array()},
+                 {"surface", Json::array()}};
   const auto& all = world.obstacles();
   for (int i = 0; i < static_cast<int>(all.size()); ++i) {
     const Obstacle& o = all[i];
@@ -63,13 +67,13 @@ Json obstaclesJson(const world::World& world) {
         push(cylinders["z"], {o.z_min, o.z_max});
         cylinders["surface"].push_back(surface);
         break;
-      case ShapeType::kPrism: {
-        Json poly = Json::array();
-        for (const auto& p : o.polygon) poly.push_back({mm(p.x()), mm(p.y())});
-        prisms.push_back(
-            {{"index", i}, {"polygon", poly}, {"z", {o.z_min, o.z_max}}, {"surface", surface}});
+      case ShapeType::kPrism:  // polygon k's corners are xy[2 start[k]] .. xy[2 start[k+1]]
+        prisms["index"].push_back(i);
+        prisms["start"].push_back(prisms["xy"].size() / 2);
+        for (const auto& p : o.polygon) push(prisms["xy"], {p.x(), p.y()});
+        push(prisms["z"], {o.z_min, o.z_max});
+        prisms["surface"].push_back(surface);
         break;
-      }
       case ShapeType::kSphere:
         spheres["index"].push_back(i);
         push(spheres["center"], {o.center.x(), o.center.y(), o.center.z()});
@@ -77,6 +81,7 @@ Json obstaclesJson(const world::World& world) {
         break;
     }
   }
+  prisms["start"].push_back(prisms["xy"].size() / 2);
   return {{"count", all.size()},
           {"boxes", boxes},
           {"cylinders", cylinders},
@@ -171,12 +176,20 @@ std::string scriptSafeJson(const std::string& json) {
 
 std::string sceneJson(const Scenario& scenario, const world::World& world,
                       const RobotDrawing& robot, double esdf_z, int esdf_cells) {
-  Json surfaces = Json::array();
-  for (const auto& s : world.surfaces())
-    surfaces.push_back({{"id", surfaceId(s.id)},
-                        {"height", s.height},
-                        {"obstacles", s.obstacles},
-                        {"area", s.area}});
+  // Compact too: surface k owns obstacles[start[k]] .. obstacles[start[k+1]].
+  Json surfaces = {{"id", Json::array()},
+                   {"height", Json::array()},
+                   {"area", Json::array()},
+                   {"start", Json::array()},
+                   {"obstacles", Json::array()}};
+  for (const auto& s : world.surfaces()) {
+    surfaces["id"].push_back(surfaceId(s.id));
+    surfaces["height"].push_back(mm(s.height));
+    surfaces["area"].push_back(std::round(s.area * 100.0) / 100.0);
+    surfaces["start"].push_back(surfaces["obstacles"].size());
+    for (int o : s.obstacles) surfaces["obstacles"].push_back(o);
+  }
+  surfaces["start"].push_back(surfaces["obstacles"].size());
   const Aabb& b = world.bounds();
   Json scene = {{"format", "tensegrone-view/2"},
                 {"name", scenario.name},
