@@ -93,6 +93,12 @@ TEST_F(BigWorld, Scale1000WithItsPlanIsInteractiveWithinSeconds) {
   // "Within a few seconds": 1.1-2.4 s measured on a loaded 2-core machine; the bound leaves room.
   EXPECT_LT(s["interactive_ms"].get<double>(), 8000.0);
   EXPECT_LT(wall, 60.0);
+  // The search's way to a top: the camera goes there and stops following.
+  const Json f = open(page.string() + "#find=963", "scale-1000-find").first;
+  ASSERT_TRUE(f.is_object());
+  EXPECT_TRUE(f["errors"].empty()) << f["errors"].dump(1);
+  EXPECT_EQ(f["found"], 963);
+  EXPECT_FALSE(f["following"].get<bool>());
 }
 
 /// The scale-1000 world tiled k x k times (bounds grown to match): 10,000 and 50,000 obstacles.

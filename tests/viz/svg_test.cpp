@@ -71,3 +71,30 @@ TEST(Svg, PutsWorldPointsWhereTheScaleSays) {
 
 }  // namespace
 }  // namespace tensegrone::viz
+
+namespace tensegrone::viz {
+namespace {
+
+// A world of 30 rollable tops lists a dozen in the legend and says how many more there are.
+TEST(Svg, LegendSummarizesTopsBeyondADozen) {
+  Fixture f;
+  Scenario sc = f.scenario;
+  for (int k = 0; k < 30; ++k) {
+    Obstacle o;
+    o.type = ShapeType::kBox;
+    o.center = Vec3(0.5 + 0.7 * k, 13.5, 0.2);
+    o.size = Vec3(0.3, 0.3, 0.4);
+    o.top_rollable = true;
+    sc.world.obstacles.push_back(o);
+  }
+  const world::World world(sc.world);
+  int tops = 0;
+  for (const auto& s : world.surfaces()) tops += s.id != kGround ? 1 : 0;
+  ASSERT_GT(tops, 12);
+  const std::string svg = svgTopDown(sc, world, f.robot, nullptr, nullptr);
+  EXPECT_EQ(count(svg, ">top [0-9]+<"), 12);
+  EXPECT_EQ(count(svg, ">\\.\\.\\. " + std::to_string(tops - 12) + " more tops<"), 1);
+}
+
+}  // namespace
+}  // namespace tensegrone::viz

@@ -2,7 +2,7 @@
 // module), the plan and the roadmap from the page's JSON script elements and draws them with three.js.
 // URL hash options: #t=SECONDS (start time), paused, speed=N, camera=X,Y,Z,TX,TY,TZ (eye and target),
 // on=LAYER,... and off=LAYER,... (layer names as in the layer panel's data-layer attributes), follow
-// (the camera follows the robot), nofollow.
+// (the camera follows the robot), nofollow, find=ID (start over top ID).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { buildGraphPanel } from './graph_panel.js';
@@ -201,6 +201,8 @@ function run() {
   const report = { ready: false, errors, counts, frames: 0, t: 0, t_first: null, webgl: renderer.capabilities.isWebGL2 ? 2 : 1,
     duration_s: end, pieces: timeline.pieces.length, big, interactive_ms: null,
     trace: trace ? { run: trace.run, runs: trace.runs, verdict: trace.verdict, legs: trace.legs.map((l) => l.verdict) } : null };
+  // #find=ID: start over that top, as the legend's search does.
+  if (opts.find !== undefined) report.found = findTop(opts.find) ? Number(opts.find) : null;
   let last = performance.now();
   function frame(now) {
     const dt = Math.min(Math.max((now - last) / 1000, 0), 0.1);

@@ -181,6 +181,8 @@ void legendRow(std::ostream& out, double x, double& y, const std::string& swatch
   y += 16;
 }
 
+constexpr int kLegendTops = 12;
+
 void drawLegend(std::ostream& out, const Canvas& cv, const world::World& world) {
   const double x = cv.width() - Canvas::kLegend + 10;
   double y = Canvas::kMargin;
@@ -190,9 +192,14 @@ void drawLegend(std::ostream& out, const Canvas& cv, const world::World& world) 
   };
   legendRow(out, x, y, rect(labelColour(kAir)), "air");
   if (world.spec().ground_rollable) legendRow(out, x, y, rect(labelColour(kGround)), "ground");
+  // At most a dozen tops, as on the page (docs/viewer.md): a city's thousand would run off the
+  // picture.
+  int tops = 0;
   for (const auto& s : world.surfaces())
-    if (s.id != kGround)
+    if (s.id != kGround && ++tops <= kLegendTops)
       legendRow(out, x, y, rect(labelColour(s.id)), "top " + std::to_string(s.id));
+  if (tops > kLegendTops)
+    legendRow(out, x, y, "", "... " + std::to_string(tops - kLegendTops) + " more tops");
   legendRow(out, x, y, rect("#9aa0a6"), "obstacle");
   legendRow(out, x, y, "<circle cx=\"6\" cy=\"5\" r=\"3.5\" fill=\"#777\"/>", "guard");
   legendRow(out, x, y, "<polygon points=\"6,0 11,5 6,10 1,5\" fill=\"#777\"/>", "bridge");
