@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include "tensegrone/core/error.hpp"
-#include "tensegrone/io/trace_json.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 
 namespace tensegrone::viz {
@@ -22,7 +21,7 @@ Json legsJson(const RunTrace& r) {
   Json legs = Json::array();
   for (const LegVerdict& l : r.legs)
     legs.push_back({{"segment", l.segment},
-                    {"verdict", io::verdictName(l.verdict)},
+                    {"verdict", toString(l.verdict)},
                     {"end_error_m", l.end_error_m},
                     {"reason", l.reason}});
   return legs;
@@ -111,7 +110,7 @@ std::string traceViewJson(const Trace& trace, int run, const Scenario& scenario,
               {"runs", runs},
               {"seed", r.seed},
               {"parameters", params},
-              {"verdict", io::verdictName(r.verdict)},
+              {"verdict", toString(r.verdict)},
               {"reason", r.reason},
               {"end_error_m", r.end_error_m},
               {"rolled_m", r.rolled_m},
