@@ -28,7 +28,7 @@ plan_one() {  # name scenario
   fi
 }
 for s in scenarios/*.yaml; do plan_one "$(basename "$s" .yaml)" "$s"; done
-for family in forest city wall plateau scale-10 scale-100 scale-1000; do
+for family in forest city wall plateau maze scale-10 scale-100 scale-1000; do
   for seed in 1 2 3 4 5; do
     name="$family-$seed"
     "$cli" generate "$family" --seed "$seed" -o "$out/$name.yaml" >/dev/null

@@ -87,7 +87,7 @@ TEST_P(Families, SameSeedSameBytesOtherSeedOtherBytes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, Families,
-                         ::testing::Values("forest", "city", "wall", "plateau", "scale-10",
+                         ::testing::Values("forest", "city", "wall", "plateau", "maze", "scale-10",
                                            "scale-100", "scale-1000"),
                          [](const auto& info) {
                            std::string n = info.param;
@@ -119,6 +119,33 @@ TEST(Generate, FamiliesFollowTargets) {
     const double area = s.world.bounds.size().x() * s.world.bounds.size().y();
     EXPECT_EQ(static_cast<int>(s.world.obstacles.size()), n);
     EXPECT_NEAR(n / area, 30.0 / 1600.0, 1e-3 * 30.0 / 1600.0);
+  }
+}
+
+// maze: rolling only, opposite corners, and at x = 10 and x = 20 a wall that a body sphere can pass
+// only through one gap (probed with the world's exact geometry), the two gaps in opposite halves.
+TEST(Generate, MazeWallsHaveOneStaggeredGapEach) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Scenario s = generateScenario("maze", seed).scenario;
+    EXPECT_FALSE(s.robot.can_fly);
+    EXPECT_EQ(s.world.bounds.max, Vec3(30, 20, 5));
+    EXPECT_GT((s.goal.position.head<2>() - s.start.position).norm(), 28.0);
+    const world::World w(s.world);
+    const double r = Tensegrity(s.robot.tensegrity).boundingRadius();
+    double gap_mid[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const double x = 10.0 + 10.0 * k;
+      std::vector<double> open;  // y of the probes that cross the wall line clear
+      for (double y = 0.05; y < 20.0; y += 0.05) {
+        if (w.segmentClear(Vec3(x - 0.6, y, r), Vec3(x + 0.6, y, r), 0.0, kAir)) open.push_back(y);
+      }
+      ASSERT_FALSE(open.empty());
+      EXPECT_GT(open.back() - open.front(), 2.7);
+      EXPECT_LT(open.back() - open.front(), 3.5);  // one gap: the open probes are contiguous
+      gap_mid[k] = (open.front() + open.back()) / 2;
+    }
+    EXPECT_NE(gap_mid[0] < 10.0, gap_mid[1] < 10.0);
   }
 }
 

@@ -17,8 +17,9 @@ const char* toString(Mode m);
 struct GuideLeg {
   Mode mode = Mode::kRoll;
   SurfaceId surface = kGround;
-  std::vector<Vec3> polyline;
+  std::vector<Vec3> polyline;  ///< pulled tight (roadmap/guide_shortening.hpp)
   double cost = 0.0;
+  std::vector<Vec3> roadmap_polyline;  ///< the roadmap's own, before shortening (empty: the same)
 };
 
 struct GuidePath {

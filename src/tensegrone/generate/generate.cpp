@@ -148,6 +148,43 @@ void plateau(FamilyBuilder& f) {
   f.layout().scatter(count - 1, [&f] { return f.layout().building(5.0, 9.0, 3.0, 5.0); });
 }
 
+// maze: 30x20x5 m, rolling only; two walls across the yard at x = 10 and x = 20, each with a gap
+// 2.8-3.4 m wide at a random offset, the first gap in one half of the width and the second in the
+// other (staggered); a few posts between them; opposite corners. The witness rolls through both
+// gaps' centres.
+void mazeWall(Scenario& s, double x, double gap_y, double gap) {
+  const double top = s.world.bounds.max.y();
+  const double lo = gap_y - gap / 2, hi = gap_y + gap / 2;
+  for (const auto& [a, b] : {std::pair<double, double>{0.0, lo}, {hi, top}}) {
+    if (b - a < 0.05) continue;
+    Obstacle w;
+    w.type = ShapeType::kBox;
+    w.center = Vec3(x, (a + b) / 2, 1.5);
+    w.size = Vec3(0.4, b - a, 3.0);
+    s.world.obstacles.push_back(w);
+  }
+}
+
+void maze(FamilyBuilder& f) {
+  Scenario& s = f.scenario();
+  s.robot.can_fly = false;
+  const bool low_first = f.rng().uniform01() < 0.5;
+  s.start.position = Vec2(2, low_first ? 18 : 2);
+  s.goal.position = Vec3(28, low_first ? 2 : 18, 0);
+  Vec2 gaps[2];
+  for (int k = 0; k < 2; ++k) {
+    const double gap = f.rng().uniform(2.8, 3.4);
+    // Wall k's gap in the half away from where the path comes from: the first wall's gap opposite
+    // the start's side, the second's opposite the first's.
+    const bool low = (k == 0) != low_first;
+    const double y = low ? f.rng().uniform(1.7, 8.0) : f.rng().uniform(12.0, 18.3);
+    mazeWall(s, 10.0 + 10.0 * k, y, gap);
+    gaps[k] = Vec2(10.0 + 10.0 * k, y);
+  }
+  f.rollLeg({s.start.position, gaps[0], gaps[1], s.goal.position.head<2>()});
+  f.layout().scatter(8, [&f] { return f.layout().tree(0.2, 0.5); });
+}
+
 // scale-N: N city obstacles, the world grown to keep the city's density (30 per 1600 m^2) and its
 // 8 m height; opposite corners.
 void scale(FamilyBuilder& f, int n) {
@@ -187,12 +224,15 @@ Generated attempt(const std::string& family, std::uint64_t seed, std::uint64_t s
   Rng rng(seed, stream);
   const int n = scaleCount(family);
   const double side = n > 0 ? centimetres(40.0 * std::sqrt(n / 30.0)) : 40.0;
-  Generated g{baseScenario(family, seed, Vec3(side, side, family == "forest" ? 5.0 : 8.0)), {}};
+  const Vec3 size =
+      family == "maze" ? Vec3(30, 20, 5) : Vec3(side, side, family == "forest" ? 5.0 : 8.0);
+  Generated g{baseScenario(family, seed, size), {}};
   FamilyBuilder f(g.scenario, g.witness, rng);
   if (family == "forest") forest(f);
   if (family == "city") city(f);
   if (family == "wall") wall(f);
   if (family == "plateau") plateau(f);
+  if (family == "maze") maze(f);
   if (n > 0) scale(f, n);
   roundToCentimetres(g.scenario);
   return g;
@@ -220,8 +260,8 @@ std::string Witness::describe() const {
 }
 
 const std::vector<std::string>& familyNames() {
-  static const std::vector<std::string> names = {"forest",   "city",      "wall",      "plateau",
-                                                 "scale-10", "scale-100", "scale-1000"};
+  static const std::vector<std::string> names = {"forest", "city",     "wall",      "plateau",
+                                                 "maze",   "scale-10", "scale-100", "scale-1000"};
   return names;
 }
 

@@ -47,6 +47,8 @@ Json pathJson(const GuidePath& g) {
                     {"on", label(l.surface)},
                     {"cost", l.cost},
                     {"polyline", points(l.polyline)}});
+    // The roadmap's polyline before it was pulled tight (docs/roadmap.md).
+    if (!l.roadmap_polyline.empty()) legs.back()["roadmap_polyline"] = points(l.roadmap_polyline);
     if (i > 0 && !l.polyline.empty()) switches.push_back(point(l.polyline.front()));
   }
   return {{"graph", g.graph},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "tensegrone/roadmap/guide_shortening.hpp"
 #include "tensegrone/roadmap/mode_graph.hpp"
 #include "tensegrone/roadmap/visibility.hpp"
 #include "tensegrone/roadmap/visibility_roadmap.hpp"
@@ -37,7 +38,8 @@ Roadmap buildRoadmap(const world::World& world, const RoadmapQuery& query,
   for (GraphKind graph : graphsOf(query)) {
     auto paths =
         distinctGuidePaths(roadmap, graph, settings.k_paths, line_free, settings.uvd_delta_t);
-    roadmap.guide_paths.insert(roadmap.guide_paths.end(), paths.begin(), paths.end());
+    // Pulled tight before they are ranked: the ranking then follows the shortened costs.
+    for (const GuidePath& p : paths) roadmap.guide_paths.push_back(shortenGuidePath(visibility, p));
   }
   std::stable_sort(roadmap.guide_paths.begin(), roadmap.guide_paths.end(),
                    [](const GuidePath& a, const GuidePath& b) { return a.cost < b.cost; });
