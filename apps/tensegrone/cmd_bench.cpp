@@ -18,6 +18,8 @@
 #include "tensegrone/generate/generate.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
+#include "tensegrone/rolling/quality_bound.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/verify/plan_check.hpp"
 #include "tensegrone/world/world.hpp"
 
@@ -37,6 +39,9 @@ struct Row {
   PlanTiming t;
   double wall_ms = 0.0, cpu_ms = 0.0, energy = 0.0, lower_bound = 0.0;
   int rolls = 0, flights = 0;
+  // Obstacle-aware yardsticks (rolling/quality_bound.hpp): -1 / 0 where they do not apply.
+  int rolls_bound = -1;
+  double energy_bound = 0.0;
 };
 
 std::pair<int, int> parseSeeds(const std::string& s) {
@@ -110,6 +115,13 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
     row.energy = out.plan.cost.energy;
     row.rolls = out.plan.cost.rolls;
     row.flights = out.plan.cost.flights;
+    const Tensegrity t(sc.robot.tensegrity);
+    const double geodesic =
+        rolling::groundGeodesic(jp.world(), t, sc.robot.tensegrity.clearance, sc.start.position,
+                                sc.goal.position.head<2>(), sc.goal.tolerance);
+    if (row.flights == 0 && sc.goal.on == kGround)
+      row.rolls_bound = rolling::rollsBound(geodesic, rolling::bestProgressPerRoll(t));
+    row.energy_bound = rolling::energyBound(sc, geodesic);
   }
   return row;
 }
@@ -127,19 +139,20 @@ std::string csvOf(const std::vector<Row>& rows) {
   s.precision(6);
   s << "seed,solved,valid,world_ms,roadmap_ms,rolling_ms,aerial_ms,total_ms,wall_ms,energy,energy_"
        "lower_bound,"
-       "rolls,flights,cpu_ms,reason\n";
+       "rolls,flights,cpu_ms,rolls_geodesic_bound,energy_obstacle_bound,reason\n";
   for (const Row& r : rows) {
     s << r.seed << ',' << r.solved << ',' << r.valid << ',' << r.t.world << ',' << r.t.roadmap
       << ',' << r.t.rolling << ',' << r.t.aerial << ',' << r.t.total << ',' << r.wall_ms << ','
       << r.energy << ',' << r.lower_bound << ',' << r.rolls << ',' << r.flights << ',' << r.cpu_ms
-      << ",\"" << r.reason << "\"\n";
+      << ',' << r.rolls_bound << ',' << r.energy_bound << ",\"" << r.reason << "\"\n";
   }
   return s.str();
 }
 
 std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, double time_limit,
                        double rss) {
-  std::vector<double> world, roadmap, rolling, aerial, total, cpu, ratio, over;
+  std::vector<double> world, roadmap, rolling, aerial, total, cpu, ratio, over, rolls_ratio,
+      energy_ratio;
   int ok = 0;
   for (const Row& r : rows) {
     over.push_back(std::max(0.0, r.wall_ms - 1000.0 * time_limit));
@@ -152,6 +165,9 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
     total.push_back(r.t.total);
     cpu.push_back(r.cpu_ms);
     if (r.lower_bound > 0) ratio.push_back(r.energy / r.lower_bound);
+    if (r.rolls_bound > 0) rolls_ratio.push_back(static_cast<double>(r.rolls) / r.rolls_bound);
+    if (r.energy_bound > 0 && std::isfinite(r.energy_bound))
+      energy_ratio.push_back(r.energy / r.energy_bound);
   }
   char buf[1024];
   std::ostringstream s;
@@ -160,16 +176,21 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
       "| suite | seeds | solved and valid | total ms median / p95 | CPU ms median / p95 | world | "
       "roadmap | rolling | "
       "aerial "
-      "(medians, ms) | energy / lower bound (median) | wall past the limit, max ms | peak RSS MiB "
+      "(medians, ms) | energy / lower bound (median) | rolls / geodesic bound median / p95 (plans "
+      "that only roll, n) | energy / obstacle-aware bound median / p95 | wall past the limit, max "
+      "ms | peak RSS MiB "
       "|\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
-      "| %s | %zu | %.1f %% | %.2f / %.2f | %.2f / %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %.1f "
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "| %s | %zu | %.1f %% | %.2f / %.2f | %.2f / %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | "
+      "%.3f / %.3f (%zu) | %.3f / %.3f | %.1f "
       "| "
       "%.0f |\n",
       suite.c_str(), rows.size(), rows.empty() ? 0.0 : 100.0 * ok / rows.size(),
       quantile(total, 0.5), quantile(total, 0.95), quantile(cpu, 0.5), quantile(cpu, 0.95),
       quantile(world, 0.5), quantile(roadmap, 0.5), quantile(rolling, 0.5), quantile(aerial, 0.5),
-      quantile(ratio, 0.5), over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss);
+      quantile(ratio, 0.5), quantile(rolls_ratio, 0.5), quantile(rolls_ratio, 0.95),
+      rolls_ratio.size(), quantile(energy_ratio, 0.5), quantile(energy_ratio, 0.95),
+      over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss);
   s << buf;
   for (const Row& r : rows) {
     if (!r.valid) s << "\n- seed " << r.seed << ": " << (r.reason.empty() ? "failed" : r.reason);
@@ -201,7 +222,7 @@ const bool registered = registerCommand(
      [](CLI::App& sub) {
        auto args = std::make_shared<BenchArgs>();
        sub.add_option("suite", args->suite,
-                      "forest | city | wall | plateau | scale-10 | scale-100 | scale-1000")
+                      "forest | city | wall | plateau | maze | scale-10 | scale-100 | scale-1000")
            ->required();
        sub.add_option("--seeds", args->seeds, "Seed range A-B (default 1-100)");
        sub.add_option("--time-limit", args->time_limit, "Seconds per plan (default 1)")

@@ -118,8 +118,10 @@ TEST_F(Fig9Like, EachGraphGivesGuidePathsOfItsModes) {
     EXPECT_EQ(p->legs[0].mode, Mode::kFly);
   }
   // Rolling is the cheapest here (1/m against 3/m and 15 per flight): the joint graph's best path
-  // is the optimum of every edge, found independently.
-  EXPECT_NEAR(joint.front()->cost, cheapestByBellmanFord(roadmap), 1e-9);
+  // costs at most the optimum over the roadmap's edges, found independently (at most: the guide
+  // paths are pulled tight after the search, guide_shortening_test.cpp).
+  EXPECT_LE(joint.front()->cost, cheapestByBellmanFord(roadmap) + 1e-9);
+  EXPECT_GT(joint.front()->cost, 0.8 * cheapestByBellmanFord(roadmap));
   EXPECT_LE(joint.front()->cost, ground.front()->cost + 1e-9);
   EXPECT_TRUE(
       std::is_sorted(roadmap.guide_paths.begin(), roadmap.guide_paths.end(),

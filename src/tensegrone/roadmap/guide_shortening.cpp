@@ -37,12 +37,45 @@ Polyline shortcuts(const Polyline& p, const Visible& visible) {
   return out;
 }
 
+/// String pulling by corner cutting: each interior point v between a and b becomes the two points
+/// v + s (a - v) and v + s (b - v) with the largest s (bisection, at most 0.9) whose joining link
+/// is clear (both parts of the old links are); the cut points settle against the obstacles' corners
+/// over the rounds.
+Polyline cutCorners(const Polyline& p, const Visible& visible, int steps) {
+  if (p.size() <= 2) return p;
+  Polyline out{p.front()};
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Vec3 a = out.back(), b = p[i + 1], v = p[i];
+    double lo = 0.0, hi = 0.9;
+    for (int k = 0; k < steps; ++k) {
+      const double mid = k == 0 ? hi : 0.5 * (lo + hi);
+      if (visible(v + mid * (a - v), v + mid * (b - v))) {
+        lo = mid;
+        if (k == 0) break;  // the whole cut is clear
+      } else {
+        hi = mid;
+      }
+    }
+    if (lo <= 0.0) {
+      out.push_back(v);
+      continue;
+    }
+    out.push_back(v + lo * (a - v));
+    out.push_back(v + lo * (b - v));
+  }
+  out.push_back(p.back());
+  return out;
+}
+
 Polyline pulled(const Polyline& p, const Visible& visible, const ShorteningOptions& o) {
   Polyline best = p;
   for (int round = 0; round < o.rounds; ++round) {
     Polyline next = shortcuts(densified(best, o.spacing), visible);
-    if (polylineLength(next) >= polylineLength(best) - 1e-9) break;
+    next = shortcuts(cutCorners(next, visible, o.cut_steps), visible);
+    const double gain = polylineLength(best) - polylineLength(next);
+    if (gain <= 0.0) break;
     best = std::move(next);
+    if (gain < o.min_gain * polylineLength(best)) break;
   }
   return best;
 }

@@ -141,7 +141,7 @@ GuidePath toGuidePath(const Roadmap& roadmap, const Route& route, GraphKind grap
     const SurfaceId surface = e.mode == Mode::kRoll ? roadmap.nodes[from].label : kAir;
     if (path.legs.empty() || path.legs.back().mode != e.mode ||
         path.legs.back().surface != surface) {
-      path.legs.push_back({e.mode, surface, {roadmap.nodes[from].position}, 0.0});
+      path.legs.push_back({e.mode, surface, {roadmap.nodes[from].position}, 0.0, {}});
     }
     GuideLeg& leg = path.legs.back();
     const Polyline poly = orientedPolyline(e, from);

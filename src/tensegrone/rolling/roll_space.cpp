@@ -48,18 +48,29 @@ bool RollSpace::apply(const PlanarState& s, const Control& c,
   return true;
 }
 
+// Exhaustive over every roll sequence of exactly n rolls from every face, n = 1..k, by
+// branch and bound: a roll's displacement does not depend on where it starts (only on the face
+// and, rotated, on the heading), so from a state at depth d the remaining n - d rolls add at most
+// best[n - d]; a branch that cannot beat the best n-roll distance found so far is cut. Exact: the
+// same maxima as the plain 6 x 3^n enumeration, which made k = 14 take seconds.
 RollBound::RollBound(const Tensegrity& t, const PrimitiveLibrary& lib, int k) {
   std::vector<double> best(k + 1, 0.0);
-  // Exhaustive over every roll sequence of up to k rolls from every face (3^k each).
-  for (int f = 0; f < Tensegrity::kFaces; ++f) {
-    std::vector<std::pair<PlanarState, int>> stack{{PlanarState{Vec2::Zero(), 0.0, f}, 0}};
-    while (!stack.empty()) {
-      const auto [s, depth] = stack.back();
-      stack.pop_back();
-      best[depth] = std::max(best[depth], s.xy.norm());
-      if (depth == k) continue;
-      for (const Neighbour& nb : t.neighbours(s.face))
-        stack.push_back({lib.apply(s, nb.face), depth + 1});
+  for (int n = 1; n <= k; ++n) {
+    for (int f = 0; f < Tensegrity::kFaces; ++f) {
+      std::vector<std::pair<PlanarState, int>> stack{{PlanarState{Vec2::Zero(), 0.0, f}, 0}};
+      while (!stack.empty()) {
+        const auto [s, depth] = stack.back();
+        stack.pop_back();
+        const double d = s.xy.norm();
+        if (depth == n) {
+          best[n] = std::max(best[n], d);
+          continue;
+        }
+        // Cut only a branch that stays clearly below (1e-9 m: rounding cannot make it the maximum).
+        if (depth > 0 && d + best[n - depth] < best[n] - 1e-9) continue;
+        for (const Neighbour& nb : t.neighbours(s.face))
+          stack.push_back({lib.apply(s, nb.face), depth + 1});
+      }
     }
   }
   reach_.assign(k + 1, 0.0);
