@@ -1,5 +1,6 @@
 #include "tensegrone/roadmap/sampler.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tensegrone/world/world.hpp"
@@ -30,9 +31,21 @@ LabeledSampler::LabeledSampler(const ModeVisibility& visibility, double theta_lo
 void LabeledSampler::draw(Rng& rng, std::vector<LabeledSample>& out) const {
   const world::World& world = visibility_.world();
   const Aabb& b = world.bounds();
-  const Vec3 p(rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
-               rng.uniform(b.min.z(), b.max.z()));
   const RoadmapQuery& query = visibility_.query();
+  // A robot that cannot fly keeps no air sample: its draws are made only in the layer that can
+  // give a surface sample (an addition to Alg. 1; a maze's ground got 5x the samples).
+  double z_lo = b.min.z(), z_hi = b.max.z();
+  if (!query.can_fly && !world.surfaces().empty()) {
+    z_lo = z_hi = world.surfaces().front().height;
+    for (const world::Surface& s : world.surfaces()) {
+      z_lo = std::min(z_lo, s.height);
+      z_hi = std::max(z_hi, s.height);
+    }
+    z_lo = std::max(z_lo, b.min.z());
+    z_hi = std::min(z_hi + theta_local_, b.max.z());
+  }
+  const Vec3 p(rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
+               rng.uniform(z_lo, z_hi));
   if (query.can_roll) {
     for (const world::Surface& s : world.surfaces()) {
       const double above = p.z() - s.height;

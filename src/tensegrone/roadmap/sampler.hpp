@@ -26,6 +26,8 @@ class LabeledSampler {
   /// can rest there. The point itself is kept, labeled air, when it is free in the air.
   /// Each surface thus receives samples at a uniform density over its feasible area (away from the
   /// bounds' edges), theta_local / volume per draw, and the air at 1 / volume per draw.
+  /// For a robot that cannot fly the point's height is drawn only from the lowest surface's height
+  /// to theta_local above the highest (the same density per surface, no draw wasted on the air).
   /// Appends 0, 1 or more samples to `out`.
   void draw(Rng& rng, std::vector<LabeledSample>& out) const;
 
