@@ -92,6 +92,56 @@ TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
   EXPECT_EQ(off.path.rolls(), input.rolls());
 }
 
+// The improvement pass on the same wasteful path: the worst stretch re-planned by the exact search,
+// the rest by windows; fewer rolls, never below the optimum, valid, the same result twice.
+TEST(Shortcut, ImprovementPassReplansTheWorstStretchNeverBelowTheOptimum) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(14, 8, 4)};
+  spec.obstacles = {cylinder(5, 4.3, 0.6), cylinder(8, 3.2, 0.5)};
+  const world::World w(spec);
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, ts);
+  const RollingCollision collision(w, t, kGround, ts.clearance);
+  const RollSpace space(t, lib, collision);
+  const RollBound bound(t, lib);
+  RollGoal goal;
+  goal.xy = Vec2(11, 4);
+  goal.tolerance = 0.5;
+  const PlanarState start =
+      planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
+  const SearchResult optimum = referenceSearch(space, bound, start, goal, {}, Termination());
+  ASSERT_TRUE(optimum.ok);
+  const int best = static_cast<int>(optimum.states.size()) - 1;
+  const RolledPath input = wastefulPath(space, optimum);
+  ASSERT_TRUE(goal.reached(input.states.back()));
+
+  ImproveOptions o;
+  const ShortcutResult r =
+      improveWorstStretch(space, bound, input, goal, o, ShortcutOptions(), Termination());
+  EXPECT_TRUE(r.improved);
+  EXPECT_LT(r.path.rolls(), input.rolls());
+  EXPECT_GE(r.path.rolls(), best);
+  expectValidPath(space, r.path, goal);
+  EXPECT_EQ(r.path.states[0].xy, start.xy);
+  EXPECT_GT(r.expansions, 0);
+  const ShortcutResult again =
+      improveWorstStretch(space, bound, input, goal, o, ShortcutOptions(), Termination());
+  EXPECT_EQ(again.path.primitives, r.path.primitives);
+  EXPECT_EQ(again.expansions, r.expansions);
+
+  o.stretch = 0;
+  const ShortcutResult off =
+      improveWorstStretch(space, bound, input, goal, o, ShortcutOptions(), Termination());
+  EXPECT_FALSE(off.improved);
+  EXPECT_EQ(off.path.rolls(), input.rolls());
+  // A path with no stretch wasting min_excess rolls is left alone.
+  o = ImproveOptions();
+  o.min_excess = 1000;
+  EXPECT_FALSE(
+      improveWorstStretch(space, bound, input, goal, o, ShortcutOptions(), Termination()).improved);
+}
+
 TEST(Lookahead, ClosedFormMatchesTrigonometricBruteForce) {
   const Tensegrity t(0.8, 45.0);
   const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, TensegritySpec());

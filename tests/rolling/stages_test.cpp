@@ -110,7 +110,7 @@ TEST(Stages, FallbacksSolveWhatStage1Leaves) {
   EXPECT_TRUE(throughTheGap(last.path));
   // The post-pass keeps it valid and never lengthens it.
   StageOutcome shorter = last;
-  shortenPath(c, o.shortcut, &shorter);
+  shortenPath(c, o.shortcut, o.improve, &shorter);
   EXPECT_LE(shorter.path.rolls(), last.path.rolls());
   EXPECT_GE(shorter.expansions, last.expansions);
   testing::expectValidPath(leg.space, shorter.path);

@@ -82,7 +82,7 @@ bool tryLastResort(const StageContext& c, const StageOptions& o, const PlanarSta
   StageOutcome last = lastResort(c, start, fields, o.last_resort);
   r->fallback_used = last.ran;
   r->enclosed_proven = last.enclosed;
-  if (last.ok) shortenPath(c, o.shortcut, &last);
+  if (last.ok) shortenPath(c, o.shortcut, o.improve, &last);
   return record(last, c.space, surface, r);
 }
 
@@ -141,7 +141,7 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   StageOutcome s2 = takeoffStage(c, s1.paths, o.stage2, rng);
   r.stage2_iterations = s2.iterations;
   if (s2.ok) {
-    shortenPath(c, o.shortcut, &s2);
+    shortenPath(c, o.shortcut, o.improve, &s2);
     record(s2, space, req.surface, &r);
     r.stopped_by = s1.stopped_by == StopReason::kNone ? StopReason::kBudget : s1.stopped_by;
     return r;
@@ -149,7 +149,7 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   StopReason stopped = s2.stopped_by;
   if (stopped == StopReason::kBudget) {  // 2a: coarse best-first from the cheapest stage-1 end
     StageOutcome fb = takeoffFallback(c, s1.paths[0], o.takeoff_fallback);
-    if (fb.ok) shortenPath(c, o.shortcut, &fb);
+    if (fb.ok) shortenPath(c, o.shortcut, o.improve, &fb);
     if (record(fb, space, req.surface, &r)) return r;
     stopped = fb.stopped_by;
   }

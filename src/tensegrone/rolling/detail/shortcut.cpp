@@ -1,5 +1,7 @@
 #include "tensegrone/rolling/detail/shortcut.hpp"
 
+#include <algorithm>
+
 namespace tensegrone::rolling {
 namespace {
 
@@ -61,6 +63,73 @@ ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const Ro
   if (w.ok && w.path.rolls() < n) {
     r.improved = true;
     r.path = w.path;
+  }
+  return r;
+}
+
+namespace {
+
+/// The stretch [i, i + stretch] (the last one ends at the path's end) wasting the most rolls over
+/// its bound, or -1 when none wastes `min_excess`. Ties go to the earlier stretch.
+int worstStretch(const RollBound& bound, const RolledPath& path, const ImproveOptions& o) {
+  const int n = path.rolls();
+  int worst = -1, worst_excess = o.min_excess - 1;
+  for (int i = 0; i < n; i += std::max(1, o.stretch / 2)) {
+    const int j = std::min(n, i + o.stretch);
+    const int excess = (j - i) - bound.rolls((path.states[j].xy - path.states[i].xy).norm());
+    if (excess > worst_excess) {
+      worst = i;
+      worst_excess = excess;
+    }
+    if (j == n) break;
+  }
+  return worst;
+}
+
+}  // namespace
+
+ShortcutResult improveWorstStretch(const RollSpace& space, const RollBound& bound,
+                                   const RolledPath& path, const RollGoal& goal,
+                                   const ImproveOptions& o, const ShortcutOptions& windows,
+                                   const Termination& termination) {
+  ShortcutResult r;
+  r.path = path;
+  if (o.stretch <= 0 || windows.window <= 0) return r;
+  for (int attempt = 0; attempt < o.attempts && !termination.expired(); ++attempt) {
+    const RolledPath& cur = r.path;
+    const int n = cur.rolls();
+    const int i = worstStretch(bound, cur, o);
+    if (i < 0) break;
+    const int j = std::min(n, i + o.stretch);
+    // The stretch as one window: into the goal when it ends the path, else near its end state.
+    RollGoal sub = goal;
+    if (j < n) {
+      sub.xy = cur.states[j].xy;
+      sub.tolerance = windows.radius;
+      sub.faces.clear();
+    }
+    const SearchResult s = referenceSearch(space, bound, cur.states[i], sub, o.search, termination);
+    r.expansions += s.expansions;
+    if (!s.ok || static_cast<int>(s.states.size()) - 1 >= j - i) break;
+    RolledPath next;
+    next.states.assign(cur.states.begin(), cur.states.begin() + i + 1);
+    next.primitives.assign(cur.primitives.begin(), cur.primitives.begin() + i);
+    append(space.tensegrity(), s.states, &next);
+    if (j < n) {  // the rest through the old path's states, as the post-pass
+      std::vector<Vec2> waypoints;
+      for (int k = j + windows.window; k < n; k += windows.window)
+        waypoints.push_back(cur.states[k].xy);
+      const int budget = n - next.rolls();  // fewer rolls than the old path, or give up
+      const WindowedResult w =
+          windowedSearch(space, bound, next.states.back(), waypoints, windows.radius, goal,
+                         windows.search, termination, 0, budget);
+      r.expansions += w.expansions;
+      if (!w.ok || w.path.rolls() >= budget) break;
+      append(space.tensegrity(), w.path.states, &next);
+    }
+    if (next.rolls() >= n) break;
+    r.improved = true;
+    r.path = std::move(next);
   }
   return r;
 }

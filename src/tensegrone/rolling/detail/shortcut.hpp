@@ -45,6 +45,27 @@ ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const Ro
                         const RollGoal& goal, const ShortcutOptions& options,
                         const Termination& termination);
 
+/// The improvement pass after the post-pass (an addition to the paper): not local like the
+/// post-pass's windows. Stretches of `stretch` rolls (starting every stretch / 2 rolls) are scored
+/// by their rolls over their own bound, RollBound::rolls of the straight distance between their
+/// ends (a lower bound on their geodesic's); the worst, when it wastes at least `min_excess` rolls,
+/// is re-planned as one window by the exact search with `search` (a larger budget than a post-pass
+/// window's), then the rest of the path as the post-pass does (windows of the post-pass through
+/// the old path's states). The result replaces the path only with fewer rolls; `attempts` rounds.
+/// Budgets are expansions, so the result does not depend on the clock.
+struct ImproveOptions {
+  int stretch = 28;    ///< rolls (0 = off)
+  int min_excess = 3;  ///< rolls
+  int attempts = 2;
+  SearchOptions search{0.05, 5.0, 20000};
+};
+
+/// @pre path starts at a valid state and ends in `goal`.
+ShortcutResult improveWorstStretch(const RollSpace& space, const RollBound& bound,
+                                   const RolledPath& path, const RollGoal& goal,
+                                   const ImproveOptions& options, const ShortcutOptions& windows,
+                                   const Termination& termination);
+
 /// Waypoints every `spacing` m of arc length along the polyline (its first point excluded, its last
 /// point excluded: the goal follows).
 std::vector<Vec2> waypointsAlong(const std::vector<Vec2>& polyline, double spacing);

@@ -195,10 +195,13 @@ StageOutcome referenceStage(const StageContext& c, const PlanarState& start, Leg
   return out;
 }
 
-void shortenPath(const StageContext& c, const ShortcutOptions& o, StageOutcome* out) {
+void shortenPath(const StageContext& c, const ShortcutOptions& o, const ImproveOptions& improve,
+                 StageOutcome* out) {
   const ShortcutResult sc = shortcut(c.space, c.bound, out->path, c.goal, o, c.termination);
-  out->path = sc.path;
-  out->expansions += sc.expansions;
+  const ShortcutResult im =
+      improveWorstStretch(c.space, c.bound, sc.path, c.goal, improve, o, c.termination);
+  out->path = im.path;
+  out->expansions += sc.expansions + im.expansions;
 }
 
 }  // namespace tensegrone::rolling

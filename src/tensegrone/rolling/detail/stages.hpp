@@ -7,8 +7,8 @@
 //   2. stage 2, the takeoff-face search (Alg. 10) from stage 1's cheapest ends;
 //      2a. takeoff fallback: coarse best-first search from the cheapest stage-1 end;
 //      2b. last resort (as 1b).
-// Stage 2, 2a and the last resort end with the shortcut post-pass. 1a-2b are additions to the
-// paper.
+// Stage 2, 2a and the last resort end with the shortcut post-pass and the improvement pass. 1a-2b
+// are additions to the paper.
 #include <memory>
 #include <vector>
 
@@ -52,6 +52,7 @@ struct StageOptions {
   SearchOptions takeoff_fallback;  ///< 0.05 m x 5 deg, 10 x stage 2's iterations
   LastResortOptions last_resort;
   ShortcutOptions shortcut;
+  ImproveOptions improve;  ///< after the post-pass (shortcut.hpp)
 };
 StageOptions stageOptions(const RollingSettings& settings);
 
@@ -132,7 +133,8 @@ StageOutcome lastResort(const StageContext& c, const PlanarState& start, LegFiel
 StageOutcome referenceStage(const StageContext& c, const PlanarState& start, LegFields* fields,
                             const SearchOptions& o);
 
-/// The post-pass on a stage's path (its expansions added to `out`'s).
-void shortenPath(const StageContext& c, const ShortcutOptions& o, StageOutcome* out);
+/// The post-pass on a stage's path, then the improvement pass (their expansions added to `out`'s).
+void shortenPath(const StageContext& c, const ShortcutOptions& o, const ImproveOptions& improve,
+                 StageOutcome* out);
 
 }  // namespace tensegrone::rolling
