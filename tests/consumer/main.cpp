@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     const tg::planner::JointPlanner planner(sc);
     const tg::planner::PlanOutcome out =
         planner.plan(tg::Termination::afterSeconds(sc.planner.time_limit_s));
-    if (!out.solved) {
+    if (!out.solved()) {
       std::fprintf(stderr, "consumer: no plan: %s\n", out.reason.c_str());
       return 3;
     }
