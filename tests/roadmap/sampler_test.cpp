@@ -52,7 +52,9 @@ TEST(LabeledSampler, SurfaceCountsAreProportionalToFeasibleArea) {
   const int draws = 400000;
   const auto counts = countLabels(sampler, draws, 7);
   const double r = query.footprint_radius;
-  const double volume = 20.0 * 20.0 * 4.0;
+  // A robot that cannot fly draws only in the surfaces' layer: from the lower top (1.5 m) to theta
+  // above the higher one (2.5 m).
+  const double volume = 20.0 * 20.0 * (2.5 + theta - 1.5);
   const double area_a = (6 - 2 * r) * (4 - 2 * r);
   const double area_b = (3 - 2 * r) * (3 - 2 * r);
   ASSERT_EQ(counts.size(), 2u);

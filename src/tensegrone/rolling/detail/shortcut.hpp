@@ -56,8 +56,8 @@ ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const Ro
 struct ImproveOptions {
   int stretch = 28;    ///< rolls (0 = off)
   int min_excess = 3;  ///< rolls
-  int attempts = 2;
-  SearchOptions search{0.05, 5.0, 20000};
+  int attempts = 1;
+  SearchOptions search{0.05, 5.0, 10000};
 };
 
 /// @pre path starts at a valid state and ends in `goal`.
