@@ -141,11 +141,11 @@ int bestGuideIndex(const std::vector<std::string>& attempts) {
   return best;
 }
 
-// Anytime: on forest seed 36 the first guide path that can be followed gives a dearer plan than a
+// Anytime: on forest seed 19 the first guide path that can be followed gives a dearer plan than a
 // later one (found by `tensegrone bench forest --improve 0` against `--improve 3`). The energies
 // are the plan's own, checked by the verifier ("costs add up").
 TEST(JointPlanner, AnytimeKeepsTheCheaperPlanOfALaterGuidePath) {
-  Scenario sc = generate::generateScenario("forest", 36).scenario;
+  Scenario sc = generate::generateScenario("forest", 19).scenario;
   sc.planner.improve_attempts = 0;
   const auto first = planScenario(sc);
   sc.planner.improve_attempts = 3;
