@@ -20,6 +20,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)  # Debian reports 1.4.2 for 1.4.3: ask for no version
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the files a plan names
 find_package(CLI11 REQUIRED)
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
 
@@ -47,7 +48,8 @@ tensegrone_module(aerial DEPS core world PRIVATE_INCLUDES ${LBFGSPP_INCLUDE_DIR}
 tensegrone_module(rolling DEPS core world tensegrity PRIVATE_DEPS $<BUILD_INTERFACE:nanoflann::nanoflann>)
 tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
 tensegrone_module(verify DEPS core world tensegrity)
-tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp OpenSSL::Crypto
+  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 tensegrone_module(viz DEPS core world tensegrity io)
 # Scenario suites of shared/design/targets.md (tensegrone generate): checked with verify's scenario rules.
 tensegrone_module(generate DEPS core world tensegrity verify)

@@ -1,10 +1,11 @@
-# libFuzzer targets (clang): the scenario reader and the plan reader used by verify.
+# libFuzzer targets (clang): the scenario, primitive library and plan readers.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TENSEGRONE_FUZZ needs clang (CXX=clang++)")
 endif()
-foreach(name scenario_reader plan_reader)
+foreach(name scenario_reader primitives_reader plan_reader)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_compile_options(fuzz_${name} PRIVATE ${TENSEGRONE_WARNINGS} -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${name} PRIVATE tensegrone_io)
 endforeach()
+target_link_libraries(fuzz_primitives_reader PRIVATE tensegrone_tensegrity)

@@ -1,5 +1,5 @@
-// Fuzz target: the strict scenario reader must reject or accept any bytes without crashing, leaking or
-// tripping a sanitizer; what it accepts must write out and read back.
+// Fuzz target: the strict scenario reader must reject or accept any bytes without crashing, leaking
+// or tripping a sanitizer; what it accepts must write out and read back.
 #include <cstddef>
 #include <cstdint>
 #include <string>

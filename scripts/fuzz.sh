@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bounded libFuzzer run of the scenario and plan readers (ASan + UBSan + libFuzzer, clang).
+# Bounded libFuzzer run of the scenario, primitive library and plan readers (ASan + UBSan + libFuzzer, clang).
 #   scripts/fuzz.sh [SECONDS]   total budget, split between the targets (default 60)
 # Seeds come from tests/data and scenarios/; a crash, leak or sanitizer report fails the run and leaves
 # the reproducer in fuzz-out/ (add it to tests/data/fuzz/ as a regression file).
@@ -10,7 +10,7 @@ build=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTENSEGRONE_FUZZ=ON \
   -DTENSEGRONE_SANITIZE=ON -DTENSEGRONE_TESTS=OFF -DTENSEGRONE_BENCH=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
-cmake --build "$build" -j2 --target fuzz_scenario_reader fuzz_plan_reader
+cmake --build "$build" -j2 --target fuzz_scenario_reader fuzz_primitives_reader fuzz_plan_reader
 mkdir -p fuzz-out
 run() {
   local target=$1 seconds=$2; shift 2
@@ -23,7 +23,8 @@ run() {
   grep -E "stat::number_of_executed_units|Done" fuzz-out/"$target".log | tail -n 2 || true
   rm -rf "$corpus"
 }
-half=$(( budget / 2 ))
-run fuzz_scenario_reader "$half" tests/data/good tests/data/bad tests/data/fuzz scenarios
-run fuzz_plan_reader "$(( budget - half ))" tests/data/viz tests/data/plans tests/data/fuzz
-echo "fuzz: 2 passed, 0 failed"
+third=$(( budget / 3 ))
+run fuzz_scenario_reader "$third" tests/data/good tests/data/bad tests/data/fuzz scenarios
+run fuzz_primitives_reader "$third" tests/data/primitives tests/data/fuzz
+run fuzz_plan_reader "$(( budget - 2 * third ))" tests/data/viz tests/data/plans tests/data/fuzz
+echo "fuzz: 3 passed, 0 failed"

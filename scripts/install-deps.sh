@@ -8,7 +8,7 @@
 set -euo pipefail
 
 packages=(build-essential cmake ninja-build pkg-config git
-  libeigen3-dev libnanoflann-dev liblbfgspp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libeigen3-dev libnanoflann-dev liblbfgspp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang clang-format libclang-rt-14-dev)
 for arg in "$@"; do
   case "$arg" in

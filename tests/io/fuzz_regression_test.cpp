@@ -1,4 +1,7 @@
 // Inputs the fuzzer found (tests/data/fuzz/): each must be read or refused, promptly, never crash.
+// NAME.yaml is a scenario, primitives_NAME.json a primitive library, any other .json a plan.
+// primitives_directory.yaml names a directory as its library (it once threw
+// std::ios_base::failure out of the reader): refused as bad input, run from the source folder.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -6,6 +9,7 @@
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/plan_json.hpp"
+#include "tensegrone/io/primitives_json.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 
 namespace tensegrone {
@@ -19,7 +23,10 @@ TEST(FuzzRegressions, EveryFoundInputIsReadOrRefused) {
     const std::string text = io::readFile(e.path().string());
     bool refused = false;
     try {
-      if (e.path().extension() == ".json") {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("primitives_", 0) == 0 && e.path().extension() == ".json") {
+        io::parsePrimitives(text, name);
+      } else if (e.path().extension() == ".json") {
         io::parsePlanJson(text, e.path().filename().string());
       } else {
         io::parseScenario(text, e.path().filename().string());

@@ -141,7 +141,7 @@ TEST(Geometry, RestingPoseFollowsTheScenarioConvention) {
     EXPECT_GE(p.rotation.w(), 0.0);
     EXPECT_NEAR(p.center.z(), 1.5 + t.centreHeight(f), 1e-12);
   }
-  EXPECT_THROW(t.restingPose(kGround, 0, {0, 1, 2}, Vec2::Zero(), 0), InputError);
+  EXPECT_THROW(t.restingPose(kGround, 0, {0, 1, 2}, Vec2::Zero(), 0), InternalError);
 }
 
 TEST(Geometry, TakeoffFaces) {

@@ -1,13 +1,19 @@
-// The primitive library against the exact rolls, and the calibration file reader.
+// The primitive library against the exact rolls, and one built from a calibration file's data.
 #include "tensegrone/tensegrity/primitives.hpp"
 
 #include <gtest/gtest.h>
 
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/core/random.hpp"
+#include "tensegrone/io/primitives_json.hpp"
 
 namespace tensegrone {
 namespace {
+
+PrimitiveLibrary fromJson(const Tensegrity& t, const std::string& text, double roll_s,
+                          const std::string& label) {
+  return PrimitiveLibrary::fromData(t, io::parsePrimitives(text, label), roll_s);
+}
 
 TEST(Primitives, ThePapersFourPrimitivesAndTheirInstances) {
   const Tensegrity t(0.8, 45.0);
@@ -57,7 +63,7 @@ TEST(Primitives, GeometricOutcomesComposeToTheExactRolls) {
 TEST(Primitives, CalibrationRoundTripAndApexCorrection) {
   const Tensegrity t(0.8, 45.0);
   const auto lib = PrimitiveLibrary::geometric(t);
-  const auto back = PrimitiveLibrary::fromJson(t, lib.toJson(), 1.0, "round-trip");
+  const auto back = fromJson(t, lib.toJson(), 1.0, "round-trip");
   EXPECT_TRUE(back.calibrated());
   for (const Roll& r : t.rolls()) {
     EXPECT_NEAR(
@@ -67,7 +73,7 @@ TEST(Primitives, CalibrationRoundTripAndApexCorrection) {
                 1e-14);
   }
   // Sec. 6: the prototype's outcomes from the corrected apex, while the body model stays at 45 deg.
-  const auto corrected = PrimitiveLibrary::fromJson(
+  const auto corrected = fromJson(
       t, R"({"format": "tensegrone-primitives/1", "geometric_apex_deg": 31.89})", 1.0, "c");
   const auto proto = PrimitiveLibrary::geometric(Tensegrity(0.8, 31.89));
   for (const Roll& r : t.rolls())
@@ -76,9 +82,9 @@ TEST(Primitives, CalibrationRoundTripAndApexCorrection) {
             .norm(),
         1e-15);
   // One measured entry overrides one roll and nothing else.
-  const auto one = PrimitiveLibrary::fromJson(t, R"({"format": "tensegrone-primitives/1", "rolls": [
+  const auto one = fromJson(t, R"({"format": "tensegrone-primitives/1", "rolls": [
       {"from": [8, 4, 0], "to": [0, 4, 10], "dx": 0.1, "dy": -0.2, "dyaw_deg": 90, "duration_s": 2.5}]})",
-                                              1.0, "one");
+                            1.0, "one");
   const int a = t.faceIndex({0, 4, 8}), b = t.faceIndex({0, 4, 10});
   EXPECT_EQ(one.outcome(a, b).displacement, Vec2(0.1, -0.2));
   EXPECT_NEAR(one.outcome(a, b).heading_change, kPi / 2, 1e-15);
@@ -93,35 +99,45 @@ TEST(Primitives, CalibrationRoundTripAndApexCorrection) {
 void expectFault(const std::string& text, const std::string& needle) {
   const Tensegrity t(0.8, 45.0);
   try {
-    PrimitiveLibrary::fromJson(t, text, 1.0, "lib.json");
+    fromJson(t, text, 1.0, "lib.json");
     ADD_FAILURE() << "accepted: " << text;
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
 }
 
-TEST(Primitives, CalibrationFaults) {
-  expectFault(R"({"format": "other"})", "lib.json:1:12: format:");
-  expectFault(R"({"format": "tensegrone-primitives/1", "extra": 1})", "extra: unknown key");
-  expectFault(R"({"format": "tensegrone-primitives/1", "format": "x"})", "duplicate key");
-  expectFault("{\"format\": \"tensegrone-primitives/1\",\n \"primitives\": [\"DD\"]}",
-              "lib.json:2:17");
+// The faults only the body can tell (the file's syntax and types: tests/io/primitives_read_test).
+TEST(Primitives, CalibrationFaultsAgainstTheBody) {
   expectFault(R"({"format": "tensegrone-primitives/1", "rolls": [{"from": [0,4,8], "to": [7,9,11],
       "dx": 0, "dy": 0, "dyaw_deg": 0}]})",
-              "not adjacent");
+              "lib.json:1:49: rolls[0]: from and to are not adjacent faces");
   expectFault(R"({"format": "tensegrone-primitives/1", "rolls": [{"from": [0,1,8], "to": [0,4,10],
       "dx": 0, "dy": 0, "dyaw_deg": 0}]})",
-              "rolls[0].from: not a face");
-  expectFault(R"({"format": "tensegrone-primitives/1", "rolls": [{"from": [0,4,8], "to": [0,4,10],
-      "dx": "1", "dy": 0, "dyaw_deg": 0}]})",
-              "rolls[0].dx: must be a number");
-  expectFault(R"({"format": "tensegrone-primitives/1", "rolls": [{"from": [0,4,8], "to": [0,4,10],
-      "dy": 0, "dyaw_deg": 0}]})",
-              "missing key \"dx\"");
-  expectFault(R"({"format": "tensegrone-primitives/1"} x)", "unexpected text");
-  expectFault(R"({"format": "tensegrone-primitives/1", "roll_s": 1e999})", "expected a value");
-  expectFault(R"({"format": "tensegrone-primitives/1", "rolls": [)", "unexpected end");
-  EXPECT_THROW(PrimitiveLibrary::fromFile(Tensegrity(), "/nonexistent/lib.json", 1.0), InputError);
+              "lib.json:1:58: rolls[0].from: not a face of the tensegrity");
+  expectFault(R"({"format": "tensegrone-primitives/1", "rolls": [
+      {"from": [0,4,8], "to": [0,4,10], "dx": 0, "dy": 0, "dyaw_deg": 0},
+      {"from": [8,0,4], "to": [10,4,0], "dx": 1, "dy": 0, "dyaw_deg": 0}]})",
+              "lib.json:3:7: rolls[1]: a second entry for the same roll");
+  // Both faults of one file, not just the first.
+  try {
+    fromJson(Tensegrity(), R"({"format": "tensegrone-primitives/1", "rolls": [
+      {"from": [0,1,2], "to": [0,4,10], "dx": 0, "dy": 0, "dyaw_deg": 0},
+      {"from": [0,4,8], "to": [0,1,3], "dx": 0, "dy": 0, "dyaw_deg": 0}]})",
+             1.0, "two.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.faults().size(), 2u) << e.what();
+    EXPECT_EQ(e.faults()[0].str(), "two.json:2:16: rolls[0].from: not a face of the tensegrity");
+    EXPECT_EQ(e.faults()[1].str(), "two.json:3:31: rolls[1].to: not a face of the tensegrity");
+  }
+}
+
+TEST(Primitives, AFileNamedButNotReadIsABrokenPrecondition) {
+  TensegritySpec spec;
+  spec.primitives = "measured.json";
+  EXPECT_THROW(PrimitiveLibrary::fromSpec(Tensegrity(), spec), InternalError);
+  spec.primitives_data = io::parsePrimitives(R"({"format": "tensegrone-primitives/1"})", "m.json");
+  EXPECT_TRUE(PrimitiveLibrary::fromSpec(Tensegrity(), spec).calibrated());
 }
 
 }  // namespace

@@ -31,4 +31,10 @@ class InputError : public std::runtime_error {
   std::vector<Fault> faults_;
 };
 
+/// Thrown for a broken internal invariant (a bug, not bad input): the CLI answers exit 1.
+class InternalError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
 }  // namespace tensegrone

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tensegrone/core/math.hpp"
+#include "tensegrone/core/primitive_data.hpp"
 #include "tensegrone/core/settings.hpp"
 
 namespace tensegrone {
@@ -46,7 +47,8 @@ struct TensegritySpec {
   std::optional<Vec3> thrust_axis;  ///< with max_takeoff_tilt_deg, instead of takeoff_faces
   double max_takeoff_tilt_deg = 0.0;
   std::string primitives = "geometric";  ///< or a calibration file path, relative to the scenario
-  std::string primitives_sha256;          ///< of that file's bytes when read (plan.md names it)
+  std::string primitives_sha256;         ///< of that file's bytes when read (plan.md names it)
+  std::optional<PrimitiveData> primitives_data;  ///< that file as read (docs/primitives.md)
   double roll_s = 1.0;
   double clearance = 0.05;
 };

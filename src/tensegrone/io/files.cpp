@@ -3,8 +3,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <system_error>
 
 #include "tensegrone/core/error.hpp"
 
@@ -29,19 +30,32 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-std::string readFile(const std::string& path, std::size_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read: " + std::strerror(errno));
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw InputError(path + ": cannot read: not a regular file");
-  if (static_cast<std::size_t>(size) > max_bytes) {
-    throw InputError(path + ": file is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+std::string tryReadFile(const std::string& path, std::size_t max_bytes, std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) return "does not exist";
+  if (ec) return "cannot be read (" + ec.message() + ")";
+  if (st.type() == fs::file_type::directory) return "is a directory";
+  if (st.type() != fs::file_type::regular) return "is not a regular file";
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return "cannot be read (" + ec.message() + ")";
+  if (size > max_bytes) {
+    return "is larger than " + std::to_string(max_bytes >> 20) + " MiB (" + std::to_string(size) +
+           " bytes)";
   }
-  in.seekg(0, std::ios::beg);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.read(text.data(), size);
-  if (!in) throw InputError(path + ": cannot read");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::string("cannot be read (") + std::strerror(errno) + ")";
+  out.assign(static_cast<std::size_t>(size), '\0');
+  in.read(out.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) return "cannot be read (it changed size)";
+  return "";
+}
+
+std::string readFile(const std::string& path, std::size_t max_bytes) {
+  std::string text;
+  const std::string problem = tryReadFile(path, max_bytes, text);
+  if (!problem.empty()) throw InputError(path + ": " + problem);
   return text;
 }
 

@@ -12,4 +12,9 @@ void writeFileAtomically(const std::string& path, const std::string& text);
 /// Reads a whole file. @throws InputError when it cannot be read or exceeds `max_bytes`.
 std::string readFile(const std::string& path, std::size_t max_bytes = std::size_t{64} << 20);
 
+/// Reads a whole regular file into `out`. Returns "" on success, else what is wrong, phrased to
+/// follow the path: "does not exist", "is a directory", "is not a regular file", "cannot be read
+/// (REASON)" or "is larger than N MiB (M bytes)".
+std::string tryReadFile(const std::string& path, std::size_t max_bytes, std::string& out);
+
 }  // namespace tensegrone::io

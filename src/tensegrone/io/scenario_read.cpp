@@ -8,7 +8,9 @@
 #include <memory>
 #include <sstream>
 
+#include "tensegrone/io/files.hpp"
 #include "tensegrone/io/polygon_check.hpp"
+#include "tensegrone/io/primitives_json.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/sha256.hpp"
 #include "tensegrone/io/yaml_reader.hpp"
@@ -329,13 +331,24 @@ class ScenarioReader {
       return;
     }
     const std::string full = out.front() == '/' || base_dir_.empty() ? out : base_dir_ + "/" + out;
-    std::ifstream in(full, std::ios::binary);
-    if (!in.good()) {
+    // Read here, once: the digest written into plans is of the bytes parsed (docs/primitives.md).
+    std::string bytes;
+    const std::string problem = tryReadFile(full, kMaxPrimitivesBytes, bytes);
+    if (problem == "does not exist") {
       r_.fault(n, "no such primitive library file: " + full);
       return;
     }
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    t.primitives_sha256 = sha256Hex(bytes);
+    if (!problem.empty()) {
+      r_.fault(n, "the primitive library file " + full + " " + problem);
+      return;
+    }
+    try {
+      t.primitives_data = parsePrimitives(bytes, full);
+      t.primitives_sha256 = t.primitives_data->sha256;
+    } catch (const InputError& e) {
+      r_.fault(n, "names a faulty primitive library file: " + full);
+      library_faults_ = e.faults();
+    }
   }
   enum class Rule { kPositive, kNonNegative };
   struct NumberField {
@@ -542,6 +555,9 @@ class ScenarioReader {
   std::vector<bool> obstacle_ok_;
   const YNode* takeoff_node_ = nullptr;
   const YNode* goal_on_node_ = nullptr;
+
+ public:
+  std::vector<Fault> library_faults_;  ///< of the primitive library file, listed after the file's
 };
 
 std::string directoryOf(const std::string& path) {
@@ -561,17 +577,20 @@ Scenario parseScenario(const std::string& text, const std::string& file_label,
   s->base_dir = base_dir;
   s->sha256 = sha256Hex(text);
   std::vector<Fault> faults;
+  std::vector<Fault> library_faults;
   const YNode root = parseYamlTree(text, file_label, faults, s->source);
   if (faults.empty() || root.kind != Kind::kNull) {
     YamlReader r(file_label, faults);
     ScenarioReader reader(r, *s, base_dir);
     reader.read(root);
     reader.crossCheck(root);
+    library_faults = std::move(reader.library_faults_);
   }
   if (!faults.empty()) {
     std::stable_sort(faults.begin(), faults.end(), [](const Fault& a, const Fault& b) {
       return std::make_pair(a.line, a.column) < std::make_pair(b.line, b.column);
     });
+    faults.insert(faults.end(), library_faults.begin(), library_faults.end());
     throw InputError(std::move(faults));
   }
   return std::move(*s);

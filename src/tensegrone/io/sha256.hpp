@@ -1,5 +1,6 @@
 #pragma once
-// SHA-256 (FIPS 180-4), written by hand because no hashing library is in the dependency list.
+// SHA-256 (FIPS 180-4) of scenario and primitive library bytes, as plans name them
+// (docs/plan.md); computed by OpenSSL's libcrypto.
 #include <string>
 #include <string_view>
 

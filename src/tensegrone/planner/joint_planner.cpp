@@ -47,18 +47,9 @@ struct JointPlanner::Impl {
       : scenario(s),
         world(s.world),
         geometry(s.robot.tensegrity),
-        rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
+        rolling(world, geometry, s.robot.tensegrity, s.planner.rolling,
+                PrimitiveLibrary::fromSpec(geometry, s.robot.tensegrity)),
         world_ms(msSince(t0)) {}
-
-  /// A calibrated primitive library is named relative to the scenario's folder.
-  static TensegritySpec withLibraryPath(const Scenario& s) {
-    TensegritySpec spec = s.robot.tensegrity;
-    if (spec.primitives != "geometric" && !spec.primitives.empty() && spec.primitives[0] != '/' &&
-        !s.base_dir.empty()) {
-      spec.primitives = s.base_dir + "/" + spec.primitives;
-    }
-    return spec;
-  }
 
   /// The roadmap's query, with body figures from the tensegrity model: surface nodes sit at the
   /// centre height of the face the robot rests on.

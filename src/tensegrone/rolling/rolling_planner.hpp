@@ -59,11 +59,11 @@ struct RollResult {
 
 class RollingPlanner {
  public:
-  /// Loads the primitive library named by spec.primitives ("geometric" or a calibration file path,
-  /// taken as given). @throws InputError for a faulty library file.
+  /// Builds the primitive library of spec (PrimitiveLibrary::fromSpec; no file is read).
+  /// @throws InputError for a faulty library.
   RollingPlanner(const world::World& world, const Tensegrity& tensegrity,
                  const TensegritySpec& spec, RollingSettings settings);
-  /// With a library already loaded (e.g. relative to the scenario's folder).
+  /// With a library already built.
   RollingPlanner(const world::World& world, const Tensegrity& tensegrity,
                  const TensegritySpec& spec, RollingSettings settings, PrimitiveLibrary library);
   ~RollingPlanner();

@@ -121,8 +121,8 @@ void Tensegrity::computeFaces() {
         face_of_[(i * kNodes + j) * kNodes + k] = static_cast<signed char>(idx);
       }
   if (static_cast<int>(faces_.size()) != kFaces)
-    throw InputError("tensegrity hull has " + std::to_string(faces_.size()) +
-                     " faces, expected 20 (open_face_apex_deg out of range?)");
+    throw InternalError("tensegrity hull has " + std::to_string(faces_.size()) +
+                        " faces, expected 20 (open_face_apex_deg out of range?)");
 }
 
 void Tensegrity::computeAdjacency() {
@@ -138,7 +138,7 @@ void Tensegrity::computeAdjacency() {
         const bool has1 = std::find(fg.begin(), fg.end(), edge[1]) != fg.end();
         if (has0 && has1) neighbours_[f][k] = Neighbour{g, edge};
       }
-      if (neighbours_[f][k].face < 0) throw InputError("tensegrity hull is not closed");
+      if (neighbours_[f][k].face < 0) throw InternalError("tensegrity hull is not closed");
     }
 }
 
@@ -149,7 +149,8 @@ void Tensegrity::computeRolls() {
       r.from = f;
       r.to = nb.face;
       r.edge = nb.edge;
-      if (isClosed(f) && isClosed(nb.face)) throw InputError("closed-to-closed roll in the hull");
+      if (isClosed(f) && isClosed(nb.face))
+        throw InternalError("closed-to-closed roll in the hull");
       r.kind = isClosed(f)         ? RollKind::kClosedToOpen
                : isClosed(nb.face) ? RollKind::kOpenToClosed
                                    : RollKind::kOpenToOpen;
@@ -218,8 +219,8 @@ Pose Tensegrity::restingPose(SurfaceId surface, double height, FaceNodes face, V
                              double yaw_rad) const {
   const int f = faceIndex(face);
   if (f < 0)
-    throw InputError("(" + std::to_string(face[0]) + ", " + std::to_string(face[1]) + ", " +
-                     std::to_string(face[2]) + ") is not a face of the tensegrity");
+    throw InternalError("(" + std::to_string(face[0]) + ", " + std::to_string(face[1]) + ", " +
+                        std::to_string(face[2]) + ") is not a face of the tensegrity");
   const Vec3& n = normals_[f];
   const Vec3 forward = (nodes_[faces_[f][0]] - heights_[f] * n).normalized();
   Pose p;
@@ -249,7 +250,7 @@ Pose Tensegrity::partialRoll(const Pose& pose, int to_face, double fraction) con
   if (from >= 0)
     for (const Neighbour& x : neighbours_[from])
       if (x.face == to_face) nb = &x;
-  if (nb == nullptr) throw InputError("roll to a face that is not adjacent");
+  if (nb == nullptr) throw InternalError("roll to a face that is not adjacent");
   const Vec3 a = pose.rotation * nodes_[nb->edge[0]] + pose.center;
   const Vec3 b = pose.rotation * nodes_[nb->edge[1]] + pose.center;
   const Vec3 u = (b - a).normalized();

@@ -95,7 +95,7 @@ class Tensegrity {
 
   /// The pose resting on `face` on a horizontal surface at `height` (shared/spec/scenario.md): the
   /// centre's projection (the face's circumcentre) at xy, yaw = direction from xy to the face's
-  /// lowest-numbered node. @throws InputError when `face` is not a face.
+  /// lowest-numbered node. @throws InternalError when `face` is not a face (a broken precondition).
   Pose restingPose(SurfaceId surface, double height, FaceNodes face, Vec2 xy, double yaw_rad) const;
   /// Yaw of a resting pose as defined above.
   double yawOf(const Pose& pose) const;

@@ -2,17 +2,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "tensegrone/core/error.hpp"
-#include "tensegrone/tensegrity/mini_json.hpp"
 
 namespace tensegrone {
 namespace {
-
-using json_lite::Value;
 
 const char* const kFormat = "tensegrone-primitives/1";
 const char* const kDefaultPrimitives[] = {"DL", "LD", "LL", "DLD"};
@@ -58,53 +53,12 @@ std::vector<RollOutcome> geometricOutcomes(const Tensegrity& t, double roll_s) {
   return out;
 }
 
-class CalibrationReader {
- public:
-  CalibrationReader(const Tensegrity& t, std::string source) : t_(t), source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const Value& v, const std::string& path, const std::string& msg) const {
-    throw InputError({Fault{source_, v.line, v.column, path, msg}});
-  }
-  double number(const Value& v, const std::string& path) const {
-    if (v.type != Value::Type::kNumber) fail(v, path, "must be a number");
-    return v.number;
-  }
-  void onlyKeys(const Value& v, const std::string& path, const std::set<std::string>& keys) const {
-    if (v.type != Value::Type::kObject) fail(v, path, "must be an object");
-    for (const auto& kv : v.object)
-      if (keys.count(kv.first) == 0)
-        fail(kv.second, path + (path.empty() ? "" : ".") + kv.first, "unknown key");
-  }
-  int face(const Value& v, const std::string& path) const {
-    if (v.type != Value::Type::kArray || v.array.size() != 3)
-      fail(v, path, "must be a node triple");
-    FaceNodes f{};
-    for (int k = 0; k < 3; ++k) {
-      const double d = number(v.array[k], path + "[" + std::to_string(k) + "]");
-      if (d != std::floor(d)) fail(v.array[k], path, "node numbers are integers");
-      f[k] = static_cast<int>(std::clamp(d, -1.0, 99.0));
-    }
-    const int idx = t_.faceIndex(f);
-    if (idx < 0) fail(v, path, "not a face of the tensegrity");
-    return idx;
-  }
-  const Value& member(const Value& obj, const std::string& path, const std::string& key) const {
-    const Value* v = obj.find(key);
-    if (v == nullptr) fail(obj, path, "missing key \"" + key + "\"");
-    return *v;
-  }
-
- private:
-  const Tensegrity& t_;
-  std::string source_;
-};
-
 }  // namespace
 
 int PrimitiveLibrary::slot(int from, int to) const {
   for (int k = 0; k < 3; ++k)
     if (neighbour_faces_[from][k] == to) return from * 3 + k;
-  throw InputError("roll between faces that are not adjacent");
+  throw InternalError("roll between faces that are not adjacent");
 }
 
 const RollOutcome& PrimitiveLibrary::outcome(int from, int to) const {
@@ -183,85 +137,65 @@ PrimitiveLibrary PrimitiveLibrary::geometric(const Tensegrity& t, double roll_s)
   return lib;
 }
 
-PrimitiveLibrary PrimitiveLibrary::fromJson(const Tensegrity& t, const std::string& text,
-                                            double roll_s, const std::string& source) {
-  const Value doc = json_lite::parse(text, source);
-  const CalibrationReader rd(t, source);
-  rd.onlyKeys(doc, "", {"format", "geometric_apex_deg", "roll_s", "primitives", "rolls"});
-  const Value& format = rd.member(doc, "", "format");
-  if (format.type != Value::Type::kString || format.string != kFormat)
-    rd.fail(format, "format", std::string("must be \"") + kFormat + "\"");
-  if (const Value* v = doc.find("roll_s")) {
-    roll_s = rd.number(*v, "roll_s");
-    if (!(roll_s > 0.0)) rd.fail(*v, "roll_s", "must be > 0");
-  }
+PrimitiveLibrary PrimitiveLibrary::fromData(const Tensegrity& t, const PrimitiveData& data,
+                                            double roll_s) {
+  std::vector<Fault> faults;
+  const auto fault = [&](const FileMark& m, const std::string& path, const std::string& msg) {
+    faults.push_back(Fault{data.file, m.first, m.second, path, msg});
+  };
+  if (data.roll_s) roll_s = *data.roll_s;
   PrimitiveLibrary lib = geometric(t, roll_s);
   lib.calibrated_ = true;
-  if (const Value* v = doc.find("geometric_apex_deg")) {
+  if (data.geometric_apex_deg) {
     // The paper's Sec. 6 correction: outcomes of another shape's exact rolls (same numbering).
-    const double apex = rd.number(*v, "geometric_apex_deg");
-    if (!(apex > 0.0 && apex <= 60.0)) rd.fail(*v, "geometric_apex_deg", "must be in (0, 60]");
-    lib.outcomes_ = geometricOutcomes(Tensegrity(t.rodLength(), apex), roll_s);
+    lib.outcomes_ = geometricOutcomes(Tensegrity(t.rodLength(), *data.geometric_apex_deg), roll_s);
   }
-  if (const Value* v = doc.find("primitives")) {
-    if (v->type != Value::Type::kArray || v->array.empty())
-      rd.fail(*v, "primitives", "must be a non-empty list");
+  if (data.primitives) {
     lib.primitives_.clear();
-    for (std::size_t i = 0; i < v->array.size(); ++i) {
-      const Value& p = v->array[i];
-      const std::string path = "primitives[" + std::to_string(i) + "]";
-      if (p.type != Value::Type::kString || kindsOf(p.string).empty())
-        rd.fail(p, path, "must be a roll sequence such as \"DLD\" (D closed, L open face, no DD)");
-      lib.primitives_.push_back({p.string, kindsOf(p.string)});
+    for (std::size_t i = 0; i < data.primitives->size(); ++i) {
+      const std::string& name = (*data.primitives)[i];
+      if (kindsOf(name).empty()) {
+        fault({0, 0}, "primitives[" + std::to_string(i) + "]", "is no roll sequence: " + name);
+      }
+      lib.primitives_.push_back({name, kindsOf(name)});
     }
   }
-  if (const Value* v = doc.find("rolls")) {
-    if (v->type != Value::Type::kArray) rd.fail(*v, "rolls", "must be a list");
-    std::set<int> seen;
-    for (std::size_t i = 0; i < v->array.size(); ++i) {
-      const Value& e = v->array[i];
-      const std::string path = "rolls[" + std::to_string(i) + "]";
-      rd.onlyKeys(e, path, {"from", "to", "dx", "dy", "dyaw_deg", "duration_s", "energy"});
-      const int from = rd.face(rd.member(e, path, "from"), path + ".from");
-      const int to = rd.face(rd.member(e, path, "to"), path + ".to");
-      if (t.findRoll(from, to) == nullptr) rd.fail(e, path, "from and to are not adjacent faces");
-      const int k = lib.slot(from, to);
-      if (!seen.insert(k).second) rd.fail(e, path, "a second entry for the same roll");
-      RollOutcome& o = lib.outcomes_[k];
-      o.displacement = Vec2(rd.number(rd.member(e, path, "dx"), path + ".dx"),
-                            rd.number(rd.member(e, path, "dy"), path + ".dy"));
-      o.heading_change =
-          wrapAngle(deg2rad(rd.number(rd.member(e, path, "dyaw_deg"), path + ".dyaw_deg")));
-      if (const Value* d = e.find("duration_s")) {
-        o.duration_s = rd.number(*d, path + ".duration_s");
-        if (!(o.duration_s > 0.0)) rd.fail(*d, path + ".duration_s", "must be > 0");
-      }
-      if (const Value* d = e.find("energy")) {
-        o.energy = rd.number(*d, path + ".energy");
-        if (o.energy < 0.0) rd.fail(*d, path + ".energy", "must be >= 0");
-      }
+  std::set<int> seen;
+  for (std::size_t i = 0; i < data.rolls.size(); ++i) {
+    const PrimitiveRollData& e = data.rolls[i];
+    const std::string path = "rolls[" + std::to_string(i) + "]";
+    const int from = t.faceIndex(e.from);
+    const int to = t.faceIndex(e.to);
+    if (from < 0) fault(e.from_mark, path + ".from", "not a face of the tensegrity");
+    if (to < 0) fault(e.to_mark, path + ".to", "not a face of the tensegrity");
+    if (from < 0 || to < 0) continue;
+    if (t.findRoll(from, to) == nullptr) {
+      fault(e.mark, path, "from and to are not adjacent faces");
+      continue;
     }
+    const int k = lib.slot(from, to);
+    if (!seen.insert(k).second) {
+      fault(e.mark, path, "a second entry for the same roll");
+      continue;
+    }
+    RollOutcome& o = lib.outcomes_[k];
+    o.displacement = Vec2(e.dx, e.dy);
+    o.heading_change = wrapAngle(deg2rad(e.dyaw_deg));
+    if (e.duration_s) o.duration_s = *e.duration_s;
+    if (e.energy) o.energy = *e.energy;
   }
+  if (!faults.empty()) throw InputError(std::move(faults));
   lib.buildControls(t);
   return lib;
 }
 
-PrimitiveLibrary PrimitiveLibrary::fromFile(const Tensegrity& t, const std::string& path,
-                                            double roll_s) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({Fault{path, 0, 0, "", "cannot read the primitive library"}});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (ss.str().size() > (16u << 20)) throw InputError({Fault{path, 0, 0, "", "file over 16 MiB"}});
-  return fromJson(t, ss.str(), roll_s, path);
-}
-
-PrimitiveLibrary PrimitiveLibrary::fromSpec(const Tensegrity& t, const TensegritySpec& spec,
-                                            const std::string& base_dir) {
+PrimitiveLibrary PrimitiveLibrary::fromSpec(const Tensegrity& t, const TensegritySpec& spec) {
   if (spec.primitives == "geometric") return geometric(t, spec.roll_s);
-  std::string path = spec.primitives;
-  if (!path.empty() && path[0] != '/' && !base_dir.empty()) path = base_dir + "/" + path;
-  return fromFile(t, path, spec.roll_s);
+  if (!spec.primitives_data) {
+    throw InternalError("robot.tensegrity.primitives names " + spec.primitives +
+                        ", but its data was not read (io::readPrimitivesFile reads it)");
+  }
+  return fromData(t, *spec.primitives_data, spec.roll_s);
 }
 
 std::string PrimitiveLibrary::toJson() const {

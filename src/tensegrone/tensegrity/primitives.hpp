@@ -8,6 +8,7 @@
 
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/pose.hpp"
+#include "tensegrone/core/primitive_data.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 
 namespace tensegrone {
@@ -53,17 +54,14 @@ class PrimitiveLibrary {
  public:
   /// The paper's four primitives with outcomes of the exact rolls of `t`; each roll lasts roll_s.
   static PrimitiveLibrary geometric(const Tensegrity& t, double roll_s = 1.0);
-  /// Parses a calibration document (JSON, docs/primitives.md); `source` names it in errors.
-  /// @throws InputError on any fault.
-  static PrimitiveLibrary fromJson(const Tensegrity& t, const std::string& text, double roll_s,
-                                   const std::string& source = "primitives");
-  /// Reads a calibration file. @throws InputError when unreadable or faulty.
-  static PrimitiveLibrary fromFile(const Tensegrity& t, const std::string& path, double roll_s);
-  /// "geometric" gives geometric(); anything else is a calibration file path (relative paths are
-  /// taken relative to base_dir).
-  static PrimitiveLibrary fromSpec(const Tensegrity& t, const TensegritySpec& spec,
-                                   const std::string& base_dir = "");
-  /// A calibration document holding every roll's outcome (fromJson reads it back).
+  /// A calibrated library from a file's contents as io read them (docs/primitives.md): checks
+  /// that every roll entry names two adjacent faces of `t`, once.
+  /// @throws InputError naming the file's line and column for each fault.
+  static PrimitiveLibrary fromData(const Tensegrity& t, const PrimitiveData& data, double roll_s);
+  /// "geometric" gives geometric(); a file gives fromData(spec.primitives_data).
+  /// @throws InternalError when a file is named but its data was not read (io reads it).
+  static PrimitiveLibrary fromSpec(const Tensegrity& t, const TensegritySpec& spec);
+  /// A calibration document holding every roll's outcome (io::parsePrimitives reads it back).
   std::string toJson() const;
 
   bool calibrated() const { return calibrated_; }

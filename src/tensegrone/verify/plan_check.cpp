@@ -167,9 +167,8 @@ class Checker {
     }
     geometry_ = std::make_unique<Tensegrity>(t.rod_length, t.open_face_apex_deg);
     // A calibrated library's outcomes are data (measured rolls), not planning code: steps are
-    // compared with them (plan.md: within 1 mm). Unreadable files throw InputError (exit 2).
-    library_ =
-        std::make_unique<PrimitiveLibrary>(PrimitiveLibrary::fromSpec(*geometry_, t, sc_.base_dir));
+    // compared with them (plan.md: within 1 mm). A faulty library throws InputError (exit 2).
+    library_ = std::make_unique<PrimitiveLibrary>(PrimitiveLibrary::fromSpec(*geometry_, t));
     return out_.empty();
   }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::verify {
@@ -22,6 +23,7 @@ class Checker {
     std::stable_sort(faults_.begin(), faults_.end(), [](const Fault& a, const Fault& b) {
       return std::make_pair(a.line, a.column) < std::make_pair(b.line, b.column);
     });
+    checkLibrary();
     return std::move(faults_);
   }
 
@@ -39,6 +41,19 @@ class Checker {
     const SurfaceId id = w_.surfaceOfObstacle(on);
     const world::Surface* surf = w_.surface(id);
     return {id, surf ? surf->height : w_.groundHeight()};
+  }
+
+  // The library file's own faults, in its order, after the scenario's.
+  void checkLibrary() {
+    const TensegritySpec& spec = s_.robot.tensegrity;
+    if (spec.primitives == "geometric" || !spec.primitives_data) return;
+    try {
+      (void)PrimitiveLibrary::fromData(t_, *spec.primitives_data, spec.roll_s);
+    } catch (const InputError& e) {
+      fault("robot.tensegrity.primitives", "names a faulty primitive library file: " +
+                                               spec.primitives_data->file);
+      faults_.insert(faults_.end(), e.faults().begin(), e.faults().end());
+    }
   }
 
   void checkTakeoffFaces() {
@@ -154,6 +169,15 @@ std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& w
 std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world) {
   const Tensegrity t(scenario.robot.tensegrity);
   return checkScenario(scenario, world, t);
+}
+
+std::vector<Fault> checkScenario(const Scenario& scenario) {
+  return checkScenario(scenario, world::World(scenario.world));
+}
+
+void requireValidScenario(const Scenario& scenario) {
+  std::vector<Fault> faults = checkScenario(scenario);
+  if (!faults.empty()) throw InputError(std::move(faults));
 }
 
 }  // namespace tensegrone::verify

@@ -1,5 +1,5 @@
 #pragma once
-// The scenario rules that need geometry (shared/spec/scenario.md, Faults); io checks the rest.
+// The scenario rules that need geometry (docs/scenario.md, Faults); io checks the rest.
 #include <vector>
 
 #include "tensegrone/core/error.hpp"
@@ -20,12 +20,20 @@ namespace tensegrone::verify {
 /// on no part of its surface (or inside an obstacle; a hover goal: inside an obstacle); a
 /// thrust-axis rule that makes no face a takeoff face while the robot can fly; a flying-only robot
 /// whose start face is not a takeoff face. Each fault carries FILE:LINE:COLUMN from
-/// scenario.source. @pre scenario passed io's checks and world was built from scenario.world.
+/// scenario.source. A calibrated primitive library's faults against the body
+/// (PrimitiveLibrary::fromData, docs/primitives.md) follow, at the library file's lines.
+/// @pre scenario passed io's checks and world was built from scenario.world.
 std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world,
                                  const Tensegrity& tensegrity);
 
 /// The same with the Tensegrity built from scenario.robot.tensegrity.
 std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world);
+
+/// The same with the World built here too: for a Scenario built in code.
+std::vector<Fault> checkScenario(const Scenario& scenario);
+
+/// @throws InputError with every fault of checkScenario(scenario), when there is one.
+void requireValidScenario(const Scenario& scenario);
 
 /// True when the body at `pose` (its hull, sampled on every face at spacing <= rod_length / 16)
 /// keeps `clearance` from every obstacle except those of `ignore` (the surface it rests on).
