@@ -1,0 +1,123 @@
+// The start and goal blocks of a scenario file (docs/scenario.md).
+#include <climits>
+
+#include "tensegrone/io/scenario_reader.hpp"
+#include "tensegrone/io/scenario_yaml.hpp"
+
+namespace tensegrone::io::detail {
+
+bool ScenarioReader::readFace(const YNode& n, FaceNodes& out) {
+  if (!r_.list(n, 3, 3)) return false;
+  FaceNodes f{};
+  bool ok = true;
+  for (int i = 0; i < 3; ++i) {
+    long long v = 0;
+    ok = r_.integer(n.items[i], 0, 11, v) && ok;
+    f[i] = static_cast<int>(v);
+  }
+  if (!ok) return false;
+  if (!isHullFace(f)) {
+    r_.fault(n, "[" + std::to_string(f[0]) + ", " + std::to_string(f[1]) + ", " +
+                    std::to_string(f[2]) + "] is not a face of the robot's hull");
+    return false;
+  }
+  out = f;
+  return true;
+}
+
+bool ScenarioReader::readOn(const YNode& n, bool allow_air, SurfaceId& out) {
+  long long k = 0;
+  if (n.kind == Kind::kScalar && !n.quoted && n.value == "ground") return out = kGround, true;
+  if (allow_air && n.kind == Kind::kScalar && !n.quoted && n.value == "air") {
+    return out = kAir, true;
+  }
+  const bool integral = n.kind == Kind::kScalar && !n.quoted && !n.value.empty() &&
+                        n.value.find_first_not_of("0123456789") == std::string::npos;
+  if (!integral) {
+    r_.fault(n, std::string("must be ground") + (allow_air ? ", air" : "") +
+                    " or an obstacle index, got " + describe(n));
+    return false;
+  }
+  const long long count = static_cast<long long>(s_.world.obstacles.size());
+  if (!r_.integer(n, 0, LLONG_MAX, k)) return false;
+  if (k >= count) {
+    r_.fault(n, "names obstacle " + n.value + ", but the world has " + std::to_string(count) +
+                    " obstacles");
+    return false;
+  }
+  out = static_cast<SurfaceId>(k);
+  const Obstacle& o = s_.world.obstacles[k];
+  if (obstacle_ok_[k] && !o.top_rollable) {
+    r_.fault(n, "obstacle " + n.value + " (" + toString(o.type) + ") has no rollable top");
+    return false;
+  }
+  return true;
+}
+
+void ScenarioReader::readStart(const YNode& n) {
+  StartSpec& st = s_.start;
+  Fields f(r_, n);
+  if (const YNode* v = f.require("position"); v && r_.vec2(*v, st.position)) {
+    checkInBounds(*v, Vec3(st.position.x(), st.position.y(), s_.world.bounds.min.z()), 2);
+  }
+  if (const YNode* v = f.get("on")) readOn(*v, false, st.on);
+  if (const YNode* v = f.get("face")) readFace(*v, st.face);
+  if (const YNode* v = f.get("yaw_deg")) r_.coordinate(*v, st.yaw_deg);
+  f.finish();
+}
+
+void ScenarioReader::readGoal(const YNode& n) {
+  GoalSpec& g = s_.goal;
+  Fields f(r_, n);
+  if (const YNode* v = f.get("on")) {
+    goal_on_node_ = v;
+    readOn(*v, true, g.on);
+  }
+  if (const YNode* v = f.require("position")) readGoalPosition(*v);
+  if (const YNode* v = f.get("tolerance")) r_.positive(*v, g.tolerance);
+  if (const YNode* v = f.get("face")) readGoalFace(*v);
+  f.finish();
+}
+
+void ScenarioReader::readGoalPosition(const YNode& n) {
+  GoalSpec& g = s_.goal;
+  const bool air = g.on == kAir;
+  if (air) {
+    if (!r_.vec3(n, g.position)) return;
+  } else {
+    Vec2 p = Vec2::Zero();
+    if (n.kind == Kind::kSeq && n.items.size() == 3) {
+      r_.fault(n, "a goal on a surface takes [x, y] (a hover goal needs on: air), got 3 items");
+      return;
+    }
+    if (!r_.vec2(n, p)) return;
+    g.position = Vec3(p.x(), p.y(), s_.world.bounds.min.z());
+  }
+  checkInBounds(n, g.position, air ? 3 : 2);
+}
+
+void ScenarioReader::readGoalFace(const YNode& n) {
+  GoalSpec& g = s_.goal;
+  if (n.kind == Kind::kScalar && !n.quoted && (n.value == "any" || n.value == "takeoff")) {
+    g.face_requirement = n.value == "any" ? FaceRequirement::kAny : FaceRequirement::kTakeoff;
+    return;
+  }
+  if (n.kind != Kind::kSeq) {
+    r_.fault(n, "must be any, takeoff or a node triple, got " + describe(n));
+    return;
+  }
+  if (readFace(n, g.face)) g.face_requirement = FaceRequirement::kFace;
+}
+
+void ScenarioReader::checkInBounds(const YNode& n, const Vec3& p, int axes) {
+  if (!bounds_ok_) return;
+  const Aabb& b = s_.world.bounds;
+  for (int i = 0; i < axes; ++i) {
+    if (p[i] < b.min[i] || p[i] > b.max[i]) {
+      r_.fault(n, "lies outside world.bounds");
+      return;
+    }
+  }
+}
+
+}  // namespace tensegrone::io::detail
