@@ -2,26 +2,41 @@
 
 #include <gtest/gtest.h>
 
-#include "plan_fixtures.hpp"
+#include <cmath>
+
 #include "tensegrone/core/error.hpp"
 
 namespace tensegrone {
 namespace {
 
+// A plan whose numbers exercise the writer (irrational coordinates, a turned quaternion); it need
+// not be a valid motion: the plan checker's tests (tests/verify) hold plans to the rules.
 Plan samplePlan() {
-  const Scenario sc = testing::smallScenario();
-  const Tensegrity g(sc.robot.tensegrity);
   Plan p;
-  p.scenario = sc.name;
+  p.scenario = "small";
   p.scenario_sha256 = "ab12";
-  p.robot = testing::robotOf(sc, g);
-  const Pose a = g.restingPose(kGround, 0.0, sc.start.face, sc.start.position, 0.3);
+  for (int i = 0; i < 12; ++i) {
+    p.robot.nodes_body.push_back(Vec3(std::cos(i * 0.5), std::sin(i * 0.5), 0.1 * i - 0.55) / 3.0);
+  }
+  p.robot.takeoff_faces = {{0, 9, 10}, {7, 9, 11}};
+  p.robot.bounding_radius = 0.4123456789;
   Segment r;
-  r.roll = testing::rollEast(g, a, 3, 0.0, 1.0);
+  for (int k = 0; k < 4; ++k) {
+    RollStep st;
+    st.t = k;
+    st.primitive = k == 0 ? "start" : "DL";
+    st.face = k % 2 == 0 ? FaceNodes{0, 4, 8} : FaceNodes{0, 4, 10};
+    st.center = Vec3(1.0 + k / 3.0, 2.0 + std::sqrt(2.0) * k, 0.2345);
+    st.rotation = Quat(Eigen::AngleAxisd(0.3 + k, Vec3(1, 2, 3).normalized()));
+    r.roll.steps.push_back(st);
+  }
   Segment f;
   f.mode = Mode::kFly;
-  f.fly = testing::hop(r.roll.steps.back().center, Vec3(8, 3, 0.34), 3.0, 1.0);
   f.fly.t0 = 3.0;
+  f.fly.control_points = {r.roll.steps.back().center, r.roll.steps.back().center, Vec3(5, 3, 1.7),
+                          Vec3(8, 3, 0.34), Vec3(8, 3, 0.34)};
+  f.fly.samples = {FlySample{0.0, f.fly.control_points[0], Vec3::Zero(), Vec3(0.1, 0, 0.2)},
+                   FlySample{0.5, Vec3(5.5, 3, 1.1), Vec3(1.0 / 3, 0, 0), Vec3::Zero()}};
   p.segments = {r, f};
   p.cost.energy = 12.5;
   p.cost.rolls = 3;
