@@ -1,5 +1,5 @@
 // tensegrone generate FAMILY --seed N -o FILE: writes one scenario of a suite of
-// shared/design/targets.md (forest, city, wall, plateau, scale-10/100/1000), atomically.
+// docs/scenario.md (forest, city, wall, plateau, scale-10/100/1000), atomically.
 #include <iostream>
 
 #include "command.hpp"
@@ -7,6 +7,7 @@
 #include "tensegrone/generate/generate.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
+#include "tensegrone/verify/scenario_check.hpp"
 
 namespace tensegrone::cli {
 namespace {
@@ -19,10 +20,10 @@ struct GenerateArgs {
 
 int runGenerate(const GenerateArgs& a) {
   const generate::Generated g = generate::generateScenario(a.family, a.seed);
+  verify::requireValidScenario(g.scenario);  // checked in code, as JointPlanner requires
   const std::string text = "# tensegrone generate " + a.family + " --seed " +
                            std::to_string(a.seed) + "\n# witness: " + g.witness.describe() + "\n" +
                            io::writeScenario(g.scenario);
-  io::parseScenario(text, a.output);  // what is written must read back (throws otherwise)
   io::writeFileAtomically(a.output, text);
   std::cout << "wrote " << a.output << "\n";
   return kExitOk;

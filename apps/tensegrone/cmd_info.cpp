@@ -76,9 +76,8 @@ void printRobotStartGoal(const Scenario& s) {
 
 int runInfo(const std::string& path) {
   const Scenario s = io::readScenarioFile(path);
+  verify::requireValidScenario(s);
   const world::World w(s.world);
-  const std::vector<Fault> faults = verify::checkScenario(s, w);
-  if (!faults.empty()) throw InputError(faults);
   std::cout << "scenario: " << s.name << "  (" << path << ", sha256 " << s.sha256 << ")\n";
   printWorld(s, w);
   printRobotStartGoal(s);

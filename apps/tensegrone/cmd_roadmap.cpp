@@ -52,9 +52,8 @@ int runRoadmap(const RoadmapArgs& a, bool seed_given, bool time_given) {
   Scenario scenario = io::readScenarioFile(a.scenario);
   if (seed_given) scenario.planner.seed = a.seed;
   if (time_given) scenario.planner.time_limit_s = a.time_limit_s;
+  verify::requireValidScenario(scenario);
   const world::World world(scenario.world);
-  const std::vector<Fault> faults = verify::checkScenario(scenario, world);
-  if (!faults.empty()) throw InputError(faults);
   Rng rng(scenario.planner.seed);
   const Termination termination = Termination::afterSeconds(scenario.planner.time_limit_s);
   const Roadmap r =

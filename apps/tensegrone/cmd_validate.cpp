@@ -1,22 +1,19 @@
-// tensegrone validate FILE...: checks scenario files (io's file rules, then verify's geometric
-// rules); prints every fault to stderr as FILE:LINE:COLUMN: PATH: message; exit 0 or 2.
+// tensegrone validate FILE...: checks scenario files (io's syntax and types, then verify's rules of
+// meaning); prints every fault to stderr as FILE:LINE:COLUMN: PATH: message; exit 0 or 2.
 #include <iostream>
 
 #include "command.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/verify/scenario_check.hpp"
-#include "tensegrone/world/world.hpp"
 
 namespace tensegrone::cli {
 namespace {
 
-/// Every fault of one file: io's first; the geometric rules only once the file itself is sound.
+/// Every fault of one file: io's first; the rules of meaning only once its syntax and types hold.
 std::vector<Fault> faultsOf(const std::string& path) {
   try {
-    const Scenario s = io::readScenarioFile(path);
-    const world::World world(s.world);
-    return verify::checkScenario(s, world);
+    return verify::checkScenario(io::readScenarioFile(path));
   } catch (const InputError& e) {
     return e.faults();
   }

@@ -25,7 +25,7 @@ struct ViewArgs {
 
 int runView(const ViewArgs& a, bool esdf_z_given) {
   cli::refuseToOverwriteInputs({a.html, a.svg}, {a.scenario, a.plan, a.roadmap});
-  const Scenario scenario = io::readScenarioFile(a.scenario);
+  const Scenario scenario = loadCheckedScenario(a.scenario);  // a world only from sound shapes
   const world::World world(scenario.world);
   const viz::RobotDrawing robot = viz::robotDrawing(scenario.robot.tensegrity);
   const std::string plan_text = a.plan.empty() ? "" : io::readFile(a.plan);

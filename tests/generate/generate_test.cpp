@@ -136,15 +136,6 @@ TEST(Generate, UnknownFamilyIsInputError) {
   EXPECT_THROW(generateScenario("scale-50", 1), InputError);
 }
 
-// io keeps its own table of hull faces (it may use only core): it must be the tensegrity module's.
-TEST(Generate, IoHullFacesMatchTensegrity) {
-  const Tensegrity t;
-  const std::vector<FaceNodes> io_faces(io::hullFaces().begin(), io::hullFaces().end());
-  std::vector<FaceNodes> sorted = io_faces;
-  std::sort(sorted.begin(), sorted.end());
-  EXPECT_EQ(sorted, t.faces());
-}
-
 }  // namespace
 }  // namespace tensegrone::generate
 

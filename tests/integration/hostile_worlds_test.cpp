@@ -80,7 +80,7 @@ struct HostileWorlds : ::testing::Test {
     plan = Outcome{};
     try {
       Scenario sc = io::readScenarioFile(file);
-      std::vector<Fault> faults = verify::checkScenario(sc, world::World(sc.world));
+      std::vector<Fault> faults = verify::checkScenario(sc);
       if (!faults.empty()) throw InputError(std::move(faults));
       planChecked(sc);
     } catch (const InputError& e) {

@@ -171,32 +171,5 @@ TEST(ScenarioYaml, DeepNestingIsRefusedWithoutRecursion) {
   EXPECT_NE(f.find("nested deeper than 32 levels"), std::string::npos) << f.substr(0, 300);
 }
 
-// Each tests/data/bad/NAME.yaml gives exactly the lines of NAME.expected (io's faults; geo_* files
-// hold faults that need geometry: io must accept them, tests/generate checks them with verify).
-TEST(ScenarioYaml, EveryBadFileGivesItsMessages) {
-  ASSERT_EQ(chdir(TENSEGRONE_SOURCE_DIR), 0);
-  const auto files = filesIn("tests/data/bad", ".yaml");
-  ASSERT_GE(files.size(), 30u);
-  for (const auto& path : files) {
-    const std::string name = path.stem().string();
-    const std::string rel = "tests/data/bad/" + name + ".yaml";
-    SCOPED_TRACE(rel);
-    std::string expected = slurp(path.parent_path() / (name + ".expected"));
-    ASSERT_FALSE(expected.empty()) << "missing " << name << ".expected";
-    while (!expected.empty() && expected.back() == '\n') expected.pop_back();
-    std::string got;
-    try {
-      readScenarioFile(rel);
-    } catch (const InputError& e) {
-      got = e.what();
-    }
-    if (name.rfind("geo_", 0) == 0) {
-      EXPECT_EQ(got, "");
-    } else {
-      EXPECT_EQ(got, expected);
-    }
-  }
-}
-
 }  // namespace
 }  // namespace tensegrone::io

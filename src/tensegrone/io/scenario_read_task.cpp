@@ -16,12 +16,8 @@ bool ScenarioReader::readFace(const YNode& n, FaceNodes& out) {
     f[i] = static_cast<int>(v);
   }
   if (!ok) return false;
-  if (!isHullFace(f)) {
-    r_.fault(n, "[" + std::to_string(f[0]) + ", " + std::to_string(f[1]) + ", " +
-                    std::to_string(f[2]) + "] is not a face of the robot's hull");
-    return false;
-  }
-  out = f;
+  out = f;  // whether it is a face of the hull is verify::checkScenario's rule
+
   return true;
 }
 

@@ -2,46 +2,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tensegrone/io/polygon_check.hpp"
 #include "tensegrone/io/scenario_reader.hpp"
 
 namespace tensegrone::io::detail {
-
-namespace {
-
-Aabb obstacleBox(const Obstacle& o) {
-  Aabb b;
-  switch (o.type) {
-    case ShapeType::kBox: {
-      const double c = std::abs(std::cos(deg2rad(o.yaw_deg)));
-      const double s = std::abs(std::sin(deg2rad(o.yaw_deg)));
-      const Vec3 half(0.5 * (c * o.size.x() + s * o.size.y()),
-                      0.5 * (s * o.size.x() + c * o.size.y()), 0.5 * o.size.z());
-      return Aabb{o.center - half, o.center + half};
-    }
-    case ShapeType::kSphere:
-      return Aabb{o.center - Vec3::Constant(o.radius), o.center + Vec3::Constant(o.radius)};
-    case ShapeType::kCylinder:
-      b.min = Vec3(o.center.x() - o.radius, o.center.y() - o.radius, o.z_min);
-      b.max = Vec3(o.center.x() + o.radius, o.center.y() + o.radius, o.z_max);
-      return b;
-    case ShapeType::kPrism:
-      b.min = Vec3(o.polygon[0].x(), o.polygon[0].y(), o.z_min);
-      b.max = Vec3(o.polygon[0].x(), o.polygon[0].y(), o.z_max);
-      for (const Vec2& p : o.polygon) {
-        b.min.head<2>() = b.min.head<2>().cwiseMin(p);
-        b.max.head<2>() = b.max.head<2>().cwiseMax(p);
-      }
-      return b;
-  }
-  return b;
-}
-
-bool disjoint(const Aabb& a, const Aabb& b) {
-  return (a.max.array() <= b.min.array()).any() || (a.min.array() >= b.max.array()).any();
-}
-
-}  // namespace
 
 void ScenarioReader::readWorld(const YNode& n) {
   Fields f(r_, n);
@@ -100,15 +63,11 @@ void ScenarioReader::readObstacle(const YNode& n, Obstacle& o) {
   if (t == nullptr || !r_.choice(*t, {"box", "cylinder", "prism", "sphere"}, type)) {
     return;  // without a type, which keys belong is unknown: no unknown-key faults
   }
-  const std::size_t before = r_.faultCount();
   if (type == "box") readBox(f, o);
   if (type == "cylinder") readCylinder(f, o);
   if (type == "prism") readPrism(f, o);
   if (type == "sphere") readSphere(f, o);
   f.finish();
-  if (r_.faultCount() == before && bounds_ok_ && disjoint(obstacleBox(o), s_.world.bounds)) {
-    r_.fault(n, "lies wholly outside world.bounds");
-  }
 }
 
 void ScenarioReader::readBox(Fields& f, Obstacle& o) {
@@ -171,11 +130,8 @@ void ScenarioReader::readZRange(const YNode& n, Obstacle& o) {
 void ScenarioReader::readPolygon(const YNode& n, std::vector<Vec2>& poly) {
   if (!r_.list(n, 3, kMaxPolygonVertices)) return;
   poly.assign(n.items.size(), Vec2::Zero());
-  bool ok = true;
-  for (std::size_t i = 0; i < n.items.size(); ++i) ok = r_.vec2(n.items[i], poly[i]) && ok;
-  if (!ok) return;
-  const std::string problem = polygonProblem(poly);
-  if (!problem.empty()) r_.fault(n, problem);
+  // Whether it is simple with non-zero area is verify::checkScenario's rule.
+  for (std::size_t i = 0; i < n.items.size(); ++i) r_.vec2(n.items[i], poly[i]);
 }
 
 }  // namespace tensegrone::io::detail

@@ -4,12 +4,16 @@
 
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/tensegrity/primitives.hpp"
+#include "tensegrone/verify/polygon_check.hpp"
+#include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::verify {
 namespace {
 
 constexpr double kTol = 1e-9;
+
+void sortByMark(std::vector<Fault>& faults);
 constexpr int kFaceSubdivisions = 16;
 
 class Checker {
@@ -20,9 +24,7 @@ class Checker {
     checkTakeoffFaces();
     checkStart();
     checkGoal();
-    std::stable_sort(faults_.begin(), faults_.end(), [](const Fault& a, const Fault& b) {
-      return std::make_pair(a.line, a.column) < std::make_pair(b.line, b.column);
-    });
+    sortByMark(faults_);
     checkLibrary();
     return std::move(faults_);
   }
@@ -50,8 +52,8 @@ class Checker {
     try {
       (void)PrimitiveLibrary::fromData(t_, *spec.primitives_data, spec.roll_s);
     } catch (const InputError& e) {
-      fault("robot.tensegrity.primitives", "names a faulty primitive library file: " +
-                                               spec.primitives_data->file);
+      fault("robot.tensegrity.primitives",
+            "names a faulty primitive library file: " + spec.primitives_data->file);
       faults_.insert(faults_.end(), e.faults().begin(), e.faults().end());
     }
   }
@@ -141,6 +143,55 @@ class Checker {
   std::vector<Fault> faults_;
 };
 
+void sortByMark(std::vector<Fault>& faults) {
+  std::stable_sort(faults.begin(), faults.end(), [](const Fault& a, const Fault& b) {
+    return std::make_pair(a.line, a.column) < std::make_pair(b.line, b.column);
+  });
+}
+
+/// The rules every later one relies on (the world is built from the obstacles, poses from the
+/// faces): each named face is a face of the body's hull, each prism's outline a simple polygon
+/// with area, and no obstacle lies wholly outside the bounds (docs/scenario.md, Faults).
+std::vector<Fault> shapeFaults(const Scenario& s, const Tensegrity& t) {
+  std::vector<Fault> faults;
+  const auto fault = [&](const std::string& path, const std::string& message) {
+    const auto [line, column] = s.source.find(path);
+    faults.push_back(Fault{s.source.file, line, column, path, message});
+  };
+  const auto face = [&](const std::string& path, const FaceNodes& f) {
+    if (t.faceIndex(f) >= 0) return;
+    fault(path, "[" + std::to_string(f[0]) + ", " + std::to_string(f[1]) + ", " +
+                    std::to_string(f[2]) + "] is not a face of the robot's hull");
+  };
+  const TensegritySpec& spec = s.robot.tensegrity;
+  if (!spec.thrust_axis) {
+    for (std::size_t i = 0; i < spec.takeoff_faces.size(); ++i) {
+      face("robot.tensegrity.takeoff_faces[" + std::to_string(i) + "]", spec.takeoff_faces[i]);
+    }
+  }
+  face("start.face", s.start.face);
+  if (s.goal.face_requirement == FaceRequirement::kFace) face("goal.face", s.goal.face);
+  const Aabb& bounds = s.world.bounds;
+  for (std::size_t i = 0; i < s.world.obstacles.size(); ++i) {
+    const Obstacle& o = s.world.obstacles[i];
+    const std::string path = "world.obstacles[" + std::to_string(i) + "]";
+    if (o.type == ShapeType::kPrism) {
+      const std::string problem = polygonProblem(o.polygon);
+      if (!problem.empty()) {
+        fault(path + ".polygon", problem);
+        continue;
+      }
+    }
+    const Aabb b = world::boundingBox(o);
+    if ((b.max.array() <= bounds.min.array()).any() ||
+        (b.min.array() >= bounds.max.array()).any()) {
+      fault(path, "lies wholly outside world.bounds");
+    }
+  }
+  sortByMark(faults);
+  return faults;
+}
+
 }  // namespace
 
 bool bodyClear(const Tensegrity& tensegrity, const world::World& world,
@@ -163,6 +214,8 @@ bool bodyClear(const Tensegrity& tensegrity, const world::World& world,
 
 std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world,
                                  const Tensegrity& tensegrity) {
+  std::vector<Fault> faults = shapeFaults(scenario, tensegrity);
+  if (!faults.empty()) return faults;
   return Checker(scenario, world, tensegrity).run();
 }
 
@@ -172,7 +225,10 @@ std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& w
 }
 
 std::vector<Fault> checkScenario(const Scenario& scenario) {
-  return checkScenario(scenario, world::World(scenario.world));
+  const Tensegrity t(scenario.robot.tensegrity);
+  std::vector<Fault> faults = shapeFaults(scenario, t);
+  if (!faults.empty()) return faults;  // the world is built only from sound shapes
+  return Checker(scenario, world::World(scenario.world), t).run();
 }
 
 void requireValidScenario(const Scenario& scenario) {

@@ -1,5 +1,6 @@
 #pragma once
-// The scenario rules that need geometry (docs/scenario.md, Faults); io checks the rest.
+// The meaning of a scenario (docs/scenario.md, Faults): one place for its rules, callable from
+// code; io checks syntax and types.
 #include <vector>
 
 #include "tensegrone/core/error.hpp"
@@ -14,7 +15,9 @@ class World;
 
 namespace tensegrone::verify {
 
-/// Faults of a scenario that io's reader cannot see without geometry: the start's resting body
+/// The meaning of a scenario, the one place for its rules (io checks syntax and types): each named
+/// face is a face of the hull, each prism a simple polygon with area, no obstacle wholly outside
+/// the bounds (when one of these fails, only these are reported); then the start's resting body
 /// (its face on its surface at start.position, turned by yaw_deg) collides with an obstacle,
 /// leaves the bounds, or is not supported (a contact node off its surface); the goal position lies
 /// on no part of its surface (or inside an obstacle; a hover goal: inside an obstacle); a
@@ -29,7 +32,8 @@ std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& w
 /// The same with the Tensegrity built from scenario.robot.tensegrity.
 std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world);
 
-/// The same with the World built here too: for a Scenario built in code.
+/// The same with the World built here too (only once the shapes are sound): for a Scenario built
+/// in code as for one read from a file.
 std::vector<Fault> checkScenario(const Scenario& scenario);
 
 /// @throws InputError with every fault of checkScenario(scenario), when there is one.

@@ -1,8 +1,8 @@
-#include "tensegrone/io/polygon_check.hpp"
+#include "tensegrone/verify/polygon_check.hpp"
 
 #include <cmath>
 
-namespace tensegrone::io {
+namespace tensegrone::verify {
 namespace {
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
@@ -70,4 +70,4 @@ std::string polygonProblem(const std::vector<Vec2>& p) {
   return "";
 }
 
-}  // namespace tensegrone::io
+}  // namespace tensegrone::verify

@@ -1,15 +1,15 @@
-// io's table of hull faces against a brute-force convex hull of the node positions of
-// shared/design/tensegrity.md (a triple is a hull face when every other node lies strictly on
-// one side of its plane).
+// The body's hull faces against a brute-force convex hull of the node positions of
+// docs/scenario.md's robot, with the nodes built here from the apex angle (a triple is a hull face
+// when every other node lies strictly on one side of its plane).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 #include <vector>
 
-#include "tensegrone/io/scenario_yaml.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
 
-namespace tensegrone::io {
+namespace tensegrone {
 namespace {
 
 std::vector<Vec3> nodes(double rod_length, double apex_deg) {
@@ -47,19 +47,20 @@ std::set<FaceNodes> bruteForceHull(const std::vector<Vec3>& p) {
 TEST(HullFaces, TableMatchesBruteForceHull) {
   for (double apex : {45.0, 31.89, 48.19, 59.0}) {
     const std::set<FaceNodes> expected = bruteForceHull(nodes(0.8, apex));
-    const std::set<FaceNodes> table(hullFaces().begin(), hullFaces().end());
+    const std::vector<FaceNodes> faces = Tensegrity(0.8, apex).faces();
+    const std::set<FaceNodes> table(faces.begin(), faces.end());
     EXPECT_EQ(expected.size(), 20u) << apex;
     EXPECT_EQ(table, expected) << apex;
   }
 }
 
 TEST(HullFaces, AnyOrderIsAccepted) {
-  EXPECT_TRUE(isHullFace({10, 0, 9}));
-  EXPECT_TRUE(isHullFace({11, 9, 7}));
-  EXPECT_FALSE(isHullFace({0, 1, 2}));
-  EXPECT_FALSE(isHullFace({0, 4, 4}));
-  EXPECT_EQ(canonicalFace({9, 7, 11}), (FaceNodes{7, 9, 11}));
+  const Tensegrity t;
+  EXPECT_EQ(t.faceIndex({10, 0, 9}), t.faceIndex({0, 9, 10}));
+  EXPECT_GE(t.faceIndex({11, 9, 7}), 0);
+  EXPECT_LT(t.faceIndex({0, 1, 2}), 0);
+  EXPECT_LT(t.faceIndex({0, 4, 4}), 0);
 }
 
 }  // namespace
-}  // namespace tensegrone::io
+}  // namespace tensegrone

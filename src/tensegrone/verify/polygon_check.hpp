@@ -5,9 +5,9 @@
 
 #include "tensegrone/core/math.hpp"
 
-namespace tensegrone::io {
+namespace tensegrone::verify {
 
 /// Empty when `poly` is a simple polygon with non-zero area; otherwise what is wrong with it.
 std::string polygonProblem(const std::vector<Vec2>& poly);
 
-}  // namespace tensegrone::io
+}  // namespace tensegrone::verify
