@@ -1,5 +1,5 @@
 // tensegrone generate FAMILY --seed N -o FILE: writes one scenario of a suite of
-// docs/scenario.md (forest, city, wall, plateau, scale-10/100/1000), atomically.
+// docs/suites.md (forest, city, wall, plateau, scale-10/100/1000), atomically.
 #include <iostream>
 
 #include "command.hpp"
