@@ -1,4 +1,4 @@
-// The geometry against shared/design/tensegrity.md's lists and tables (an oracle computed apart).
+// The geometry against docs/tensegrity.md's lists and tables (an oracle computed apart).
 #include "tensegrone/tensegrity/geometry.hpp"
 
 #include <gtest/gtest.h>

@@ -24,7 +24,8 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
  public:
   TreeBuilder(const std::string& text, std::string file, std::vector<Fault>& faults)
       : text_(text), file_(std::move(file)), faults_(faults) {
-    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;  // the parser skips a UTF-8 BOM
+    // The parser skips a UTF-8 byte order mark; columns count from after it, as editors show them.
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
   }
   JNode root;
 

@@ -30,7 +30,7 @@ void ScenarioReader::readTensegrity(const YNode& n) {
 }
 
 void ScenarioReader::readApex(const YNode& n, double& out) {
-  // The hull keeps the face list of shared/design/tensegrity.md for apex angles in (0, 60].
+  // The hull keeps the face list of docs/tensegrity.md for apex angles in (0, 60].
   double v = 0.0;
   if (!r_.number(n, v)) return;
   if (!(v > 0.0 && v <= 60.0)) {

@@ -1,5 +1,5 @@
 #pragma once
-// The six-bar tensegrity's rigid geometry (paper Sec. 2; shared/design/tensegrity.md): nodes, rods,
+// The six-bar tensegrity's rigid geometry (paper Sec. 2; docs/tensegrity.md): nodes, rods,
 // cables, virtual edges, the 20 hull faces, their adjacency, the 60 directed rolls, resting poses
 // and the exact roll about a shared edge.
 #include <array>
@@ -93,7 +93,7 @@ class Tensegrity {
   /// The same faces as ascending node triples.
   std::vector<FaceNodes> takeoffFaces(const TensegritySpec& spec) const;
 
-  /// The pose resting on `face` on a horizontal surface at `height` (shared/spec/scenario.md): the
+  /// The pose resting on `face` on a horizontal surface at `height` (docs/scenario.md): the
   /// centre's projection (the face's circumcentre) at xy, yaw = direction from xy to the face's
   /// lowest-numbered node. @throws InternalError when `face` is not a face (a broken precondition).
   Pose restingPose(SurfaceId surface, double height, FaceNodes face, Vec2 xy, double yaw_rad) const;

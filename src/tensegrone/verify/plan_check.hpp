@@ -1,5 +1,5 @@
 #pragma once
-// The independent plan checker (shared/spec/plan.md; the rules are written down in docs/verify.md).
+// The independent plan checker (docs/plan.md; the rules are written down in docs/verify.md).
 // It uses only the world's exact geometry and the robot's node geometry, none of the planning code.
 #include <string>
 #include <vector>
