@@ -1,6 +1,6 @@
 // The JSON tree with marks (io/json_tree.hpp): every value's 1-based line and column, across
 // escapes, nesting and a BOM; duplicate keys and depth are faults at their mark.
-#include "tensegrone/io/json_tree.hpp"
+#include "tensegrone/io/detail/json_tree.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // A prism's outline (docs/scenario.md): a simple polygon, convex or not, either orientation,
 // with non-zero area; each refusal names what is wrong.
-#include "tensegrone/verify/polygon_check.hpp"
+#include "tensegrone/verify/detail/polygon_check.hpp"
 
 #include <gtest/gtest.h>
 

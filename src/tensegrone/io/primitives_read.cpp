@@ -4,8 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "tensegrone/io/detail/json_tree.hpp"
 #include "tensegrone/io/files.hpp"
-#include "tensegrone/io/json_tree.hpp"
 #include "tensegrone/io/primitives_json.hpp"
 #include "tensegrone/io/sha256.hpp"
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <memory>
 
+#include "tensegrone/io/detail/scenario_reader.hpp"
 #include "tensegrone/io/files.hpp"
-#include "tensegrone/io/scenario_reader.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/sha256.hpp"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "tensegrone/verify/plan_checker.hpp"
+#include "tensegrone/verify/detail/plan_checker.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::verify {

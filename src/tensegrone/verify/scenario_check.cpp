@@ -4,7 +4,7 @@
 
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/tensegrity/primitives.hpp"
-#include "tensegrone/verify/polygon_check.hpp"
+#include "tensegrone/verify/detail/polygon_check.hpp"
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
 

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tensegrone/io/scenario_reader.hpp"
+#include "tensegrone/io/detail/scenario_reader.hpp"
 
 namespace tensegrone::io::detail {
 

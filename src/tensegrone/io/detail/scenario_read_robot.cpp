@@ -1,8 +1,8 @@
 // The robot block of a scenario file (docs/scenario.md), its primitive library read once here
 // (docs/primitives.md).
+#include "tensegrone/io/detail/scenario_reader.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/primitives_json.hpp"
-#include "tensegrone/io/scenario_reader.hpp"
 
 namespace tensegrone::io::detail {
 

@@ -1,4 +1,4 @@
-#include "tensegrone/verify/polygon_check.hpp"
+#include "tensegrone/verify/detail/polygon_check.hpp"
 
 #include <cmath>
 

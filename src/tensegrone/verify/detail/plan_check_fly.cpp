@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tensegrone/verify/plan_checker.hpp"
+#include "tensegrone/verify/detail/plan_checker.hpp"
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
 

@@ -1,7 +1,7 @@
 // The start and goal blocks of a scenario file (docs/scenario.md).
 #include <climits>
 
-#include "tensegrone/io/scenario_reader.hpp"
+#include "tensegrone/io/detail/scenario_reader.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 
 namespace tensegrone::io::detail {

@@ -1,4 +1,4 @@
-#include "tensegrone/io/json_tree.hpp"
+#include "tensegrone/io/detail/json_tree.hpp"
 
 #include <cstdint>
 #include <cstring>
