@@ -28,15 +28,16 @@ Plan samplePlan() {
     st.face = k % 2 == 0 ? FaceNodes{0, 4, 8} : FaceNodes{0, 4, 10};
     st.center = Vec3(1.0 + k / 3.0, 2.0 + std::sqrt(2.0) * k, 0.2345);
     st.rotation = Quat(Eigen::AngleAxisd(0.3 + k, Vec3(1, 2, 3).normalized()));
-    r.roll.steps.push_back(st);
+    r.roll().steps.push_back(st);
   }
   Segment f;
-  f.mode = Mode::kFly;
-  f.fly.t0 = 3.0;
-  f.fly.control_points = {r.roll.steps.back().center, r.roll.steps.back().center, Vec3(5, 3, 1.7),
-                          Vec3(8, 3, 0.34), Vec3(8, 3, 0.34)};
-  f.fly.samples = {FlySample{0.0, f.fly.control_points[0], Vec3::Zero(), Vec3(0.1, 0, 0.2)},
-                   FlySample{0.5, Vec3(5.5, 3, 1.1), Vec3(1.0 / 3, 0, 0), Vec3::Zero()}};
+  f.motion = FlySegment{};
+  FlySegment& fs = f.fly();
+  fs.t0 = 3.0;
+  fs.control_points = {r.roll().steps.back().center, r.roll().steps.back().center, Vec3(5, 3, 1.7),
+                       Vec3(8, 3, 0.34), Vec3(8, 3, 0.34)};
+  fs.samples = {FlySample{0.0, fs.control_points[0], Vec3::Zero(), Vec3(0.1, 0, 0.2)},
+                FlySample{0.5, Vec3(5.5, 3, 1.1), Vec3(1.0 / 3, 0, 0), Vec3::Zero()}};
   p.segments = {r, f};
   p.cost.energy = 12.5;
   p.cost.rolls = 3;
@@ -51,10 +52,10 @@ TEST(PlanJson, RoundTripIsExact) {
   EXPECT_EQ(io::writePlanJson(q).substr(0, text.find("\"guide\"")),
             text.substr(0, text.find("\"guide\"")));
   ASSERT_EQ(q.segments.size(), 2u);
-  EXPECT_EQ(q.segments[0].roll.steps[2].center, p.segments[0].roll.steps[2].center);
-  EXPECT_EQ(q.segments[0].roll.steps[2].rotation.coeffs(),
-            p.segments[0].roll.steps[2].rotation.coeffs());
-  EXPECT_EQ(q.segments[1].fly.control_points, p.segments[1].fly.control_points);
+  EXPECT_EQ(q.segments[0].roll().steps[2].center, p.segments[0].roll().steps[2].center);
+  EXPECT_EQ(q.segments[0].roll().steps[2].rotation.coeffs(),
+            p.segments[0].roll().steps[2].rotation.coeffs());
+  EXPECT_EQ(q.segments[1].fly().control_points, p.segments[1].fly().control_points);
   EXPECT_EQ(q.robot.takeoff_faces, p.robot.takeoff_faces);
 }
 

@@ -110,7 +110,7 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   RollResult r;
   LegFields fields(m.world, m.t, m.spec.clearance, req.surface, o.geodesic_cell, goal);
   const StageContext c{space, m.bound, goal, termination};
-  if (m.settings.planner == "reference") {
+  if (m.settings.planner == RollingMethod::kReference) {
     const StageOutcome s = referenceStage(c, start, &fields, o.reference);
     if (!record(s, space, req.surface, &r))
       r = fail(s.exhausted ? "goal enclosed" : "no plan within the reference search's budget",
@@ -118,8 +118,6 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     r.reference_expansions = s.expansions;
     return r;
   }
-  if (m.settings.planner != "sst")
-    return fail("unknown rolling planner \"" + m.settings.planner + "\"", StopReason::kBudget);
 
   // 1. Stage 1 (Alg. 7-9): SST into the region around the goal.
   const std::vector<Vec2> guide = stage1Guide(start, req.start.center.z(), req.guide, goal,

@@ -78,10 +78,10 @@ std::vector<Violation> Checker::run() {
       add(i, -1, "order", "nothing may follow a hover");
       break;
     }
-    if (s.mode == Mode::kRoll) {
-      pose = checkRoll(i, s.roll, pose);
+    if (s.mode() == Mode::kRoll) {
+      pose = checkRoll(i, s.roll(), pose);
     } else {
-      at_rest = checkFly(i, s.fly, &pose);
+      at_rest = checkFly(i, s.fly(), &pose);
     }
   }
   checkGoal(pose, at_rest);
@@ -97,8 +97,9 @@ bool Checker::checkHeader() {
   if (!sc_.sha256.empty() && plan_.scenario_sha256 != sc_.sha256) {
     add(-1, -1, "scenario", "scenario_sha256 does not match the scenario file");
   }
-  if (plan_.status != "solved") add(-1, -1, "status", "status must be \"solved\"");
-  if (plan_.stopped_by != "budget" && plan_.stopped_by != "deadline") {
+  if (plan_.status != PlannerStatus::kExactSolution)
+    add(-1, -1, "status", "status must be \"solved\"");
+  if (plan_.stopped_by != StopReason::kBudget && plan_.stopped_by != StopReason::kDeadline) {
     add(-1, -1, "stopped_by", "must be \"budget\" or \"deadline\"");
   }
   const auto& r = plan_.robot;

@@ -31,7 +31,7 @@ StageOptions stageOptions(const RollingSettings& s) {
   StageOptions o;
   o.reference = {s.reference_resolution_m, s.reference_resolution_deg, s.reference_max_expansions};
   o.geodesic_cell = s.geodesic_cell;
-  o.geodesic_guide = s.geodesic_guide != 0;
+  o.geodesic_guide = s.geodesic_guide;
   o.stage2_radius = s.stage2_radius;
   o.stage1 = {s.sst_iterations, s.sst_refine_iterations,
               s.lead_t,         s.guide_radius,

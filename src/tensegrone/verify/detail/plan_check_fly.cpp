@@ -34,12 +34,12 @@ bool Checker::checkFly(int seg, const FlySegment& f, Pose* pose) {
   double landing_h = 0.0;
   Pose landed = *pose;
   if (!hover) {
-    if (last || plan_.segments[seg + 1].mode != Mode::kRoll ||
-        plan_.segments[seg + 1].roll.steps.empty()) {
+    if (last || plan_.segments[seg + 1].mode() != Mode::kRoll ||
+        plan_.segments[seg + 1].roll().steps.empty()) {
       add(seg, -1, "fly.landing",
           "a flight that does not end in a hover goal must be followed by the landing pose");
     } else {
-      const RollSegment& next = plan_.segments[seg + 1].roll;
+      const RollSegment& next = plan_.segments[seg + 1].roll();
       landing = next.on;
       landing_h = surfaceHeight(landing);
       landed = Pose{landing, pose->face, end, next.steps[0].rotation};

@@ -11,12 +11,12 @@ namespace tensegrone::verify::detail {
 void Checker::checkGoal(const Pose& pose, bool at_rest) {
   const auto& g = sc_.goal;
   if (g.on == kAir) {
-    const bool ends_in_flight = !plan_.segments.empty() && plan_.segments.back().mode == Mode::kFly;
+    const bool ends_in_flight = !plan_.segments.empty() && plan_.segments.back().mode() == Mode::kFly;
     if (!ends_in_flight || at_rest) {
       add(-1, -1, "goal", "a hover goal must end the plan in flight");
       return;
     }
-    const FlySegment& f = plan_.segments.back().fly;
+    const FlySegment& f = plan_.segments.back().fly();
     const Vec3 end =
         evalUniformBspline(f.control_points, f.degree, f.knot_interval_s, flightDuration(f));
     if ((end - g.position).norm() > g.tolerance + opt_.tol_m)

@@ -61,7 +61,7 @@ void Checker::checkSameRest(int seg, const RollStep& st, const Pose& prev, Surfa
   // Equal up to a yaw: the start fixes the yaw too; after a flight any yaw is allowed.
   Quat rel = st.rotation * prev.rotation.inverse();
   const bool yaw_only = std::abs(rel.x()) < 1e-6 && std::abs(rel.y()) < 1e-6;
-  const bool first = seg == 0 || (seg > 0 && plan_.segments[seg - 1].mode == Mode::kRoll);
+  const bool first = seg == 0 || (seg > 0 && plan_.segments[seg - 1].mode() == Mode::kRoll);
   if (!yaw_only || (first && std::abs(rel.z()) > 1e-6)) {
     add(seg, 0, "continuity", "step 0's rotation is not the current attitude");
   }
