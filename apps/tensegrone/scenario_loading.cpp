@@ -4,15 +4,24 @@
 #include <system_error>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/verify/scenario_check.hpp"
 
 namespace tensegrone::cli {
 
-Scenario loadCheckedScenario(const std::string& path) {
+CheckedScenario loadCheckedScenario(const std::string& path) {
   Scenario sc = io::readScenarioFile(path);
-  verify::requireValidScenario(sc);
-  return sc;
+  // The world is built only from sound shapes, once: the planner and the verifier use it too.
+  if (std::vector<Fault> faults = verify::checkShapes(sc); !faults.empty()) {
+    throw InputError(std::move(faults));
+  }
+  const Stopwatch watch;
+  world::World world(sc.world);
+  const double world_ms = watch.ms();
+  std::vector<Fault> faults = verify::checkScenario(sc, world);
+  if (!faults.empty()) throw InputError(std::move(faults));
+  return {std::move(sc), std::move(world), world_ms};
 }
 
 void refuseToOverwriteInputs(const std::vector<std::string>& outputs,

@@ -2,6 +2,7 @@
 // The aerial leg (paper Sec. 4.1, docs/aerial.md): take-off climb, then the front end (guided
 // weighted A* over the leg's ESDF, longest-visible-path pruning), the back end (B-spline initial
 // solution, L-BFGS optimization, time reallocation) and the exact flight check; landing descent.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,9 @@ struct AerialRequest {
 
 struct AerialRobot {
   AerialLimits limits;  ///< max_flight_s bounds this leg (pass what is left of the plan's budget)
-  double bounding_radius = 0.442;
+  /// The sphere through the body's nodes (Tensegrity::boundingRadius): no default, it is the
+  /// robot's.
+  double bounding_radius = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct AerialResult {

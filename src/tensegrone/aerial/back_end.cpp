@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "tensegrone/aerial/bspline.hpp"
+#include "tensegrone/core/bspline.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::aerial {

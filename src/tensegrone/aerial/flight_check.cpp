@@ -12,7 +12,7 @@ namespace {
 /// height the bounding sphere may touch only its support, above it the full clearance holds.
 bool corridorPointOk(const world::World& world, const LegFrame& f, const Vec3& p, const Vec3& rest,
                      SurfaceId support, double corridor_z) {
-  if ((p - rest).head<2>().norm() > kCorridorXY) return false;
+  if ((p - rest).head<2>().norm() > plan_format::kClimbCorridorM) return false;
   if (p.z() >= corridor_z)
     return boundaryDistance(f, p, nullptr) >= -1e-9 &&
            world.signedDistanceUpTo(p, f.R + 1e-3) >= f.R - 1e-9;

@@ -30,11 +30,6 @@ std::string fmt(double v) {
   return s.str();
 }
 
-FaceNodes sorted(FaceNodes f) {
-  std::sort(f.begin(), f.end());
-  return f;
-}
-
 Hull hullOf(const std::vector<Vec3>& nodes) {
   Hull h;
   const int n = static_cast<int>(nodes.size());
@@ -129,7 +124,7 @@ bool Checker::checkHeader() {
     add(-1, -1, "robot", "bounding_radius must be the node sphere's radius " + fmt(node_radius_));
   }
   std::vector<FaceNodes> want = geometry.takeoffFaces(t), got;
-  for (const auto& f : r.takeoff_faces) got.push_back(sorted(f));
+  for (const auto& f : r.takeoff_faces) got.push_back(canonicalFace(f));
   std::sort(want.begin(), want.end());
   std::sort(got.begin(), got.end());
   if (want != got) add(-1, -1, "robot", "takeoff_faces differ from the scenario robot's");
@@ -151,15 +146,11 @@ Pose Checker::startPose() const {
   const Tensegrity geometry(sc_.robot.tensegrity.rod_length,
                             sc_.robot.tensegrity.open_face_apex_deg);
   const auto& s = sc_.start;
-  return geometry.restingPose(s.on, surfaceHeight(s.on), sorted(s.face), s.position,
+  return geometry.restingPose(s.on, surfaceHeight(s.on), canonicalFace(s.face), s.position,
                               deg2rad(s.yaw_deg));
 }
 
-double Checker::surfaceHeight(SurfaceId id) const {
-  if (id == kGround) return world_.groundHeight();
-  const world::Surface* s = world_.surface(id);
-  return s ? s->height : world_.groundHeight();
-}
+double Checker::surfaceHeight(SurfaceId id) const { return world_.surfaceHeight(id); }
 
 Nodes Checker::worldNodes(const Quat& q, const Vec3& c) const {
   Nodes w;

@@ -104,8 +104,7 @@ class Checker {
   void checkFlyingOnlyStartFace() {
     if (s_.robot.can_roll || !s_.robot.can_fly) return;
     const auto takeoff = t_.takeoffFaces(s_.robot.tensegrity);
-    FaceNodes f = s_.start.face;
-    std::sort(f.begin(), f.end());
+    const FaceNodes f = canonicalFace(s_.start.face);
     if (std::find(takeoff.begin(), takeoff.end(), f) == takeoff.end()) {
       fault("start.face", "a flying-only robot must start on a takeoff face, and [" +
                               std::to_string(f[0]) + ", " + std::to_string(f[1]) + ", " +
@@ -229,6 +228,10 @@ std::vector<Fault> checkScenario(const Scenario& scenario) {
   std::vector<Fault> faults = shapeFaults(scenario, t);
   if (!faults.empty()) return faults;  // the world is built only from sound shapes
   return Checker(scenario, world::World(scenario.world), t).run();
+}
+
+std::vector<Fault> checkShapes(const Scenario& scenario) {
+  return shapeFaults(scenario, Tensegrity(scenario.robot.tensegrity));
 }
 
 void requireValidScenario(const Scenario& scenario) {

@@ -36,6 +36,10 @@ std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& w
 /// in code as for one read from a file.
 std::vector<Fault> checkScenario(const Scenario& scenario);
 
+/// Only the rules a World needs before it can be built (hull faces, prism outlines, obstacles in
+/// the bounds): a caller that builds the World itself checks these first.
+std::vector<Fault> checkShapes(const Scenario& scenario);
+
 /// @throws InputError with every fault of checkScenario(scenario), when there is one.
 void requireValidScenario(const Scenario& scenario);
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tensegrone/core/plan_format.hpp"
 #include "tensegrone/verify/detail/plan_checker.hpp"
 #include "tensegrone/world/shapes.hpp"
 #include "tensegrone/world/world.hpp"
@@ -18,7 +19,7 @@ bool Checker::checkFly(int seg, const FlySegment& f, Pose* pose) {
   }
   if (std::abs(f.t0 - totals_.end_time) > 1e-6)
     add(seg, -1, "time", "t0 must be when the previous segment ends");
-  if (std::find(takeoff_.begin(), takeoff_.end(), sorted(pose->face)) == takeoff_.end()) {
+  if (std::find(takeoff_.begin(), takeoff_.end(), canonicalFace(pose->face)) == takeoff_.end()) {
     add(seg, -1, "fly.takeoff-face", "the robot does not rest on a takeoff face");
   }
   const double T = flightDuration(f);
@@ -82,8 +83,9 @@ void Checker::checkSamples(int seg, const FlySegment& f, double T, const CurveEv
   for (std::size_t i = 0; i < f.samples.size(); ++i) {
     const auto& s = f.samples[i];
     const int k = static_cast<int>(i);
-    if (i > 0 && s.t - f.samples[i - 1].t > 0.05 + 1e-9)
-      add(seg, k, "fly.samples", "samples more than 0.05 s apart");
+    if (i > 0 && s.t - f.samples[i - 1].t > plan_format::kFlightSampleStepS + 1e-9)
+      add(seg, k, "fly.samples",
+          "samples more than " + fmt(plan_format::kFlightSampleStepS) + " s apart");
     if (i > 0 && s.t <= f.samples[i - 1].t)
       add(seg, k, "fly.samples", "sample times must increase");
     if ((eval(s.t, 0) - s.p).norm() > opt_.tol_m || (eval(s.t, 1) - s.v).norm() > 1e-5 ||
@@ -101,7 +103,7 @@ void Checker::checkFlightPath(int seg, const FlySegment& f, double T, const Curv
   const auto& lim = sc_.robot.aerial;
   const double R = plan_.robot.bounding_radius, c = lim.clearance, tol = opt_.clearance_tol_m;
   const double start_h = surfaceHeight(start.surface);
-  const double dt = opt_.flight_step_m / std::max(lim.max_vel * 1.02, 1e-3);
+  const double dt = opt_.flight_step_m / std::max(lim.max_vel * plan_format::kLimitSlack, 1e-3);
   const int n = std::max(2, static_cast<int>(std::ceil(T / dt)));
   const Vec3 p_start = eval(0, 0), p_end = eval(T, 0);
   // Corridor phases: before the centre first reaches start_h + R + c, after it last leaves
@@ -127,9 +129,11 @@ void Checker::checkFlightPath(int seg, const FlySegment& f, double T, const Curv
     if (in_takeoff || in_landing) {
       const Vec3& rest = in_takeoff ? p_start : p_end;
       const SurfaceId support = in_takeoff ? start.surface : landing;
-      if ((p - rest).head<2>().norm() > 0.01 + opt_.tol_m && !reported_corridor) {
+      if ((p - rest).head<2>().norm() > plan_format::kClimbCorridorM + opt_.tol_m &&
+          !reported_corridor) {
         add(seg, i, "fly.corridor",
-            "the centre strays more than 0.01 m from the resting centre near the support");
+            "the centre strays more than " + fmt(plan_format::kClimbCorridorM) +
+                " m from the resting centre near the support");
         reported_corridor = true;
       }
       if (world_.signedDistanceUpTo(p, R + 1.0, support) < R - tol && !reported_clear) {
@@ -151,10 +155,11 @@ void Checker::checkFlightPath(int seg, const FlySegment& f, double T, const Curv
       }
     }
     const Vec3 v = eval(T * i / n, 1), a = eval(T * i / n, 2);
-    if (!reported_limit && (v.cwiseAbs().maxCoeff() > 1.02 * lim.max_vel ||
-                            a.cwiseAbs().maxCoeff() > 1.02 * lim.max_acc)) {
+    if (!reported_limit && (v.cwiseAbs().maxCoeff() > plan_format::kLimitSlack * lim.max_vel ||
+                            a.cwiseAbs().maxCoeff() > plan_format::kLimitSlack * lim.max_acc)) {
       add(seg, i, "fly.limits",
-          "per-axis |v| or |a| exceeds 1.02 x the limit at t = " + fmt(T * i / n) + " s");
+          "per-axis |v| or |a| exceeds " + fmt(plan_format::kLimitSlack) +
+              " x the limit at t = " + fmt(T * i / n) + " s");
       reported_limit = true;
     }
   }

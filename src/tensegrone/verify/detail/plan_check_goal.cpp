@@ -11,7 +11,8 @@ namespace tensegrone::verify::detail {
 void Checker::checkGoal(const Pose& pose, bool at_rest) {
   const auto& g = sc_.goal;
   if (g.on == kAir) {
-    const bool ends_in_flight = !plan_.segments.empty() && plan_.segments.back().mode() == Mode::kFly;
+    const bool ends_in_flight =
+        !plan_.segments.empty() && plan_.segments.back().mode() == Mode::kFly;
     if (!ends_in_flight || at_rest) {
       add(-1, -1, "goal", "a hover goal must end the plan in flight");
       return;
@@ -30,12 +31,12 @@ void Checker::checkGoal(const Pose& pose, bool at_rest) {
   if ((pose.center.head<2>() - g.position.head<2>()).norm() > g.tolerance + opt_.tol_m) {
     add(-1, -1, "goal", "the final centre is not within tolerance of the goal");
   }
-  const FaceNodes f = sorted(pose.face);
+  const FaceNodes f = canonicalFace(pose.face);
   if (g.face_requirement == FaceRequirement::kTakeoff &&
       std::find(takeoff_.begin(), takeoff_.end(), f) == takeoff_.end()) {
     add(-1, -1, "goal", "the final face is not a takeoff face");
   }
-  if (g.face_requirement == FaceRequirement::kFace && f != sorted(g.face)) {
+  if (g.face_requirement == FaceRequirement::kFace && f != canonicalFace(g.face)) {
     add(-1, -1, "goal", "the final face is not the goal's face");
   }
 }

@@ -52,7 +52,7 @@ double Checker::rollDuration(const RollStep& a, const RollStep& b) const {
 
 /// Step 0 of a roll segment is the pose the robot is in: the start, or where a flight landed.
 void Checker::checkSameRest(int seg, const RollStep& st, const Pose& prev, SurfaceId on) {
-  if (sorted(st.face) != sorted(prev.face))
+  if (canonicalFace(st.face) != canonicalFace(prev.face))
     add(seg, 0, "continuity", "step 0's face is not the current face");
   if ((st.center - prev.center).norm() > opt_.tol_m) {
     add(seg, 0, "continuity", "step 0's centre is not where the robot is");
@@ -74,7 +74,8 @@ bool Checker::checkResting(int seg, int k, const Pose& p, double h) {
     return false;
   }
   const FaceNodes f = p.face;
-  if (f != sorted(f) || std::find(hull_.faces.begin(), hull_.faces.end(), f) == hull_.faces.end()) {
+  if (f != canonicalFace(f) ||
+      std::find(hull_.faces.begin(), hull_.faces.end(), f) == hull_.faces.end()) {
     add(seg, k, "roll.face", "face must be a hull face in ascending order");
     return false;
   }

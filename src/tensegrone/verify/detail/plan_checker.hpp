@@ -22,7 +22,6 @@ inline constexpr double kCalibratedTolM = 1e-3;  // plan.md: calibrated steps ag
 using Nodes = std::array<Vec3, 12>;
 
 std::string fmt(double v);
-FaceNodes sorted(FaceNodes f);
 
 /// The hull of the body derived here from the nodes by brute force: a triple is a face when every
 /// other node lies on one side of its plane.
