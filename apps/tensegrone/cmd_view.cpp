@@ -28,8 +28,9 @@ struct ViewArgs {
 
 int runView(const ViewArgs& a, bool esdf_z_given) {
   cli::refuseToOverwriteInputs({a.html, a.svg}, {a.scenario, a.plan, a.roadmap, a.trace});
-  const Scenario scenario = io::readScenarioFile(a.scenario);
-  const world::World world(scenario.world);
+  const CheckedScenario checked = loadCheckedScenario(a.scenario);  // its world built once
+  const Scenario& scenario = checked.scenario;
+  const world::World& world = checked.world;
   const viz::RobotDrawing robot = viz::robotDrawing(scenario.robot.tensegrity);
   const std::string plan_text = a.plan.empty() ? "" : io::readFile(a.plan);
   const std::string roadmap_text = a.roadmap.empty() ? "" : io::readFile(a.roadmap);

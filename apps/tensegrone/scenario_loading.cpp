@@ -12,6 +12,10 @@ namespace tensegrone::cli {
 
 CheckedScenario loadCheckedScenario(const std::string& path) {
   Scenario sc = io::readScenarioFile(path);
+  // The world is built only from sound shapes, once: the planner and the verifier use it too.
+  if (std::vector<Fault> faults = verify::checkShapes(sc); !faults.empty()) {
+    throw InputError(std::move(faults));
+  }
   const Stopwatch watch;
   world::World world(sc.world);
   const double world_ms = watch.ms();

@@ -1,4 +1,4 @@
-// The geometry against shared/design/tensegrity.md's lists and tables (an oracle computed apart).
+// The geometry against docs/tensegrity.md's lists and tables (an oracle computed apart).
 #include "tensegrone/tensegrity/geometry.hpp"
 
 #include <gtest/gtest.h>
@@ -141,7 +141,7 @@ TEST(Geometry, RestingPoseFollowsTheScenarioConvention) {
     EXPECT_GE(p.rotation.w(), 0.0);
     EXPECT_NEAR(p.center.z(), 1.5 + t.centreHeight(f), 1e-12);
   }
-  EXPECT_THROW(t.restingPose(kGround, 0, {0, 1, 2}, Vec2::Zero(), 0), InputError);
+  EXPECT_THROW(t.restingPose(kGround, 0, {0, 1, 2}, Vec2::Zero(), 0), InternalError);
 }
 
 TEST(Geometry, TakeoffFaces) {

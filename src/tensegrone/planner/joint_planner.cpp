@@ -41,7 +41,8 @@ struct JointPlanner::Impl {
       : scenario(s),
         world(s.world),
         geometry(s.robot.tensegrity),
-        rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
+        rolling(world, geometry, s.robot.tensegrity, s.planner.rolling,
+                PrimitiveLibrary::fromSpec(geometry, s.robot.tensegrity)),
         world_ms(watch.ms()) {}
 
   /// timing.world: the caller's world build plus what this constructor sets up after it.
@@ -49,18 +50,9 @@ struct JointPlanner::Impl {
       : scenario(s),
         world(std::move(w)),
         geometry(s.robot.tensegrity),
-        rolling(world, geometry, withLibraryPath(s), s.planner.rolling),
+        rolling(world, geometry, s.robot.tensegrity, s.planner.rolling,
+                PrimitiveLibrary::fromSpec(geometry, s.robot.tensegrity)),
         world_ms(ms + watch.ms()) {}
-
-  /// A calibrated primitive library is named relative to the scenario's folder.
-  static TensegritySpec withLibraryPath(const Scenario& s) {
-    TensegritySpec spec = s.robot.tensegrity;
-    if (spec.primitives != "geometric" && !spec.primitives.empty() && spec.primitives[0] != '/' &&
-        !s.base_dir.empty()) {
-      spec.primitives = s.base_dir + "/" + spec.primitives;
-    }
-    return spec;
-  }
 
   /// The roadmap's query, with body figures from the tensegrity model: surface nodes sit at the
   /// centre height of the face the robot rests on.
