@@ -1,0 +1,183 @@
+// findGait (docs/sim.md, Gait search): for every directed roll, a cable command found in simulation
+// on flat ground. As NTRT's T6 controller does, a roll retracts cables until the contact face
+// changes, then restores them. Commands found for one roll are tried first on the rolls the body's
+// symmetries map it to; the rest of the candidates come in a seeded order.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "tensegrone/core/random.hpp"
+#include "tensegrone/sim/gait.hpp"
+#include "tensegrone/sim/observer.hpp"
+#include "tensegrone/sim/roll.hpp"
+#include "tensegrone/sim/symmetry.hpp"
+
+namespace tensegrone::sim {
+namespace {
+
+int cableIndex(int a, int b) {
+  const auto& c = Tensegrity::cables();
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if ((c[i][0] == a && c[i][1] == b) || (c[i][0] == b && c[i][1] == a))
+      return static_cast<int>(i);
+  return -1;
+}
+
+int third(const FaceNodes& f, const Edge& e) {
+  for (int n : f)
+    if (n != e[0] && n != e[1]) return n;
+  return -1;
+}
+
+struct Candidate {
+  std::vector<int> cables;
+  std::vector<double> fractions;  // rest-length change per cable, a fraction of the cable length
+};
+
+// The two faces' own cables first (contracting an edge of the face that is down tips the body over
+// the next edge of that face: docs/sim.md, Gait search), then the cables at the landing face's free
+// node, then at the edge's nodes, then the rest; in a seeded order within each group. Singles at
+// 45 % of the two faces' cables; then pairs: one of those contracted by 45 % with a cable at the
+// landing face's free node (not on that face) let out by 20 %, which keeps the body from rolling on
+// past an open face; then the remaining singles at 45 %, 30 % and 60 %.
+std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng& rng) {
+  const FaceNodes from = body.faces()[roll.from], to = body.faces()[roll.to];
+  const int q = third(to, roll.edge);
+  const auto onFace = [](const FaceNodes& f, const Edge& c) {
+    const auto has = [&](int n) { return n == f[0] || n == f[1] || n == f[2]; };
+    return has(c[0]) && has(c[1]);
+  };
+  std::vector<std::vector<int>> groups(4);
+  std::vector<int> at_q;
+  for (int i = 0; i < kCables; ++i) {
+    const Edge& c = Tensegrity::cables()[i];
+    const auto has = [&](int n) { return c[0] == n || c[1] == n; };
+    if (has(q) && !onFace(to, c)) at_q.push_back(i);
+    if (onFace(from, c) || onFace(to, c))
+      groups[0].push_back(i);
+    else if (has(q))
+      groups[1].push_back(i);
+    else if (has(roll.edge[0]) || has(roll.edge[1]))
+      groups[2].push_back(i);
+    else
+      groups[3].push_back(i);
+  }
+  for (auto& g : groups) rng.shuffle(g);
+  rng.shuffle(at_q);
+  std::vector<Candidate> out;
+  for (int c : groups[0]) out.push_back({{c}, {-0.45}});
+  for (int c : groups[0])
+    for (int d : at_q) out.push_back({{c, d}, {-0.45, 0.2}});
+  for (double f : {0.45, 0.3, 0.6})
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      if (g > 0 || f != 0.45)
+        for (int c : groups[g]) out.push_back({{c}, {-f}});
+  return out;
+}
+
+}  // namespace
+
+struct GaitSearch::Impl {
+  const Tensegrity& body;
+  PhysicsSpec physics;
+  GaitSearchSettings settings;
+  WorldSpec flat;
+  world::World world;
+  SimBody sim;
+  BodyObserver obs;
+  std::vector<Symmetry> symmetries;
+  Rng rng;
+
+  Impl(const Tensegrity& b, const PhysicsSpec& p, std::uint64_t seed, const GaitSearchSettings& s)
+      : body(b),
+        physics(p),
+        settings(s),
+        flat(flatWorld()),
+        world(flat),
+        sim(flat, b, p),
+        obs(b, world, p.rod_radius_m, kFaceEpsilon * b.rodLength()),
+        symmetries(bodySymmetries(b)),
+        rng(seed, 0x6a17) {}
+
+  static WorldSpec flatWorld() {
+    WorldSpec w;
+    w.bounds = Aabb{Vec3(-50, -50, 0), Vec3(50, 50, 10)};
+    return w;
+  }
+};
+
+GaitSearch::GaitSearch(const Tensegrity& body, const PhysicsSpec& physics, std::uint64_t seed,
+                       const GaitSearchSettings& settings)
+    : impl_(std::make_unique<Impl>(body, physics, seed, settings)) {}
+GaitSearch::~GaitSearch() = default;
+
+bool GaitSearch::verify(const GaitRoll& cmd) {
+  Impl& s = *impl_;
+  s.sim.place(s.body.restingPose(kGround, 0.0, cmd.from, Vec2::Zero(), 0.0));
+  try {
+    if (!settle(s.sim, s.obs, s.physics, 3.0)) return false;
+    const RollResult r = executeRoll(s.sim, s.obs, s.physics, cmd);
+    return r.landed && r.settled && r.end.face_known && r.end.face == cmd.to;
+  } catch (const Unstable&) {
+    return false;
+  }
+}
+
+GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
+  Impl& s = *impl_;
+  const Roll& roll = s.body.rolls()[index];
+  GaitRoll g;
+  g.from = s.body.faces()[roll.from];
+  g.to = s.body.faces()[roll.to];
+  g.speed_m_per_s = s.physics.motor_speed_m_per_s;
+  g.timeout_s = s.settings.max_roll_s;
+  int tried = 0;
+  const auto attempt = [&](GaitRoll c) {
+    if (tried >= s.settings.max_candidates_per_roll) return false;
+    ++tried;
+    if (!verify(c)) return false;
+    g = c;
+    g.verified = true;
+    return true;
+  };
+  for (const GaitRoll& k : known) {
+    if (!k.verified) continue;
+    for (const Symmetry& sym : s.symmetries) {
+      if (sym.face(k.from) != g.from || sym.face(k.to) != g.to) continue;
+      GaitRoll c = g;
+      for (int cable : k.cables) c.cables.push_back(sym.cable(cable));
+      c.rest_change_m = k.rest_change_m;
+      if (attempt(c)) return g;
+      break;  // one image per known command
+    }
+  }
+  for (const Candidate& cand : candidates(roll, s.body, s.rng)) {
+    GaitRoll c = g;
+    c.cables = cand.cables;
+    c.rest_change_m.clear();
+    for (double f : cand.fractions) c.rest_change_m.push_back(f * s.body.cableLength());
+    if (attempt(c)) return g;
+  }
+  const int q = third(g.to, roll.edge);
+  const int c = cableIndex(roll.edge[0], q);
+  g.cables = {c >= 0 ? c : cableIndex(roll.edge[1], q)};
+  g.rest_change_m = {-0.3 * s.body.cableLength()};
+  return g;
+}
+
+GaitTable findGait(const Scenario& scenario, const PhysicsSpec& physics, std::uint64_t seed,
+                   const GaitSearchSettings& settings) {
+  const Tensegrity body(scenario.robot.tensegrity);
+  GaitSearch search(body, physics, seed, settings);
+  GaitTable table;
+  table.seed = seed;
+  std::ostringstream set;
+  set << "max_candidates_per_roll=" << settings.max_candidates_per_roll
+      << " max_roll_s=" << settings.max_roll_s;
+  table.search_settings = set.str();
+  for (int r = 0; r < static_cast<int>(body.rolls().size()); ++r)
+    table.rolls.push_back(search.search(r, table.rolls));
+  return table;
+}
+
+}  // namespace tensegrone::sim
