@@ -54,6 +54,8 @@ tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp $<BUILD_INTERFACE:nlohmann_
 tensegrone_module(viz DEPS core world tensegrity io PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # The MuJoCo tensegrone that executes plans (docs/sim.md); below the planner, beside verify.
 tensegrone_module(sim DEPS core world tensegrity io PRIVATE_DEPS mujoco::mujoco)
+# The closed-loop executive (docs/execute.md): above the planner and the simulator.
+tensegrone_module(execute DEPS core world tensegrity roadmap aerial rolling planner io sim)
 # Scenario suites of docs/suites.md (tensegrone generate): checked with verify's scenario rules.
 tensegrone_module(generate DEPS core world tensegrity verify)
 

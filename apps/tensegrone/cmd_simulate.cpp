@@ -8,8 +8,10 @@
 #include "scenario_loading.hpp"
 #include "sim_inputs.hpp"
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/execute/executive.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/plan_json.hpp"
+#include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/sha256.hpp"
 #include "tensegrone/io/trace_json.hpp"
 #include "tensegrone/sim/campaign.hpp"
@@ -20,6 +22,9 @@ namespace {
 
 struct SimulateArgs {
   std::string scenario, plan, output, perturb, gait;
+  bool closed_loop = false;                       // docs/execute.md
+  std::string executed, faults, unknown_obstacles;  // closed loop only
+  double sensing_range = 0.0;
   int runs = 1;
   int run = 0;
   std::uint64_t seed = 1;
@@ -33,7 +38,13 @@ std::string fixed(double v, int digits) {
 }
 
 int runSimulate(const SimulateArgs& args) {
-  refuseToOverwriteInputs({args.output}, {args.scenario, args.plan, args.gait});
+  refuseToOverwriteInputs({args.output, args.executed},
+                          {args.scenario, args.plan, args.gait, args.unknown_obstacles});
+  if (!args.closed_loop &&
+      (!args.executed.empty() || !args.faults.empty() || !args.unknown_obstacles.empty()))
+    throw InputError("--executed, --faults and --unknown-obstacles need --closed-loop");
+  execute::ExecuteSettings es;
+  es.faults = execute::parseFaults(args.faults);
   sim::CampaignSettings cs;
   cs.perturb = sim::parsePerturb(args.perturb);  // a bad SPEC fails before any work
   cs.runs = args.runs;
@@ -48,18 +59,41 @@ int runSimulate(const SimulateArgs& args) {
         {Fault{args.plan, 0, 0, "scenario_sha256",
                "does not match " + args.scenario + " (the plan is for another scenario)"}});
   }
+  if (!args.unknown_obstacles.empty())
+    es.unknown_obstacles = io::readObstacleFile(args.unknown_obstacles, in.scenario.world.bounds);
+  es.sensing_range_m =
+      args.sensing_range > 0.0 ? args.sensing_range : execute::defaultSensingRange(in.scenario);
+  const int keep = args.run > 0 ? args.run : 1;  // the run whose executed plan is written
+  Plan executed;
+  const sim::RunPlanFn closed = [&](const Scenario& s, const Plan& p, const GaitTable& g,
+                                    const sim::RunSettings& rs) {
+    execute::ClosedLoopRun r = execute::runClosedLoop(s, p, g, rs, es);
+    if (rs.run == keep) executed = std::move(r.executed);
+    return r.trace;
+  };
   cs.plan_sha256 = io::sha256Hex(plan_text);
   cs.gait_sha256 = in.gait_sha256;
   ProgressBar bar("runs");
   cs.progress = [&bar](int done, int total) { bar(done, total); };
-  const Trace t = sim::runCampaign(in.scenario, plan, in.gait, in.physics, cs, sim::runPlan);
+  const Trace t = sim::runCampaign(in.scenario, plan, in.gait, in.physics, cs,
+                                   args.closed_loop ? closed : sim::RunPlanFn(sim::runPlan));
   io::writeFileAtomically(args.output, io::writeTraceJson(t));
+  if (!args.executed.empty()) io::writeFileAtomically(args.executed, io::writePlanJson(executed));
   const TraceSummary& s = t.summary;
   std::cout << args.output << ": " << s.runs << (s.runs == 1 ? " run" : " runs") << ", success "
             << fixed(100.0 * s.success_rate, 1) << " %, end error median "
             << fixed(s.end_error_m.median, 3) << " m (p95 " << fixed(s.end_error_m.p95, 3)
             << " m), " << fixed(s.sim_s, 1) << " s simulated in " << fixed(t.timing.wall_s, 1)
             << " s (" << fixed(t.timing.real_time_factor, 1) << "x real time)\n";
+  if (args.closed_loop) {
+    std::vector<double> ms;
+    for (const RunTrace& r : t.runs)
+      for (const ReplanRecord& p : r.replans) ms.push_back(p.planning_ms);
+    const Quantiles q = sim::quantiles(ms);
+    std::cout << "closed loop: " << ms.size() << (ms.size() == 1 ? " replan" : " replans")
+              << ", planning time median " << fixed(q.median, 1) << " ms (p95 " << fixed(q.p95, 1)
+              << " ms)\n";
+  }
   return kExitOk;
 }
 
@@ -81,6 +115,17 @@ const bool registered = registerCommand(
        sub.add_option("--perturb", args->perturb,
                       "name=low:high,... or default (docs/sim.md lists the names)");
        sub.add_option("--gait", args->gait, "Gait table (tensegrone-gait/1); else searched first");
+       sub.add_flag("--closed-loop", args->closed_loop,
+                    "Watch every roll and landing and replan when off the plan (docs/execute.md)");
+       sub.add_option("--executed", args->executed,
+                      "Write the motion run K (--run, else 1) really made (tensegrone-plan/1)");
+       sub.add_option("--faults", args->faults,
+                      "cable_break:C@roll:K, cable_stuck:C@t:T, gust:FX:FY:FZ@t:T:D, roll_fail@roll:K");
+       sub.add_option("--unknown-obstacles", args->unknown_obstacles,
+                      "YAML obstacles: list in the simulated world only; the robot senses them");
+       sub.add_option("--sensing-range", args->sensing_range,
+                      "Metres within which the robot sees an obstacle (default: docs/execute.md)")
+           ->check(CLI::PositiveNumber);
        sub.add_option("--max-steps", args->max_steps, "Cap on simulation steps per run")
            ->check(CLI::Range(1L, 2'000'000'000L));
        return [args]() { return runSimulate(*args); };

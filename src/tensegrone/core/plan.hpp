@@ -98,6 +98,9 @@ struct Plan {
   std::vector<Segment> segments;
   GuidePath guide;                    ///< the guide path this plan followed (extra field)
   std::vector<std::string> attempts;  ///< why earlier guide paths failed (extra field)
+  /// The motion a body really made, as measured (docs/execute.md): verify holds it to the rules
+  /// that measured motion can meet (docs/verify.md). Written only when true.
+  bool executed = false;
 };
 
 }  // namespace tensegrone

@@ -316,6 +316,7 @@ std::string writePlanJson(const Plan& plan) {
             {"segments", segments},
             {"guide", guideJson(plan.guide)},
             {"attempts", attempts}};
+  if (plan.executed) j["executed"] = true;
   return j.dump(1, ' ') + "\n";
 }
 
@@ -348,6 +349,12 @@ Plan parsePlanJson(const std::string& text, const std::string& file_label) {
     r.fault("seed", "must be a whole number >= 0");
   plan.seed = r.faults().empty() ? static_cast<std::uint64_t>(seed) : 0;
   plan.stopped_by = r.enumerated(j, "stopped_by", plan.stopped_by);
+  if (const auto e = j.find("executed"); e != j.end()) {
+    if (e->is_boolean())
+      plan.executed = e->get<bool>();
+    else
+      r.fault("executed", "must be true or false");
+  }
   if (const Json* robot = r.field(j, "robot", "")) readRobot(r, *robot, plan.robot);
   if (const Json* cost = r.field(j, "cost", "")) readCost(r, *cost, plan.cost);
   if (const Json* segs = r.array(j, "segments", "")) {

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "tensegrone/io/enum_text.hpp"
+#include "tensegrone/io/files.hpp"
 #include "tensegrone/io/physics_read.hpp"
 #include "tensegrone/io/polygon_check.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
@@ -170,6 +171,15 @@ class ScenarioReader {
       ok = false;
     }
     return ok;
+  }
+  /// A file holding only `obstacles:` (docs/execute.md, Unknown obstacles), within `bounds`.
+  void readObstacleFile(const YNode& root, const Aabb& bounds) {
+    s_.world.bounds = bounds;
+    bounds_ok_ = true;
+    Fields f(r_, root);
+    if (!f.ok()) return;
+    if (const YNode* o = f.require("obstacles")) readObstacles(*o);
+    f.finish();
   }
   void readObstacles(const YNode& n) {
     if (!r_.list(n, 0, kMaxObstacles)) return;
@@ -573,6 +583,21 @@ Scenario parseScenario(const std::string& text, const std::string& file_label,
     throw InputError(std::move(faults));
   }
   return std::move(*s);
+}
+
+std::vector<Obstacle> readObstacleFile(const std::string& path, const Aabb& bounds) {
+  auto s = std::make_unique<Scenario>();  // on the heap, as in parseScenario
+  s->source.file = path;
+  std::vector<Fault> faults;
+  const std::string text = readFile(path);
+  const YNode root = parseYamlTree(text, path, faults, s->source);
+  if (faults.empty()) {
+    YamlReader r(path, faults);
+    ScenarioReader reader(r, *s, "");
+    reader.readObstacleFile(root, bounds);
+  }
+  if (!faults.empty()) throw InputError(std::move(faults));
+  return s->world.obstacles;
 }
 
 Scenario readScenarioFile(const std::string& path) {

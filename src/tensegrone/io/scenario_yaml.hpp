@@ -24,6 +24,10 @@ Scenario readScenarioFile(const std::string& path);
 Scenario parseScenario(const std::string& text, const std::string& file_label,
                        const std::string& base_dir = "");
 
+/// A YAML file holding only an `obstacles:` list in the scenario's syntax, each checked against
+/// `bounds`. @throws InputError naming FILE:LINE:COL and the field of every fault.
+std::vector<Obstacle> readObstacleFile(const std::string& path, const Aabb& bounds);
+
 /// The scenario as YAML, every field written out (defaults included), numbers in their shortest
 /// form that reads back exactly. parseScenario(writeScenario(s)) gives s back.
 std::string writeScenario(const Scenario& s);

@@ -77,6 +77,23 @@ Json runJson(const RunTrace& r) {
           {"path", path}};
 }
 
+// Closed-loop runs add their replans (open-loop traces keep their bytes).
+Json runJsonWithReplans(const RunTrace& r) {
+  Json j = runJson(r);
+  if (!r.closed_loop) return j;
+  Json replans = Json::array();
+  for (const ReplanRecord& p : r.replans)
+    replans.push_back({{"t", p.t},
+                       {"segment", p.segment},
+                       {"why", p.why},
+                       {"scope", p.scope},
+                       {"planning_ms", p.planning_ms},
+                       {"change", p.change},
+                       {"ok", p.ok}});
+  j["replans"] = replans;
+  return j;
+}
+
 /// Strict reading of the trace's parts (every fault kept, with its mark).
 class TraceReader {
  public:
@@ -203,6 +220,18 @@ class TraceReader {
       vec3(g, "where", c.where);
     });
     list(f, "path", t.path, [this](JFields& g, MeasuredPose& p) { poseFields(g, p); });
+    if (f.get("replans") != nullptr) {
+      t.closed_loop = true;
+      list(f, "replans", t.replans, [this](JFields& g, ReplanRecord& p) {
+        number(g, "t", 0.0, kBig, p.t);
+        integer(g, "segment", 0, 1000000000, p.segment);
+        text(g, "why", p.why);
+        text(g, "scope", p.scope);
+        number(g, "planning_ms", 0.0, kBig, p.planning_ms);
+        text(g, "change", p.change);
+        if (const JNode* v = g.require("ok")) r_.boolean(*v, p.ok);
+      });
+    }
   }
 
  private:
@@ -213,7 +242,7 @@ class TraceReader {
 
 std::string writeTraceJson(const Trace& t, bool with_timing) {
   Json runs = Json::array();
-  for (const RunTrace& r : t.runs) runs.push_back(runJson(r));
+  for (const RunTrace& r : t.runs) runs.push_back(runJsonWithReplans(r));
   const TraceSummary& s = t.summary;
   Json j = {{"format", kTraceFormat},
             {"scenario", t.scenario},

@@ -77,6 +77,8 @@ struct SimBody::Impl {
   std::vector<int> geom_obstacle;  // geom id -> obstacle index, -1 for the rest
   long steps = 0;
   Vec3 drone_force = Vec3::Zero(), drone_torque = Vec3::Zero();
+  std::array<bool, kCables> broken{}, stuck{};  // injected faults (docs/execute.md, Faults)
+  Vec3 gust = Vec3::Zero();
 
   std::array<int, Tensegrity::kNodes> node_body{};
   std::vector<std::array<int, 2>> members;  // node pairs: the 24 cables, then the virtual edges
@@ -112,6 +114,7 @@ struct SimBody::Impl {
       const double stretch = length - (cable ? current[i] : rest.virtual_rest_length);
       double t = k * stretch + c * speed;
       if (cable || rest.virtual_force > 0.0) t = stretch > 0.0 ? std::max(0.0, t) : 0.0;
+      if (cable && broken[i]) t = 0.0;
       if (cable) tension[i] = t;
       push(a, pa, t * dir);
       push(b, pb, -t * dir);
@@ -120,6 +123,9 @@ struct SimBody::Impl {
       d->xfrc_applied[6 * drone_body + k3] += drone_force[k3];
       d->xfrc_applied[6 * drone_body + 3 + k3] += drone_torque[k3];
     }
+    if (gust.squaredNorm() > 0.0)
+      for (int b : rod_body)
+        for (int k3 = 0; k3 < 3; ++k3) d->xfrc_applied[6 * b + k3] += gust[k3] / 6.0;
   }
 
   void push(int node, const Vec3& at, const Vec3& f) {
@@ -240,7 +246,7 @@ void SimBody::step() {
   }
   const double max_move = s.physics.motor_speed_m_per_s * dt;
   for (int i = 0; i < kCables; ++i)
-    s.current[i] += std::clamp(s.target[i] - s.current[i], -max_move, max_move);
+    if (!s.stuck[i]) s.current[i] += std::clamp(s.target[i] - s.current[i], -max_move, max_move);
   try {
     mj_step1(m, d);
     s.applyMembers();
@@ -283,6 +289,10 @@ void SimBody::commandRestLengths(const RestLengths& target) {
   for (double& v : t) v = std::max(v, 0.05 * impl_->rest.cable_length);  // a motor's end stop
   impl_->pending.emplace_back(impl_->d->time + impl_->delay, t);
 }
+
+void SimBody::breakCable(int cable) { impl_->broken.at(static_cast<std::size_t>(cable)) = true; }
+void SimBody::jamCable(int cable) { impl_->stuck.at(static_cast<std::size_t>(cable)) = true; }
+void SimBody::setGust(const Vec3& force) { impl_->gust = force; }
 
 Vec3 SimBody::dronePosition() const {
   const mjtNum* p = impl_->d->xpos + 3 * impl_->drone_body;

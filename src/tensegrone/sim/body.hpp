@@ -77,6 +77,13 @@ class SimBody {
   /// Merged (flight): welded to both rods of its pair; separated (rolling): on one rod only.
   void setMerged(bool merged);
 
+  /// Fault injection for the closed-loop executive's tests (docs/execute.md, Faults); the
+  /// executive is never told. A broken cable carries no force from now on; a stuck cable's rest
+  /// length stays where it is; a gust is a force (world frame, N) shared by the six rods.
+  void breakCable(int cable);
+  void jamCable(int cable);
+  void setGust(const Vec3& force);
+
   /// Rod geoms touching an obstacle now (the ground is not an obstacle).
   std::vector<RodContact> obstacleContacts() const;
   /// The model's MJCF text (for docs and debugging).

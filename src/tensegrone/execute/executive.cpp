@@ -1,0 +1,492 @@
+// The closed-loop executive (docs/execute.md): execute, measure, compare, repair.
+#include "tensegrone/execute/executive.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "tensegrone/core/error.hpp"
+#include "tensegrone/core/random.hpp"
+#include "tensegrone/execute/robot.hpp"
+#include "tensegrone/planner/joint_planner.hpp"
+#include "tensegrone/rolling/rolling_planner.hpp"
+#include "tensegrone/sim/body.hpp"
+#include "tensegrone/sim/bspline.hpp"
+#include "tensegrone/sim/observer.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::execute {
+namespace {
+
+using RollKey = std::pair<FaceNodes, FaceNodes>;
+
+FaceNodes sortedFace(FaceNodes f) {
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+std::string faceText(const FaceNodes& f) {
+  std::ostringstream s;
+  s << '(' << f[0] << ", " << f[1] << ", " << f[2] << ')';
+  return s.str();
+}
+
+Pose poseOf(const RollStep& s, SurfaceId on) {
+  Pose p;
+  p.surface = on;
+  p.face = s.face;
+  p.center = s.center;
+  p.rotation = s.rotation;
+  return p;
+}
+
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+struct Stop {
+  Verdict verdict;
+  std::string reason;
+};
+
+class Executive {
+ public:
+  Executive(const Scenario& sc, const Plan& plan, const GaitTable& gait, const sim::RunSettings& rs,
+            const ExecuteSettings& es, SimRobot& robot, ClosedLoopRun& out)
+      : sc_(sc),
+        es_(es),
+        rs_(rs),
+        body_(sc.robot.tensegrity),
+        known_spec_(sc.world),
+        library_(PrimitiveLibrary::fromSpec(body_, sc.robot.tensegrity, sc.base_dir)),
+        robot_(robot),
+        out_(out),
+        todo_(plan.segments),
+        rng_(sc.planner.seed ^ (rs.seed * 0x9E3779B97F4A7C15ULL), 7) {
+    for (const GaitRoll& g : gait.rolls) commands_[{g.from, g.to}] = &g;
+    takeoff_ = body_.takeoffFaces(sc.robot.tensegrity);
+    WorldSpec unknown = sc.world;
+    unknown.obstacles = es.unknown_obstacles;
+    unknown_world_ = std::make_unique<world::World>(unknown);
+    seen_.assign(es.unknown_obstacles.size(), false);
+    rebuildKnownWorld();
+    robot_.setListener([this](double t, const Nodes& n) { onMeasure(t, n); });
+    out_.executed = plan;
+    out_.executed.segments.clear();
+    out_.trace.closed_loop = true;
+    out_.trace.run = rs.run;
+    out_.trace.seed = rs.seed;
+    out_.trace.parameters = rs.parameters;
+  }
+
+  void run() {
+    try {
+      if (todo_.empty() || todo_.front().mode() != Mode::kRoll ||
+          todo_.front().roll().steps.empty())
+        throw InputError("the plan does not start with a roll segment's start pose");
+      robot_.place(poseOf(todo_.front().roll().steps.front(), todo_.front().roll().on));
+      robot_.settle(3.0);
+      for (si_ = 0; si_ < todo_.size() && !stop_; ++si_) {
+        if (todo_[si_].mode() == Mode::kRoll)
+          rollLeg();
+        else
+          flyLeg();
+      }
+    } catch (const sim::Unstable& e) {
+      halt(Verdict::kUnstable, e.what());
+    }
+    RunTrace& t = out_.trace;
+    const MeasuredPose end = measure();
+    t.end_error_m = sc_.goal.on == kAir
+                        ? (end.center - sc_.goal.position).norm()
+                        : (end.center.head<2>() - sc_.goal.position.head<2>()).norm();
+    if (stop_) {
+      t.verdict = stop_->verdict;
+      t.reason = stop_->reason;
+    } else if (t.end_error_m > sc_.goal.tolerance) {
+      t.verdict = Verdict::kOffTolerance;
+      t.reason = "ended farther than the goal's tolerance from the goal";
+    }
+    t.sim_s = robot_.time() + out_.planning_s;
+    t.steps = robot_.steps();
+  }
+
+ private:
+  const Scenario& sc_;
+  const ExecuteSettings& es_;
+  const sim::RunSettings& rs_;
+  Tensegrity body_;
+  WorldSpec known_spec_;
+  std::unique_ptr<world::World> known_, unknown_world_;
+  std::unique_ptr<sim::BodyObserver> obs_;
+  PrimitiveLibrary library_;
+  std::unique_ptr<rolling::RollingPlanner> rolling_;
+  SimRobot& robot_;
+  ClosedLoopRun& out_;
+  std::vector<Segment> todo_;
+  std::size_t si_ = 0;
+  Rng rng_;
+  std::map<RollKey, const GaitRoll*> commands_;
+  std::vector<FaceNodes> takeoff_;
+  std::map<RollKey, int> failures_;
+  std::set<RollKey> lost_;
+  std::vector<bool> seen_;
+  bool newly_seen_ = false;
+  long measures_ = 0;
+  double flown_s_ = 0.0;
+  std::optional<Stop> stop_;
+
+  void rebuildKnownWorld() {
+    known_ = std::make_unique<world::World>(known_spec_);
+    obs_ = std::make_unique<sim::BodyObserver>(body_, *known_, rs_.physics.rod_radius_m,
+                                               sim::kFaceEpsilon * body_.rodLength());
+    rolling_ = std::make_unique<rolling::RollingPlanner>(*known_, body_, sc_.robot.tensegrity,
+                                                         sc_.planner.rolling, library_);
+  }
+
+  MeasuredPose measure() const { return obs_->measure(robot_.nodes(), robot_.time()); }
+
+  // Every measurement: the viewer's path, and the sensing of obstacles the robot did not know.
+  void onMeasure(double t, const Nodes& nodes) {
+    if (measures_++ % 10 == 0 &&
+        static_cast<int>(out_.trace.path.size()) < rs_.max_path_samples)
+      out_.trace.path.push_back(obs_->measure(nodes, t));
+    if (seen_.empty()) return;
+    for (const Vec3& n : nodes) {
+      int k = -1;
+      const double d = unknown_world_->signedDistance(n, kAir, &k);
+      if (k >= 0 && d <= es_.sensing_range_m && !seen_[static_cast<std::size_t>(k)]) {
+        seen_[static_cast<std::size_t>(k)] = true;
+        known_spec_.obstacles.push_back(es_.unknown_obstacles[static_cast<std::size_t>(k)]);
+        newly_seen_ = true;
+      }
+    }
+  }
+
+  void halt(Verdict v, const std::string& why) {
+    if (!stop_) stop_ = Stop{v, why};
+  }
+
+  bool onPlan(const MeasuredPose& m, const RollStep& planned, SurfaceId on,
+              std::string* why) const {
+    if (!m.face_known) {
+      *why = "no face down";
+      return false;
+    }
+    if (sortedFace(m.face) != sortedFace(planned.face)) {
+      *why = "face " + faceText(m.face) + " down, planned " + faceText(planned.face);
+      return false;
+    }
+    const double e = (m.center.head<2>() - planned.center.head<2>()).norm();
+    if (e > es_.tolerance.center_m) {
+      *why = "centre " + std::to_string(e) + " m from the plan";
+      return false;
+    }
+    const double yaw = body_.yawOf(poseOf(planned, on)) * 180.0 / M_PI;
+    if (sim::angleDiffDeg(yaw, m.yaw_deg) > es_.tolerance.yaw_deg) {
+      *why = "yaw " + std::to_string(sim::angleDiffDeg(yaw, m.yaw_deg)) + " deg from the plan";
+      return false;
+    }
+    return true;
+  }
+
+  // The measured pose snapped to the resting pose on the face that is down (docs/execute.md).
+  Pose snapped(const MeasuredPose& m, SurfaceId on, double surface_z) const {
+    return body_.restingPose(on, surface_z, sortedFace(m.face), m.center.head<2>(),
+                             m.yaw_deg * M_PI / 180.0);
+  }
+
+  RollStep stepOf(const Pose& p, double t, const std::string& primitive) const {
+    return RollStep{t, primitive, sortedFace(p.face), p.center, p.rotation};
+  }
+
+  bool usesLostRoll(const std::vector<RollStep>& steps) const {
+    for (std::size_t k = 1; k < steps.size(); ++k)
+      if (lost_.count({steps[k - 1].face, steps[k].face})) return true;
+    return false;
+  }
+
+  ReplanRecord& record(const std::string& why, const std::string& scope) {
+    ReplanRecord r;
+    r.t = robot_.time() + out_.planning_s;
+    r.segment = static_cast<int>(out_.executed.segments.size());
+    r.why = why;
+    r.scope = scope;
+    out_.trace.replans.push_back(r);
+    return out_.trace.replans.back();
+  }
+
+  // The rest of this rolling leg from `start` (same constraints: a takeoff face before a flight,
+  // the goal's disc at the end). A few Rng streams, for a path around lost rolls.
+  bool repairLeg(RollSegment& planned, const Pose& start, const std::string& why) {
+    const bool takeoff = si_ + 1 < todo_.size() && todo_[si_ + 1].mode() == Mode::kFly;
+    const bool last = si_ + 1 == todo_.size();
+    rolling::RollRequest req;
+    req.surface = planned.on;
+    req.start = start;
+    req.goal = last ? Vec2(sc_.goal.position.head<2>()) : Vec2(planned.steps.back().center.head<2>());
+    req.tolerance = last ? sc_.goal.tolerance : std::max(es_.tolerance.center_m, 0.5 * sc_.goal.tolerance);
+    if (takeoff) req.final_faces = takeoff_;
+    const double c0 = cpuSeconds();
+    ReplanRecord& r = record(why, "leg");
+    const std::size_t before = planned.steps.size() - 1;
+    for (int attempt = 0; attempt < 4 && !r.ok; ++attempt) {
+      const rolling::RollResult res = rolling_->plan(req, rng_, Termination());
+      if (!res.ok) {
+        r.change = "rolling planner: " + res.reason;
+        continue;
+      }
+      std::vector<RollStep> steps;
+      for (const rolling::RolledStep& s : res.steps)
+        steps.push_back(stepOf(s.pose, robot_.time(), s.primitive));
+      if (usesLostRoll(steps)) {
+        r.change = "every repair found uses a lost roll";
+        continue;
+      }
+      planned.steps = steps;
+      r.ok = true;
+      r.change = std::to_string(before) + " planned rolls -> " +
+                 std::to_string(steps.size() - 1) + " rolls";
+    }
+    const double dt = cpuSeconds() - c0;
+    r.planning_ms = 1e3 * dt;
+    out_.planning_s += dt;
+    return r.ok;
+  }
+
+  // The rest of the mission with the joint planner from `start` and the flight time left.
+  bool repairMission(const Pose& start, const std::string& why) {
+    Scenario s = sc_;
+    s.world = known_spec_;
+    s.start.on = start.surface;
+    s.start.face = sortedFace(start.face);
+    s.start.position = start.center.head<2>();
+    s.start.yaw_deg = body_.yawOf(start) * 180.0 / M_PI;
+    s.robot.aerial.max_flight_s = std::max(0.0, sc_.robot.aerial.max_flight_s - flown_s_);
+    if (s.robot.aerial.max_flight_s <= 0.0) s.robot.can_fly = false;
+    const double c0 = cpuSeconds();
+    ReplanRecord& r = record(why, "mission");
+    const planner::JointPlanner jp(s);
+    const planner::PlanOutcome o = jp.plan(Termination::afterSeconds(std::max(1.0, sc_.planner.time_limit_s)));
+    bool ok = o.solved();
+    for (const Segment& g : o.plan.segments)
+      if (ok && g.mode() == Mode::kRoll && usesLostRoll(g.roll().steps)) ok = false;
+    const double dt = cpuSeconds() - c0;
+    r.planning_ms = 1e3 * dt;
+    out_.planning_s += dt;
+    if (!ok) {
+      r.change = o.solved() ? "the plan found uses a lost roll" : "no plan: " + o.reason;
+      return false;
+    }
+    r.ok = true;
+    r.change = "new mission plan: " + std::to_string(o.plan.segments.size()) + " segments";
+    todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
+    todo_.insert(todo_.end(), o.plan.segments.begin(), o.plan.segments.end());
+    return true;
+  }
+
+  // Repairs after a miss: the leg, else the mission, else stop at rest with the reason.
+  // Returns false when the executive stops, or a mission replan replaced todo_ from si_ on.
+  bool repair(RollSegment& planned, const Pose& start, const std::string& why, bool* mission) {
+    *mission = false;
+    if (known_spec_.obstacles.size() != known_->obstacles().size()) rebuildKnownWorld();
+    if (static_cast<int>(out_.trace.replans.size()) >= es_.max_replans) {
+      halt(Verdict::kTimeout, "stopped at rest after " + std::to_string(es_.max_replans) +
+                                  " replans (" + why + ")");
+      return false;
+    }
+    if (repairLeg(planned, start, why)) return true;
+    if (repairMission(start, why)) {
+      *mission = true;
+      return false;
+    }
+    record("no plan reaches the goal from here", "none");
+    std::string lost;
+    for (const RollKey& k : lost_) lost += " " + faceText(k.first) + "->" + faceText(k.second);
+    halt(Verdict::kWrongFace, "stopped at rest: no plan reaches the goal (" + why + ")" +
+                                  (lost.empty() ? "" : "; lost rolls:" + lost));
+    return false;
+  }
+
+  void appendExecuted(const RollSegment& done) {
+    auto& segs = out_.executed.segments;
+    if (!segs.empty() && segs.back().mode() == Mode::kRoll && segs.back().roll().on == done.on) {
+      auto& steps = segs.back().roll().steps;
+      steps.insert(steps.end(), done.steps.begin() + 1, done.steps.end());
+    } else {
+      segs.push_back(done);
+    }
+  }
+
+  // A rolling leg, roll by roll: measure after each, repair when off the plan.
+  void rollLeg() {
+    RollSegment planned = todo_[si_].roll();
+    const double surface_z =
+        body_.worldNodes(poseOf(planned.steps.front(), planned.on))[planned.steps.front().face[0]]
+            .z();
+    RollSegment done;
+    done.on = planned.on;
+    MeasuredPose m = measure();
+    if (!m.face_known) {  // still moving (after a landing): give it time
+      robot_.settle(2.0);
+      m = measure();
+    }
+    if (!m.face_known) return halt(Verdict::kWrongFace, "stopped: no face down to start from");
+    done.steps.push_back(stepOf(snapped(m, planned.on, surface_z), m.t, "start"));
+    std::string why;
+    bool mission = false;
+    if (!onPlan(m, planned.steps.front(), planned.on, &why) || newly_seen_) {
+      newly_seen_ = false;
+      if (!repair(planned, snapped(m, planned.on, surface_z), "leg start: " + why, &mission)) {
+        appendExecuted(done);
+        if (mission) --si_;  // the loop's ++ brings it back to the new plan's first segment
+        return;
+      }
+    }
+    std::size_t k = 1;
+    while (k < planned.steps.size()) {
+      const FaceNodes from = planned.steps[k - 1].face, to = planned.steps[k].face;
+      const auto it = commands_.find({from, to});
+      if (it == commands_.end()) {
+        lost_.insert({from, to});
+        why = "the gait table has no command for " + faceText(from) + "->" + faceText(to);
+      } else {
+        robot_.roll(*it->second);
+        m = measure();
+        RollRecord rec;
+        rec.segment = static_cast<int>(out_.executed.segments.size());
+        rec.step = static_cast<int>(done.steps.size());
+        rec.planned_center = planned.steps[k].center;
+        rec.planned_yaw_deg = body_.yawOf(poseOf(planned.steps[k], planned.on)) * 180.0 / M_PI;
+        rec.planned_face = to;
+        rec.measured = m;
+        out_.trace.rolls.push_back(rec);
+        if (!m.face_known) {
+          robot_.settle(2.0);
+          m = measure();
+        }
+        if (!m.face_known) {
+          appendExecuted(done);
+          return halt(Verdict::kWrongFace, "stopped: no face down after a roll");
+        }
+        const bool moved = sortedFace(m.face) != sortedFace(from);
+        if (moved) {
+          const Pose p = snapped(m, planned.on, surface_z);
+          out_.trace.rolled_m += (p.center - done.steps.back().center).head<2>().norm();
+          done.steps.push_back(stepOf(p, m.t, planned.steps[k].primitive));
+        } else if (++failures_[{from, to}] >= es_.max_failures_per_roll) {
+          lost_.insert({from, to});  // a cable that no longer pulls or moves (a fault)
+        }
+        if (onPlan(m, planned.steps[k], planned.on, &why) && !newly_seen_) {
+          ++k;
+          continue;
+        }
+        if (newly_seen_) why = "saw an obstacle it did not know";
+        newly_seen_ = false;
+      }
+      if (robot_.steps() > rs_.max_steps) {
+        appendExecuted(done);
+        return halt(Verdict::kTimeout, "the run's step cap");
+      }
+      const Pose start = snapped(m, planned.on, surface_z);
+      if (!repair(planned, start, "after roll " + std::to_string(out_.trace.rolls.size()) +
+                                      ": " + why,
+                  &mission)) {
+        appendExecuted(done);
+        if (mission) --si_;
+        return;
+      }
+      k = 1;
+    }
+    appendExecuted(done);
+    const double err = (m.center.head<2>() - planned.steps.back().center.head<2>()).norm();
+    out_.trace.legs.push_back({static_cast<int>(out_.executed.segments.size()) - 1,
+                               err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached,
+                               err, ""});
+  }
+
+  // A flight from the actual takeoff pose: its curve's start moved onto the measured centre, the
+  // offset fading out along the control points (the landing stays where it was planned).
+  void flyLeg() {
+    FlySegment f = todo_[si_].fly();
+    const MeasuredPose m = measure();
+    const Vec3 offset = m.center - f.control_points.front();
+    const std::size_t n = f.control_points.size();
+    if (offset.norm() > 1e-3 && n > 1) {
+      for (std::size_t i = 0; i < n; ++i)
+        f.control_points[i] += offset * std::max(0.0, 1.0 - static_cast<double>(i) / (n - 1));
+      for (FlySample& s : f.samples) {
+        s.p = sim::flightCurve(f, s.t, 0);
+        s.v = sim::flightCurve(f, s.t, 1);
+        s.a = sim::flightCurve(f, s.t, 2);
+      }
+      bool clear = true;
+      for (std::size_t i = 1; i < n; ++i)
+        clear = clear && known_->segmentClear(f.control_points[i - 1], f.control_points[i],
+                                              body_.boundingRadius());
+      if (offset.head<2>().norm() > es_.tolerance.center_m || !clear) {
+        ReplanRecord& r = record("takeoff " + std::to_string(offset.norm()) +
+                                     " m from the flight's start",
+                                 "flight");
+        r.ok = clear;
+        r.change = clear ? "curve start moved onto the measured takeoff centre"
+                         : "the moved curve is not clear";
+      }
+    }
+    f.t0 = m.t;
+    robot_.fly(f);
+    flown_s_ += sim::flightDuration(f);
+    const MeasuredPose landed = measure();
+    FlightRecord rec;
+    rec.segment = static_cast<int>(out_.executed.segments.size());
+    rec.max_tracking_error_m = robot_.lastFlightMaxError();
+    rec.rms_tracking_error_m = robot_.lastFlightRmsError();
+    rec.landing_face = landed.face;
+    rec.landed = landed;
+    out_.trace.flights.push_back(rec);
+    out_.executed.segments.push_back(f);
+    const double err = (landed.center.head<2>() - f.control_points.back().head<2>()).norm();
+    out_.trace.legs.push_back({rec.segment,
+                               err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached,
+                               err, ""});
+  }
+};
+
+}  // namespace
+
+double defaultSensingRange(const Scenario& sc) {
+  const AerialLimits& a = sc.robot.aerial;
+  return a.max_vel * a.max_vel / (2.0 * a.max_acc) + a.clearance +
+         Tensegrity(sc.robot.tensegrity).boundingRadius();
+}
+
+ClosedLoopRun runClosedLoop(const Scenario& scenario, const Plan& plan, const GaitTable& gait,
+                            const sim::RunSettings& run, const ExecuteSettings& settings) {
+  WorldSpec world = scenario.world;
+  world.obstacles.insert(world.obstacles.end(), settings.unknown_obstacles.begin(),
+                         settings.unknown_obstacles.end());
+  SimRobot robot(scenario, world, run, settings.faults);
+  ClosedLoopRun out;
+  Executive(scenario, plan, gait, run, settings, robot, out).run();
+  out.executed.executed = true;
+  out.executed.cost = PlanCost{};
+  for (const Segment& g : out.executed.segments) {
+    if (g.mode() == Mode::kFly) {
+      ++out.executed.cost.flights;
+      continue;
+    }
+    const auto& st = g.roll().steps;
+    out.executed.cost.rolls += static_cast<int>(st.size()) - 1;
+    for (std::size_t k = 1; k < st.size(); ++k)
+      out.executed.cost.roll_length_m += (st[k].center - st[k - 1].center).head<2>().norm();
+  }
+  out.executed.cost.duration_s = out.trace.sim_s;
+  return out;
+}
+
+}  // namespace tensegrone::execute

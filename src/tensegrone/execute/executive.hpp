@@ -1,0 +1,48 @@
+#pragma once
+// The closed-loop executive (docs/execute.md): runs a plan roll by roll and flight by flight,
+// compares the measured pose with the plan after every roll and at every landing, and repairs:
+// the rest of the leg with the rolling planner, else the rest of the mission with the joint
+// planner, from the measured pose. It sees the body only through Robot (nodes in, commands out).
+#include <string>
+#include <vector>
+
+#include "tensegrone/core/physics.hpp"
+#include "tensegrone/core/plan.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/trace.hpp"
+#include "tensegrone/execute/faults.hpp"
+#include "tensegrone/sim/simulator.hpp"
+
+namespace tensegrone::execute {
+
+/// When the measured pose counts as on the plan (docs/execute.md states the defaults' reasons).
+struct Tolerance {
+  double center_m = 0.15;  ///< xy distance of the measured centre from the planned one
+  double yaw_deg = 20.0;
+  // The face must match exactly.
+};
+
+struct ExecuteSettings {
+  Tolerance tolerance;
+  std::vector<InjectedFault> faults;
+  std::vector<Obstacle> unknown_obstacles;  ///< in the simulated world only
+  double sensing_range_m = 1.0;             ///< an unknown obstacle is seen within this range
+  int max_replans = 30;                     ///< then the executive stops, at rest
+  int max_failures_per_roll = 2;            ///< a roll that failed this often is lost
+};
+
+struct ClosedLoopRun {
+  RunTrace trace;  ///< closed_loop set; replans filled
+  Plan executed;   ///< the steps and flights the body really made (measured, snapped)
+  double planning_s = 0.0;  ///< waited at rest for the planners (included in trace.sim_s)
+};
+
+/// The flight's stopping distance v^2 / (2 a) plus the aerial clearance plus the body's bounding
+/// radius: an obstacle seen at this range can still be avoided (docs/execute.md).
+double defaultSensingRange(const Scenario& scenario);
+
+/// One closed-loop run. @throws InputError for a model MuJoCo refuses.
+ClosedLoopRun runClosedLoop(const Scenario& scenario, const Plan& plan, const GaitTable& gait,
+                            const sim::RunSettings& run, const ExecuteSettings& settings);
+
+}  // namespace tensegrone::execute
