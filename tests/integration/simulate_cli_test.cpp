@@ -62,7 +62,7 @@ const Fixture& fixture() {
     for (const Vec3& n : body.nodesBody()) plan.robot.nodes_body.push_back(n);
     plan.robot.bounding_radius = body.boundingRadius();
     Segment seg;
-    seg.mode = Mode::kRoll;
+    seg.motion = RollSegment{};
     for (const auto& [p, t, name] : {std::tuple{p0, 0.0, "start"}, std::tuple{p1, 1.0, "LD"}}) {
       RollStep s;
       s.t = t;
@@ -70,7 +70,7 @@ const Fixture& fixture() {
       s.face = p.face;
       s.center = p.center;
       s.rotation = p.rotation;
-      seg.roll.steps.push_back(s);
+      seg.roll().steps.push_back(s);
     }
     plan.segments.push_back(seg);
     x.plan = (x.dir / "plan.json").string();

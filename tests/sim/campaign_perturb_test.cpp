@@ -162,8 +162,8 @@ TEST(CampaignSummary, FiguresFromHandMadeRuns) {
 Plan twoStepPlan() {
   Plan p;
   Segment s;
-  s.roll.steps.resize(3);
-  for (int i = 0; i < 3; ++i) s.roll.steps[i].center = Vec3(i * 0.5, 0, 0.3);
+  s.roll().steps.resize(3);
+  for (int i = 0; i < 3; ++i) s.roll().steps[i].center = Vec3(i * 0.5, 0, 0.3);
   p.segments.push_back(s);
   return p;
 }
@@ -171,10 +171,10 @@ Plan twoStepPlan() {
 // The stand-in: a result that depends on the drawn physics and the run's seed only.
 RunTrace fakeRunPlan(const Scenario&, const Plan& plan, const GaitTable&, const RunSettings& s) {
   RunTrace t;
-  for (std::size_t i = 1; i < plan.segments[0].roll.steps.size(); ++i) {
+  for (std::size_t i = 1; i < plan.segments[0].roll().steps.size(); ++i) {
     RollRecord r;
     r.step = static_cast<int>(i);
-    r.planned_center = plan.segments[0].roll.steps[i].center;
+    r.planned_center = plan.segments[0].roll().steps[i].center;
     r.measured.center = r.planned_center + Vec3(s.physics.friction * 0.01 * i, 0, 0);
     r.measured.face_known = true;
     t.rolls.push_back(r);

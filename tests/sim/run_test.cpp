@@ -37,8 +37,8 @@ Plan oneRoll(const Tensegrity& body, FaceNodes start) {
   const Pose p1 = body.roll(p0, body.faceIndex({0, 4, 8}));
   Plan plan;
   Segment seg;
-  seg.mode = Mode::kRoll;
-  seg.roll.steps = {stepOf(p0, 0.0, "start"), stepOf(p1, 0.0, "LD")};
+  seg.motion = RollSegment{};
+  seg.roll().steps = {stepOf(p0, 0.0, "start"), stepOf(p1, 0.0, "LD")};
   plan.segments.push_back(seg);
   return plan;
 }
@@ -84,7 +84,7 @@ TEST(RunPlan, ARollLandsWhereTheRigidModelSays) {
   EXPECT_EQ(t.legs[0].verdict, Verdict::kReached) << t.legs[0].reason;
   EXPECT_NEAR(t.rolled_m,
               body.rolls()[0].travel > 0
-                  ? (plan.segments[0].roll.steps[1].center - plan.segments[0].roll.steps[0].center)
+                  ? (plan.segments[0].roll().steps[1].center - plan.segments[0].roll().steps[0].center)
                         .head<2>()
                         .norm()
                   : 0.0,
@@ -103,12 +103,12 @@ TEST(RunPlan, ARollFromAFaceThatIsNotDownEndsWrongFace) {
   Plan plan = oneRoll(body, {0, 4, 10});
   // Start the body on (0, 4, 8) but command the roll from (0, 4, 10).
   const Pose other = body.restingPose(kGround, 0.0, {0, 4, 8}, Vec2(0.5, 0.5), 0.3);
-  plan.segments[0].roll.steps[0].face = other.face;
-  plan.segments[0].roll.steps[0].center = other.center;
-  plan.segments[0].roll.steps[0].rotation = other.rotation;
+  plan.segments[0].roll().steps[0].face = other.face;
+  plan.segments[0].roll().steps[0].center = other.center;
+  plan.segments[0].roll().steps[0].rotation = other.rotation;
   Segment next = plan.segments[0];
-  next.roll.steps[0] = oneRoll(body, {0, 4, 10}).segments[0].roll.steps[0];
-  plan.segments[0].roll.steps.resize(1);
+  next.roll().steps[0] = oneRoll(body, {0, 4, 10}).segments[0].roll().steps[0];
+  plan.segments[0].roll().steps.resize(1);
   plan.segments.push_back(next);
   const RunTrace t = runPlan(sc, plan, oneRollGait(), nominal());
   EXPECT_EQ(t.verdict, Verdict::kWrongFace);
@@ -122,23 +122,23 @@ TEST(RunPlan, AFlightTracksItsCurveAndLandsOnItsTakeoffFace) {
   const Pose p0 = body.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(0.0, 0.0), 0.0);
   Plan plan;
   Segment start;
-  start.mode = Mode::kRoll;
-  start.roll.steps = {stepOf(p0, 0.0, "start")};
+  start.motion = RollSegment{};
+  start.roll().steps = {stepOf(p0, 0.0, "start")};
   Segment fly;
-  fly.mode = Mode::kFly;
-  fly.fly.knot_interval_s = 0.5;
+  fly.motion = FlySegment{};
+  fly.fly().knot_interval_s = 0.5;
   const Vec3 a = p0.center, up(0, 0, 0.6), dx(0.8, 0, 0);
-  fly.fly.control_points = {a,           a,      a,      a + up, a + up + 0.5 * dx,
+  fly.fly().control_points = {a,           a,      a,      a + up, a + up + 0.5 * dx,
                             a + up + dx, a + dx, a + dx, a + dx};
   Pose p1 = p0;
   p1.center = a + dx;
   Segment land;
-  land.mode = Mode::kRoll;
-  land.roll.steps = {stepOf(p1, 3.0, "landing")};
+  land.motion = RollSegment{};
+  land.roll().steps = {stepOf(p1, 3.0, "landing")};
   plan.segments = {start, fly, land};
   Scenario goal = sc;
   goal.goal.position = p1.center;
-  EXPECT_NEAR(flightDuration(fly.fly), 3.0, 1e-12);
+  EXPECT_NEAR(flightDuration(fly.fly()), 3.0, 1e-12);
   const RunTrace t = runPlan(goal, plan, GaitTable{}, nominal());
   ASSERT_EQ(t.flights.size(), 1u);
   EXPECT_LT(t.flights[0].max_tracking_error_m, 0.05 * kL);

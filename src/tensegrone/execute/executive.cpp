@@ -7,45 +7,23 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <set>
-#include <sstream>
 
 #include "tensegrone/core/error.hpp"
-#include "tensegrone/core/random.hpp"
+#include "tensegrone/execute/detail/repair.hpp"
 #include "tensegrone/execute/robot.hpp"
-#include "tensegrone/planner/joint_planner.hpp"
-#include "tensegrone/rolling/rolling_planner.hpp"
 #include "tensegrone/sim/body.hpp"
 #include "tensegrone/sim/bspline.hpp"
 #include "tensegrone/sim/observer.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
-#include "tensegrone/tensegrity/primitives.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::execute {
 namespace {
 
-using RollKey = std::pair<FaceNodes, FaceNodes>;
-
-FaceNodes sortedFace(FaceNodes f) {
-  std::sort(f.begin(), f.end());
-  return f;
-}
-
-std::string faceText(const FaceNodes& f) {
-  std::ostringstream s;
-  s << '(' << f[0] << ", " << f[1] << ", " << f[2] << ')';
-  return s.str();
-}
-
-Pose poseOf(const RollStep& s, SurfaceId on) {
-  Pose p;
-  p.surface = on;
-  p.face = s.face;
-  p.center = s.center;
-  p.rotation = s.rotation;
-  return p;
-}
+using detail::faceText;
+using detail::poseOf;
+using detail::RollKey;
+using detail::sortedFace;
 
 double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -62,19 +40,15 @@ class Executive {
         es_(es),
         rs_(rs),
         body_(sc.robot.tensegrity),
-        known_spec_(sc.world),
-        library_(PrimitiveLibrary::fromSpec(body_, sc.robot.tensegrity, sc.base_dir)),
+        repair_(sc, gait, rs.seed),
         robot_(robot),
         out_(out),
-        todo_(plan.segments),
-        rng_(sc.planner.seed ^ (rs.seed * 0x9E3779B97F4A7C15ULL), 7) {
+        todo_(plan.segments) {
     for (const GaitRoll& g : gait.rolls) commands_[{g.from, g.to}] = &g;
-    takeoff_ = body_.takeoffFaces(sc.robot.tensegrity);
     WorldSpec unknown = sc.world;
     unknown.obstacles = es.unknown_obstacles;
     unknown_world_ = std::make_unique<world::World>(unknown);
     seen_.assign(es.unknown_obstacles.size(), false);
-    rebuildKnownWorld();
     robot_.setListener([this](double t, const Nodes& n) { onMeasure(t, n); });
     out_.executed = plan;
     out_.executed.segments.clear();
@@ -121,48 +95,45 @@ class Executive {
   const ExecuteSettings& es_;
   const sim::RunSettings& rs_;
   Tensegrity body_;
-  WorldSpec known_spec_;
-  std::unique_ptr<world::World> known_, unknown_world_;
-  std::unique_ptr<sim::BodyObserver> obs_;
-  PrimitiveLibrary library_;
-  std::unique_ptr<rolling::RollingPlanner> rolling_;
+  detail::Repairer repair_;
+  std::unique_ptr<world::World> unknown_world_;
+  mutable std::unique_ptr<sim::BodyObserver> obs_;
+  mutable const world::World* obs_world_ = nullptr;
   SimRobot& robot_;
   ClosedLoopRun& out_;
   std::vector<Segment> todo_;
   std::size_t si_ = 0;
-  Rng rng_;
   std::map<RollKey, const GaitRoll*> commands_;
-  std::vector<FaceNodes> takeoff_;
   std::map<RollKey, int> failures_;
-  std::set<RollKey> lost_;
   std::vector<bool> seen_;
   bool newly_seen_ = false;
   long measures_ = 0;
   double flown_s_ = 0.0;
   std::optional<Stop> stop_;
 
-  void rebuildKnownWorld() {
-    known_ = std::make_unique<world::World>(known_spec_);
-    obs_ = std::make_unique<sim::BodyObserver>(body_, *known_, rs_.physics.rod_radius_m,
-                                               sim::kFaceEpsilon * body_.rodLength());
-    rolling_ = std::make_unique<rolling::RollingPlanner>(*known_, body_, sc_.robot.tensegrity,
-                                                         sc_.planner.rolling, library_);
+  // Measures on the executive's own world (rebuilt when it learnt an obstacle).
+  const sim::BodyObserver& observer() const {
+    if (obs_world_ != &repair_.world()) {
+      obs_world_ = &repair_.world();
+      obs_ = std::make_unique<sim::BodyObserver>(body_, *obs_world_, rs_.physics.rod_radius_m,
+                                                 sim::kFaceEpsilon * body_.rodLength());
+    }
+    return *obs_;
   }
 
-  MeasuredPose measure() const { return obs_->measure(robot_.nodes(), robot_.time()); }
+  MeasuredPose measure() const { return observer().measure(robot_.nodes(), robot_.time()); }
 
   // Every measurement: the viewer's path, and the sensing of obstacles the robot did not know.
   void onMeasure(double t, const Nodes& nodes) {
-    if (measures_++ % 10 == 0 &&
-        static_cast<int>(out_.trace.path.size()) < rs_.max_path_samples)
-      out_.trace.path.push_back(obs_->measure(nodes, t));
+    if (measures_++ % 10 == 0 && static_cast<int>(out_.trace.path.size()) < rs_.max_path_samples)
+      out_.trace.path.push_back(observer().measure(nodes, t));
     if (seen_.empty()) return;
     for (const Vec3& n : nodes) {
       int k = -1;
       const double d = unknown_world_->signedDistance(n, kAir, &k);
       if (k >= 0 && d <= es_.sensing_range_m && !seen_[static_cast<std::size_t>(k)]) {
         seen_[static_cast<std::size_t>(k)] = true;
-        known_spec_.obstacles.push_back(es_.unknown_obstacles[static_cast<std::size_t>(k)]);
+        repair_.addObstacle(es_.unknown_obstacles[static_cast<std::size_t>(k)]);
         newly_seen_ = true;
       }
     }
@@ -205,12 +176,6 @@ class Executive {
     return RollStep{t, primitive, sortedFace(p.face), p.center, p.rotation};
   }
 
-  bool usesLostRoll(const std::vector<RollStep>& steps) const {
-    for (std::size_t k = 1; k < steps.size(); ++k)
-      if (lost_.count({steps[k - 1].face, steps[k].face})) return true;
-    return false;
-  }
-
   ReplanRecord& record(const std::string& why, const std::string& scope) {
     ReplanRecord r;
     r.t = robot_.time() + out_.planning_s;
@@ -221,93 +186,55 @@ class Executive {
     return out_.trace.replans.back();
   }
 
-  // The rest of this rolling leg from `start` (same constraints: a takeoff face before a flight,
-  // the goal's disc at the end). A few Rng streams, for a path around lost rolls.
-  bool repairLeg(RollSegment& planned, const Pose& start, const std::string& why) {
-    const bool takeoff = si_ + 1 < todo_.size() && todo_[si_ + 1].mode() == Mode::kFly;
-    const bool last = si_ + 1 == todo_.size();
-    rolling::RollRequest req;
-    req.surface = planned.on;
-    req.start = start;
-    req.goal = last ? Vec2(sc_.goal.position.head<2>()) : Vec2(planned.steps.back().center.head<2>());
-    req.tolerance = last ? sc_.goal.tolerance : std::max(es_.tolerance.center_m, 0.5 * sc_.goal.tolerance);
-    if (takeoff) req.final_faces = takeoff_;
-    const double c0 = cpuSeconds();
-    ReplanRecord& r = record(why, "leg");
-    const std::size_t before = planned.steps.size() - 1;
-    for (int attempt = 0; attempt < 4 && !r.ok; ++attempt) {
-      const rolling::RollResult res = rolling_->plan(req, rng_, Termination());
-      if (!res.ok) {
-        r.change = "rolling planner: " + res.reason;
-        continue;
-      }
-      std::vector<RollStep> steps;
-      for (const rolling::RolledStep& s : res.steps)
-        steps.push_back(stepOf(s.pose, robot_.time(), s.primitive));
-      if (usesLostRoll(steps)) {
-        r.change = "every repair found uses a lost roll";
-        continue;
-      }
-      planned.steps = steps;
-      r.ok = true;
-      r.change = std::to_string(before) + " planned rolls -> " +
-                 std::to_string(steps.size() - 1) + " rolls";
-    }
-    const double dt = cpuSeconds() - c0;
-    r.planning_ms = 1e3 * dt;
-    out_.planning_s += dt;
-    return r.ok;
-  }
-
-  // The rest of the mission with the joint planner from `start` and the flight time left.
-  bool repairMission(const Pose& start, const std::string& why) {
-    Scenario s = sc_;
-    s.world = known_spec_;
-    s.start.on = start.surface;
-    s.start.face = sortedFace(start.face);
-    s.start.position = start.center.head<2>();
-    s.start.yaw_deg = body_.yawOf(start) * 180.0 / M_PI;
-    s.robot.aerial.max_flight_s = std::max(0.0, sc_.robot.aerial.max_flight_s - flown_s_);
-    if (s.robot.aerial.max_flight_s <= 0.0) s.robot.can_fly = false;
-    const double c0 = cpuSeconds();
-    ReplanRecord& r = record(why, "mission");
-    const planner::JointPlanner jp(s);
-    const planner::PlanOutcome o = jp.plan(Termination::afterSeconds(std::max(1.0, sc_.planner.time_limit_s)));
-    bool ok = o.solved();
-    for (const Segment& g : o.plan.segments)
-      if (ok && g.mode() == Mode::kRoll && usesLostRoll(g.roll().steps)) ok = false;
-    const double dt = cpuSeconds() - c0;
-    r.planning_ms = 1e3 * dt;
-    out_.planning_s += dt;
-    if (!ok) {
-      r.change = o.solved() ? "the plan found uses a lost roll" : "no plan: " + o.reason;
-      return false;
-    }
-    r.ok = true;
-    r.change = "new mission plan: " + std::to_string(o.plan.segments.size()) + " segments";
-    todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
-    todo_.insert(todo_.end(), o.plan.segments.begin(), o.plan.segments.end());
-    return true;
-  }
-
   // Repairs after a miss: the leg, else the mission, else stop at rest with the reason.
   // Returns false when the executive stops, or a mission replan replaced todo_ from si_ on.
   bool repair(RollSegment& planned, const Pose& start, const std::string& why, bool* mission) {
     *mission = false;
-    if (known_spec_.obstacles.size() != known_->obstacles().size()) rebuildKnownWorld();
     if (static_cast<int>(out_.trace.replans.size()) >= es_.max_replans) {
-      halt(Verdict::kTimeout, "stopped at rest after " + std::to_string(es_.max_replans) +
-                                  " replans (" + why + ")");
+      halt(Verdict::kTimeout,
+           "stopped at rest after " + std::to_string(es_.max_replans) + " replans (" + why + ")");
       return false;
     }
-    if (repairLeg(planned, start, why)) return true;
-    if (repairMission(start, why)) {
+    const bool last = si_ + 1 == todo_.size();
+    detail::LegRequest q;
+    q.on = planned.on;
+    q.start = start;
+    q.takeoff = si_ + 1 < todo_.size() && todo_[si_ + 1].mode() == Mode::kFly;
+    q.goal = last ? Vec2(sc_.goal.position.head<2>()) : Vec2(planned.steps.back().center.head<2>());
+    q.tolerance =
+        last ? sc_.goal.tolerance : std::max(es_.tolerance.center_m, 0.5 * sc_.goal.tolerance);
+    double c0 = cpuSeconds();
+    {
+      ReplanRecord& r = record(why, "leg");
+      const detail::Repair leg = repair_.leg(q, robot_.time());
+      r.planning_ms = 1e3 * (cpuSeconds() - c0);
+      out_.planning_s += cpuSeconds() - c0;
+      r.ok = leg.ok;
+      r.change = leg.ok
+                     ? std::to_string(planned.steps.size() - 1) + " planned rolls -> " + leg.change
+                     : leg.change;
+      if (leg.ok) {
+        planned.steps = leg.steps;
+        return true;
+      }
+    }
+    c0 = cpuSeconds();
+    ReplanRecord& r = record(why, "mission");
+    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
+    r.planning_ms = 1e3 * (cpuSeconds() - c0);
+    out_.planning_s += cpuSeconds() - c0;
+    r.ok = m.ok;
+    r.change = m.change;
+    if (m.ok) {
+      todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
+      todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
       *mission = true;
       return false;
     }
     record("no plan reaches the goal from here", "none");
     std::string lost;
-    for (const RollKey& k : lost_) lost += " " + faceText(k.first) + "->" + faceText(k.second);
+    for (const RollKey& k : repair_.lost())
+      lost += " " + faceText(k.first) + "->" + faceText(k.second);
     halt(Verdict::kWrongFace, "stopped at rest: no plan reaches the goal (" + why + ")" +
                                   (lost.empty() ? "" : "; lost rolls:" + lost));
     return false;
@@ -353,7 +280,7 @@ class Executive {
       const FaceNodes from = planned.steps[k - 1].face, to = planned.steps[k].face;
       const auto it = commands_.find({from, to});
       if (it == commands_.end()) {
-        lost_.insert({from, to});
+        repair_.loseRoll({from, to});
         why = "the gait table has no command for " + faceText(from) + "->" + faceText(to);
       } else {
         robot_.roll(*it->second);
@@ -380,7 +307,7 @@ class Executive {
           out_.trace.rolled_m += (p.center - done.steps.back().center).head<2>().norm();
           done.steps.push_back(stepOf(p, m.t, planned.steps[k].primitive));
         } else if (++failures_[{from, to}] >= es_.max_failures_per_roll) {
-          lost_.insert({from, to});  // a cable that no longer pulls or moves (a fault)
+          repair_.loseRoll({from, to});  // a cable that no longer pulls or moves (a fault)
         }
         if (onPlan(m, planned.steps[k], planned.on, &why) && !newly_seen_) {
           ++k;
@@ -394,9 +321,8 @@ class Executive {
         return halt(Verdict::kTimeout, "the run's step cap");
       }
       const Pose start = snapped(m, planned.on, surface_z);
-      if (!repair(planned, start, "after roll " + std::to_string(out_.trace.rolls.size()) +
-                                      ": " + why,
-                  &mission)) {
+      if (!repair(planned, start,
+                  "after roll " + std::to_string(out_.trace.rolls.size()) + ": " + why, &mission)) {
         appendExecuted(done);
         if (mission) --si_;
         return;
@@ -405,9 +331,9 @@ class Executive {
     }
     appendExecuted(done);
     const double err = (m.center.head<2>() - planned.steps.back().center.head<2>()).norm();
-    out_.trace.legs.push_back({static_cast<int>(out_.executed.segments.size()) - 1,
-                               err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached,
-                               err, ""});
+    out_.trace.legs.push_back(
+        {static_cast<int>(out_.executed.segments.size()) - 1,
+         err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached, err, ""});
   }
 
   // A flight from the actual takeoff pose: its curve's start moved onto the measured centre, the
@@ -418,8 +344,14 @@ class Executive {
     const Vec3 offset = m.center - f.control_points.front();
     const std::size_t n = f.control_points.size();
     if (offset.norm() > 1e-3 && n > 1) {
-      for (std::size_t i = 0; i < n; ++i)
-        f.control_points[i] += offset * std::max(0.0, 1.0 - static_cast<double>(i) / (n - 1));
+      // The start's cluster of equal points (the curve starts at rest) moves whole, the landing's
+      // stays; between them the offset fades linearly.
+      const double a = f.degree, b = static_cast<double>(n) - 1.0 - f.degree;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = static_cast<double>(i);
+        const double w = b > a ? std::clamp((b - x) / (b - a), 0.0, 1.0) : (x <= a ? 1.0 : 0.0);
+        f.control_points[i] += w * offset;
+      }
       for (FlySample& s : f.samples) {
         s.p = sim::flightCurve(f, s.t, 0);
         s.v = sim::flightCurve(f, s.t, 1);
@@ -427,12 +359,11 @@ class Executive {
       }
       bool clear = true;
       for (std::size_t i = 1; i < n; ++i)
-        clear = clear && known_->segmentClear(f.control_points[i - 1], f.control_points[i],
-                                              body_.boundingRadius());
+        clear = clear && repair_.world().segmentClear(f.control_points[i - 1], f.control_points[i],
+                                                      body_.boundingRadius());
       if (offset.head<2>().norm() > es_.tolerance.center_m || !clear) {
-        ReplanRecord& r = record("takeoff " + std::to_string(offset.norm()) +
-                                     " m from the flight's start",
-                                 "flight");
+        ReplanRecord& r = record(
+            "takeoff " + std::to_string(offset.norm()) + " m from the flight's start", "flight");
         r.ok = clear;
         r.change = clear ? "curve start moved onto the measured takeoff centre"
                          : "the moved curve is not clear";
@@ -451,9 +382,9 @@ class Executive {
     out_.trace.flights.push_back(rec);
     out_.executed.segments.push_back(f);
     const double err = (landed.center.head<2>() - f.control_points.back().head<2>()).norm();
-    out_.trace.legs.push_back({rec.segment,
-                               err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached,
-                               err, ""});
+    out_.trace.legs.push_back(
+        {rec.segment, err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached, err,
+         ""});
   }
 };
 

@@ -32,8 +32,8 @@ struct ExecuteSettings {
 };
 
 struct ClosedLoopRun {
-  RunTrace trace;  ///< closed_loop set; replans filled
-  Plan executed;   ///< the steps and flights the body really made (measured, snapped)
+  RunTrace trace;           ///< closed_loop set; replans filled
+  Plan executed;            ///< the steps and flights the body really made (measured, snapped)
   double planning_s = 0.0;  ///< waited at rest for the planners (included in trace.sim_s)
 };
 

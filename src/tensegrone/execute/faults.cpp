@@ -62,8 +62,7 @@ std::vector<InjectedFault> parseFaults(const std::string& spec, const std::strin
       bad("unknown fault (cable_break, cable_stuck, gust, roll_fail)");
     }
     if (when[0] == "roll") {
-      if (when.size() != 2 || !integer(when[1], 1, 1000000, f.at_roll))
-        bad("@roll:K needs K >= 1");
+      if (when.size() != 2 || !integer(when[1], 1, 1000000, f.at_roll)) bad("@roll:K needs K >= 1");
       if (f.kind == FaultKind::kGust) bad("a gust is timed: @t:T:D");
     } else if (when[0] == "t") {
       const std::size_t n = f.kind == FaultKind::kGust ? 3 : 2;
@@ -83,12 +82,18 @@ std::vector<InjectedFault> parseFaults(const std::string& spec, const std::strin
 std::string toString(const InjectedFault& f) {
   std::ostringstream s;
   switch (f.kind) {
-    case FaultKind::kCableBreak: s << "cable_break:" << f.cable; break;
-    case FaultKind::kCableStuck: s << "cable_stuck:" << f.cable; break;
+    case FaultKind::kCableBreak:
+      s << "cable_break:" << f.cable;
+      break;
+    case FaultKind::kCableStuck:
+      s << "cable_stuck:" << f.cable;
+      break;
     case FaultKind::kGust:
       s << "gust:" << f.force.x() << ':' << f.force.y() << ':' << f.force.z();
       break;
-    case FaultKind::kRollFail: s << "roll_fail"; break;
+    case FaultKind::kRollFail:
+      s << "roll_fail";
+      break;
   }
   if (f.at_roll > 0)
     s << "@roll:" << f.at_roll;

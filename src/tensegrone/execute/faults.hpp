@@ -21,7 +21,8 @@ struct InjectedFault {
 
 /// Parses `cable_break:C@roll:K`, `cable_stuck:C@t:T`, `gust:FX:FY:FZ@t:T:D`, `roll_fail@roll:K`,
 /// comma separated. @throws InputError naming `source` (the flag) and the faulty item.
-std::vector<InjectedFault> parseFaults(const std::string& spec, const std::string& source = "--faults");
+std::vector<InjectedFault> parseFaults(const std::string& spec,
+                                       const std::string& source = "--faults");
 
 std::string toString(const InjectedFault& f);
 

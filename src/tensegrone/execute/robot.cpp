@@ -37,10 +37,17 @@ struct SimRobot::Impl : sim::Watch {
 
   void apply(const InjectedFault& f) {
     switch (f.kind) {
-      case FaultKind::kCableBreak: sim.breakCable(f.cable); break;
-      case FaultKind::kCableStuck: sim.jamCable(f.cable); break;
-      case FaultKind::kGust: sim.setGust(f.force); break;
-      case FaultKind::kRollFail: break;  // handled where the roll is commanded
+      case FaultKind::kCableBreak:
+        sim.breakCable(f.cable);
+        break;
+      case FaultKind::kCableStuck:
+        sim.jamCable(f.cable);
+        break;
+      case FaultKind::kGust:
+        sim.setGust(f.force);
+        break;
+      case FaultKind::kRollFail:
+        break;  // handled where the roll is commanded
     }
   }
 
@@ -99,7 +106,8 @@ void SimRobot::roll(const GaitRoll& command) {
 }
 
 void SimRobot::fly(const FlySegment& flight) {
-  impl_->last_flight = sim::executeFlight(impl_->sim, impl_->obs, impl_->physics, flight, impl_.get());
+  impl_->last_flight =
+      sim::executeFlight(impl_->sim, impl_->obs, impl_->physics, flight, impl_.get());
 }
 
 void SimRobot::settle(double max_s) {

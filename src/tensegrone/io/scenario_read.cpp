@@ -106,6 +106,16 @@ class ScenarioReader {
   ScenarioReader(YamlReader& r, Scenario& s, std::string base_dir)
       : r_(r), s_(s), base_dir_(std::move(base_dir)) {}
 
+  /// A file holding only `obstacles:` (docs/execute.md, Unknown obstacles), within `bounds`.
+  void readObstacleFile(const YNode& root, const Aabb& bounds) {
+    s_.world.bounds = bounds;
+    bounds_ok_ = true;
+    Fields f(r_, root);
+    if (!f.ok()) return;
+    if (const YNode* o = f.require("obstacles")) readObstacles(*o);
+    f.finish();
+  }
+
   void read(const YNode& root) {
     if (root.kind == Kind::kNull) {
       r_.fault(root, "the file holds no scenario (it is empty)");
@@ -171,15 +181,6 @@ class ScenarioReader {
       ok = false;
     }
     return ok;
-  }
-  /// A file holding only `obstacles:` (docs/execute.md, Unknown obstacles), within `bounds`.
-  void readObstacleFile(const YNode& root, const Aabb& bounds) {
-    s_.world.bounds = bounds;
-    bounds_ok_ = true;
-    Fields f(r_, root);
-    if (!f.ok()) return;
-    if (const YNode* o = f.require("obstacles")) readObstacles(*o);
-    f.finish();
   }
   void readObstacles(const YNode& n) {
     if (!r_.list(n, 0, kMaxObstacles)) return;

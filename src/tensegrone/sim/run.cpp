@@ -113,10 +113,10 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
   int current = 0;
   MeasuredPose last;
   try {
-    if (plan.segments.empty() || plan.segments.front().mode != Mode::kRoll ||
-        plan.segments.front().roll.steps.empty())
+    if (plan.segments.empty() || plan.segments.front().mode() != Mode::kRoll ||
+        plan.segments.front().roll().steps.empty())
       throw InputError("the plan does not start with a roll segment's start pose");
-    const RollSegment& first = plan.segments.front().roll;
+    const RollSegment& first = plan.segments.front().roll();
     sim.place(poseOf(first.steps.front(), first.on));
     settle(sim, obs, physics, 3.0, &watch);
     last = obs.measure(sim.nodes(), sim.time());
@@ -127,10 +127,10 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
       const std::size_t contacts_before = trace.unexpected_contacts.size();
       Vec3 planned_end;
       FaceNodes planned_face{0, 0, 0};
-      if (seg.mode == Mode::kRoll) {
-        watch.surface = seg.roll.on;
+      if (seg.mode() == Mode::kRoll) {
+        watch.surface = seg.roll().on;
         watch.flying = false;
-        const auto& steps = seg.roll.steps;
+        const auto& steps = seg.roll().steps;
         planned_end = steps.back().center;
         planned_face = steps.back().face;
         for (std::size_t k = 1; k < steps.size() && !stopped; ++k) {
@@ -154,7 +154,7 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
           rec.segment = segment;
           rec.step = static_cast<int>(k);
           rec.planned_center = steps[k].center;
-          rec.planned_yaw_deg = body.yawOf(poseOf(steps[k], seg.roll.on)) * 180.0 / M_PI;
+          rec.planned_yaw_deg = body.yawOf(poseOf(steps[k], seg.roll().on)) * 180.0 / M_PI;
           rec.planned_face = to;
           rec.measured = r.end;
           trace.rolls.push_back(rec);
@@ -171,7 +171,7 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
         }
       } else {
         watch.flying = true;
-        const FlightResult f = executeFlight(sim, obs, physics, seg.fly, &watch);
+        const FlightResult f = executeFlight(sim, obs, physics, seg.fly(), &watch);
         watch.flying = false;
         last = f.landed;
         FlightRecord rec;
@@ -181,12 +181,12 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
         rec.landing_face = f.landed.face;
         rec.landed = f.landed;
         trace.flights.push_back(rec);
-        planned_end = seg.fly.control_points.back();
-        planned_face = si + 1 < plan.segments.size() && plan.segments[si + 1].mode == Mode::kRoll
-                           ? plan.segments[si + 1].roll.steps.front().face
+        planned_end = seg.fly().control_points.back();
+        planned_face = si + 1 < plan.segments.size() && plan.segments[si + 1].mode() == Mode::kRoll
+                           ? plan.segments[si + 1].roll().steps.front().face
                            : last.face;
-        if (si + 1 < plan.segments.size() && plan.segments[si + 1].mode == Mode::kRoll)
-          watch.surface = plan.segments[si + 1].roll.on;
+        if (si + 1 < plan.segments.size() && plan.segments[si + 1].mode() == Mode::kRoll)
+          watch.surface = plan.segments[si + 1].roll().on;
       }
       if (stopped) break;
       const double err = (last.center.head<2>() - planned_end.head<2>()).norm();

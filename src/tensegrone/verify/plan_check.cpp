@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "tensegrone/tensegrity/geometry.hpp"
@@ -670,7 +671,32 @@ class Checker {
 
 std::vector<Violation> verifyPlan(const Scenario& scenario, const world::World& world,
                                   const Plan& plan, const VerifyOptions& options) {
-  return Checker(scenario, world, plan, options).run();
+  std::vector<Violation> v = Checker(scenario, world, plan, options).run();
+  if (plan.executed) {
+    // Measured motion (docs/verify.md, Executed plans): where the body was, not how an exact
+    // roll or the planned curve would have put it.
+    static const std::set<std::string> kept = {"scenario",
+                                               "robot",
+                                               "modes",
+                                               "roll.surface",
+                                               "roll.rotation",
+                                               "roll.face",
+                                               "roll.contact",
+                                               "roll.support",
+                                               "roll.clearance",
+                                               "fly.bspline",
+                                               "fly.clearance",
+                                               "fly.max_flight_s",
+                                               "fly.rest",
+                                               "fly.takeoff-face",
+                                               "order",
+                                               "status",
+                                               "goal"};
+    v.erase(std::remove_if(v.begin(), v.end(),
+                           [](const Violation& x) { return kept.count(x.rule) == 0; }),
+            v.end());
+  }
+  return v;
 }
 
 }  // namespace tensegrone::verify

@@ -1,0 +1,79 @@
+#pragma once
+// The executive's planners and its own world (docs/execute.md, When it replans): the rest of a
+// rolling leg with the rolling planner, the rest of the mission with the joint planner, both from
+// the measured pose, both avoiding the lost rolls.
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tensegrone/core/physics.hpp"
+#include "tensegrone/core/plan.hpp"
+#include "tensegrone/core/random.hpp"
+#include "tensegrone/core/scenario.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
+
+namespace tensegrone::world {
+class World;
+}
+namespace tensegrone::rolling {
+class RollingPlanner;
+}
+
+namespace tensegrone::execute::detail {
+
+using RollKey = std::pair<FaceNodes, FaceNodes>;
+
+FaceNodes sortedFace(FaceNodes f);
+std::string faceText(const FaceNodes& f);
+Pose poseOf(const RollStep& s, SurfaceId on);
+
+struct LegRequest {
+  SurfaceId on = kGround;
+  Pose start;
+  Vec2 goal = Vec2::Zero();
+  double tolerance = 0.5;
+  bool takeoff = false;  ///< end on a takeoff face
+};
+
+struct Repair {
+  bool ok = false;
+  std::string change;             ///< what changed, or why there is no repair
+  std::vector<RollStep> steps;    ///< a leg repair: the new steps, step 0 = start
+  std::vector<Segment> segments;  ///< a mission repair: the new rest of the mission
+};
+
+class Repairer {
+ public:
+  Repairer(const Scenario& scenario, const GaitTable& gait, std::uint64_t seed);
+  ~Repairer();
+
+  /// The executive's world: the scenario's plus the obstacles seen so far.
+  const world::World& world() const { return *known_; }
+  void addObstacle(const Obstacle& o);  ///< takes effect at the next repair
+  void loseRoll(const RollKey& k) { lost_.insert(k); }
+  const std::set<RollKey>& lost() const { return lost_; }
+  /// A roll it has no command for, or one it lost.
+  bool usesLostRoll(const std::vector<RollStep>& steps) const;
+
+  Repair leg(const LegRequest& request, double t);
+  Repair mission(const Pose& start, double flight_s_left);
+
+ private:
+  void rebuild();
+  const Scenario& sc_;
+  Tensegrity body_;
+  WorldSpec spec_;
+  bool stale_ = false;
+  std::unique_ptr<world::World> known_;
+  PrimitiveLibrary library_;
+  std::unique_ptr<rolling::RollingPlanner> rolling_;
+  std::set<RollKey> commands_, lost_;
+  std::vector<FaceNodes> takeoff_;
+  Rng rng_;
+};
+
+}  // namespace tensegrone::execute::detail
