@@ -22,7 +22,7 @@ namespace {
 
 struct SimulateArgs {
   std::string scenario, plan, output, perturb, gait;
-  bool closed_loop = false;                       // docs/execute.md
+  bool closed_loop = false;                         // docs/execute.md
   std::string executed, faults, unknown_obstacles;  // closed loop only
   double sensing_range = 0.0;
   int runs = 1;
@@ -119,8 +119,9 @@ const bool registered = registerCommand(
                     "Watch every roll and landing and replan when off the plan (docs/execute.md)");
        sub.add_option("--executed", args->executed,
                       "Write the motion run K (--run, else 1) really made (tensegrone-plan/1)");
-       sub.add_option("--faults", args->faults,
-                      "cable_break:C@roll:K, cable_stuck:C@t:T, gust:FX:FY:FZ@t:T:D, roll_fail@roll:K");
+       sub.add_option(
+           "--faults", args->faults,
+           "cable_break:C@roll:K, cable_stuck:C@t:T, gust:FX:FY:FZ@t:T:D, roll_fail@roll:K");
        sub.add_option("--unknown-obstacles", args->unknown_obstacles,
                       "YAML obstacles: list in the simulated world only; the robot senses them");
        sub.add_option("--sensing-range", args->sensing_range,

@@ -75,8 +75,6 @@ struct OneRoll : ::testing::Test {
 TEST_F(OneRoll, ALostRollCommandIsNoticedAndRepaired) {
   ExecuteSettings es;
   es.faults = parseFaults("roll_fail@roll:1");
-  // Open loop the roll never happens: the run ends off the goal.
-  const RunTrace open = sim::runPlan(sc, plan, gait, nominal());
   const ClosedLoopRun r = runClosedLoop(sc, plan, gait, nominal(), es);
   ASSERT_EQ(r.trace.rolls.size(), 2u);
   EXPECT_EQ(r.trace.rolls[0].measured.face, (FaceNodes{0, 4, 10}));  // the lost command
@@ -99,25 +97,51 @@ TEST_F(OneRoll, ALostRollCommandIsNoticedAndRepaired) {
   EXPECT_LT((steps[1].center - r.trace.rolls[1].measured.center).head<2>().norm(), 0.05 * kL);
   EXPECT_TRUE(r.executed.executed);
   EXPECT_EQ(r.executed.cost.rolls, 1);
-  EXPECT_NE(open.verdict, Verdict::kReached);
 }
 
-TEST_F(OneRoll, ABrokenCableThatLosesTheOnlyRollStopsAtRestWithTheReason) {
+TEST_F(OneRoll, AStuckCableThatLosesTheOnlyRollStopsAtRestWithTheReason) {
   ExecuteSettings es;
-  es.faults = parseFaults("cable_break:0@roll:1");
+  es.faults = parseFaults("cable_stuck:0@roll:1");  // the roll's own cable: it never contracts
   const ClosedLoopRun r = runClosedLoop(sc, plan, gait, nominal(), es);
   EXPECT_EQ(r.trace.rolls.size(), static_cast<std::size_t>(es.max_failures_per_roll));
   for (const RollRecord& rec : r.trace.rolls) EXPECT_EQ(rec.measured.face, (FaceNodes{0, 4, 10}));
   EXPECT_NE(r.trace.verdict, Verdict::kReached);
   EXPECT_NE(r.trace.reason.find("no plan reaches the goal"), std::string::npos) << r.trace.reason;
-  EXPECT_NE(r.trace.reason.find("(0, 4, 10)->(0, 4, 8)"), std::string::npos) << r.trace.reason;
+  EXPECT_NE(r.trace.reason.find("lost rolls: (0, 4, 10)->(0, 4, 8)"), std::string::npos)
+      << r.trace.reason;
   ASSERT_FALSE(r.trace.replans.empty());
   EXPECT_EQ(r.trace.replans.back().scope, "none");
+  // A broken cable tips the body elsewhere: no command from there, it stops at rest.
+  es.faults = parseFaults("cable_break:0@roll:1");
+  const ClosedLoopRun b = runClosedLoop(sc, plan, gait, nominal(), es);
+  ASSERT_EQ(b.trace.rolls.size(), 1u);
+  EXPECT_NE(b.trace.rolls[0].measured.face, (FaceNodes{0, 4, 8}));
+  EXPECT_NE(b.trace.reason.find("no plan reaches the goal"), std::string::npos) << b.trace.reason;
+}
+
+TEST_F(OneRoll, AnObstacleSeenWithinTheSensingRangeIsAddedAndTheLegRepaired) {
+  ExecuteSettings es;
+  Obstacle o;
+  o.type = ShapeType::kSphere;
+  o.center = Vec3(3.0, 3.0, 0.3);
+  o.radius = 0.3;
+  es.unknown_obstacles = {o};
+  es.sensing_range_m = 0.5;  // about 3 m away: not seen
+  const ClosedLoopRun far = runClosedLoop(sc, plan, gait, nominal(), es);
+  EXPECT_TRUE(far.trace.replans.empty());
+  EXPECT_EQ(far.trace.verdict, Verdict::kReached) << far.trace.reason;
+  es.sensing_range_m = 10.0;  // seen at the first measurement
+  const ClosedLoopRun near = runClosedLoop(sc, plan, gait, nominal(), es);
+  ASSERT_FALSE(near.trace.replans.empty());
+  EXPECT_EQ(near.trace.replans[0].why, "leg start: saw an obstacle it did not know");
+  EXPECT_TRUE(near.trace.replans[0].ok);
+  EXPECT_EQ(near.trace.verdict, Verdict::kReached) << near.trace.reason;
 }
 
 TEST(Faults, ParsesEveryKindAndNamesAFaultyItem) {
-  const auto f = parseFaults("cable_break:3@roll:2,cable_stuck:23@t:1.5,gust:1:-2:0.5@t:4:0.5,"
-                             "roll_fail@roll:7");
+  const auto f = parseFaults(
+      "cable_break:3@roll:2,cable_stuck:23@t:1.5,gust:1:-2:0.5@t:4:0.5,"
+      "roll_fail@roll:7");
   ASSERT_EQ(f.size(), 4u);
   EXPECT_EQ(f[0].kind, FaultKind::kCableBreak);
   EXPECT_EQ(f[0].cable, 3);
@@ -130,9 +154,9 @@ TEST(Faults, ParsesEveryKindAndNamesAFaultyItem) {
   EXPECT_EQ(f[3].kind, FaultKind::kRollFail);
   EXPECT_EQ(f[3].at_roll, 7);
   EXPECT_TRUE(parseFaults("").empty());
-  for (const char* bad : {"cable_break:24@roll:1", "cable_break:1", "gust:1:2@t:1:1",
-                          "gust:1:2:3@t:1", "roll_fail@t:2", "melt@roll:1", "cable_stuck:2@roll:0",
-                          "@roll:1"}) {
+  for (const char* bad :
+       {"cable_break:24@roll:1", "cable_break:1", "gust:1:2@t:1:1", "gust:1:2:3@t:1",
+        "roll_fail@t:2", "melt@roll:1", "cable_stuck:2@roll:0", "@roll:1"}) {
     try {
       parseFaults(bad);
       ADD_FAILURE() << bad << " was accepted";

@@ -191,6 +191,40 @@ TEST_F(SimulateCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(t));
 }
 
+// docs/execute.md: a lost roll command repaired closed loop, the executed plan verifies, the flags'
+// bad input exits 2.
+TEST_F(SimulateCli, ClosedLoopRepairsALostRollAndWritesWhatTheBodyDid) {
+  const std::string t = out("closed.json"), ex = out("executed.json");
+  CliRun r = cli(simulate("--closed-loop --faults roll_fail@roll:1 --executed " + ex, t));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("closed loop: 1 replan"), std::string::npos) << r.output;
+  const Trace tr = io::parseTraceJson(io::readFile(t), t);
+  ASSERT_EQ(tr.runs.size(), 1u);
+  EXPECT_TRUE(tr.runs[0].closed_loop);
+  ASSERT_EQ(tr.runs[0].replans.size(), 1u);
+  EXPECT_EQ(tr.runs[0].replans[0].scope, "leg");
+  EXPECT_EQ(tr.runs[0].verdict, Verdict::kReached) << tr.runs[0].reason;
+  const Plan executed = io::readPlanFile(ex);
+  EXPECT_TRUE(executed.executed);
+  ASSERT_EQ(executed.segments.size(), 1u);
+  EXPECT_EQ(executed.segments[0].roll().steps.back().face, (FaceNodes{0, 4, 8}));
+  r = cli("verify " + fixture().scenario + " " + ex);
+  EXPECT_EQ(r.code, 0) << r.output;
+  // Bad input.
+  const std::string never = out("never2.json");
+  r = cli(simulate("--closed-loop --faults cable_break:31@roll:1", never));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("cable_break:31@roll:1"), std::string::npos) << r.output;
+  r = cli(simulate("--faults roll_fail@roll:1", never));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("need --closed-loop"), std::string::npos) << r.output;
+  io::writeFileAtomically(out("unknown.yaml"), "obstacles:\n  - {type: sphere, center: [1, 1]}\n");
+  r = cli(simulate("--closed-loop --unknown-obstacles " + out("unknown.yaml"), never));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("unknown.yaml:2:"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(never));
+}
+
 TEST_F(SimulateCli, CalibrateWritesTheMeansAndTheirSpread) {
   const std::string lib2 = out("lib2.json"), lib1 = out("lib1.json");
   const std::string base = "calibrate " + fixture().scenario + " --gait " + fixture().gait +

@@ -53,14 +53,15 @@ struct LegVerdict {
   std::string reason;
 };
 
-/// A closed-loop replan (docs/execute.md): when, why, how long the robot waited for it, what changed.
+/// A closed-loop replan (docs/execute.md): when, why, how long the robot waited for it, what
+/// changed.
 struct ReplanRecord {
-  double t = 0.0;   ///< simulated seconds when the robot stopped to plan
-  int segment = 0;  ///< the executed plan's segment being repaired
-  std::string why;  ///< e.g. "face (0, 4, 8) down, planned (0, 4, 10)"
-  std::string scope;        ///< "leg", "mission" or "none" (nothing reaches the goal)
-  double planning_ms = 0.0; ///< CPU time, added to the mission's simulated time
-  std::string change;       ///< e.g. "3 planned rolls -> 4 rolls"
+  double t = 0.0;            ///< simulated seconds when the robot stopped to plan
+  int segment = 0;           ///< the executed plan's segment being repaired
+  std::string why;           ///< e.g. "face (0, 4, 8) down, planned (0, 4, 10)"
+  std::string scope;         ///< "leg", "mission" or "none" (nothing reaches the goal)
+  double planning_ms = 0.0;  ///< CPU time, added to the mission's simulated time
+  std::string change;        ///< e.g. "3 planned rolls -> 4 rolls"
   bool ok = false;
 };
 
@@ -72,7 +73,7 @@ struct RunTrace {
   std::vector<FlightRecord> flights;
   std::vector<ContactRecord> unexpected_contacts;
   std::vector<LegVerdict> legs;
-  std::vector<MeasuredPose> path;  ///< sampled measured poses for the viewer (capped)
+  std::vector<MeasuredPose> path;     ///< sampled measured poses for the viewer (capped)
   std::vector<ReplanRecord> replans;  ///< closed loop only (written only when closed_loop)
   bool closed_loop = false;
   Verdict verdict = Verdict::kReached;

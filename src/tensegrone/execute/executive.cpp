@@ -268,6 +268,7 @@ class Executive {
     std::string why;
     bool mission = false;
     if (!onPlan(m, planned.steps.front(), planned.on, &why) || newly_seen_) {
+      if (newly_seen_) why = "saw an obstacle it did not know";
       newly_seen_ = false;
       if (!repair(planned, snapped(m, planned.on, surface_z), "leg start: " + why, &mission)) {
         appendExecuted(done);

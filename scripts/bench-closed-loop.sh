@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Closed-loop benchmark (docs/benchmarks.md, Closed loop): for each suite seed, plan, then simulate
+# open and closed loop with --perturb default, RUNS runs each; then one broken cable and unknown
+# obstacles on the planned path. Prints a markdown table per part. Usage:
+#   scripts/bench-closed-loop.sh BUILD_DIR OUT_DIR [RUNS] [SUITE:SEED ...]
+set -euo pipefail
+build=${1:?build dir}; out=${2:?output dir}; runs=${3:-3}; shift 3 || shift $#
+cases=("$@"); [ ${#cases[@]} -gt 0 ] || cases=(forest:1 city:1)
+cli="$build/bin/tensegrone"
+mkdir -p "$out"
+for c in "${cases[@]}"; do
+  suite=${c%%:*}; seed=${c##*:}; base="$out/$suite-$seed"
+  [ -f "$base.yaml" ] || "$cli" generate "$suite" --seed "$seed" -o "$base.yaml" >/dev/null
+  [ -f "$base.plan.json" ] || "$cli" plan "$base.yaml" -o "$base.plan.json" >/dev/null
+  [ -f "$out/gait.json" ] || "$cli" gait "$base.yaml" -o "$out/gait.json" >/dev/null
+  common=("$base.yaml" "$base.plan.json" --gait "$out/gait.json" --runs "$runs" --perturb default)
+  "$cli" simulate "${common[@]}" -o "$base.open.json" >/dev/null
+  "$cli" simulate "${common[@]}" --closed-loop -o "$base.closed.json" >/dev/null
+  "$cli" simulate "${common[@]}" --closed-loop --faults cable_break:0@roll:2 -o "$base.cable.json" >/dev/null
+  # Unknown obstacles: spheres on the planned rolling path (python3 picks the points).
+  python3 - "$base.plan.json" "$base.unknown.yaml" <<'PY'
+import json, sys
+plan = json.load(open(sys.argv[1]))
+steps = [s["center"] for g in plan["segments"] if g["mode"] == "roll" for s in g["steps"]]
+picks = [steps[int(len(steps) * f)] for f in (0.3, 0.5, 0.7)] if len(steps) > 10 else []
+with open(sys.argv[2], "w") as f:
+    f.write("obstacles:\n" if picks else "obstacles: []\n")
+    for p in picks:
+        f.write(f"  - {{type: sphere, center: [{p[0]:.3f}, {p[1]:.3f}, 0.3], radius: 0.3}}\n")
+PY
+  "$cli" simulate "${common[@]}" --closed-loop --unknown-obstacles "$base.unknown.yaml" \
+    -o "$base.unknown.json" >/dev/null
+done
+python3 - "$out" "${cases[@]}" <<'PY'
+import json, statistics, sys
+out, cases = sys.argv[1], sys.argv[2:]
+def q(v, p):
+    v = sorted(v)
+    if not v: return 0.0
+    r = (len(v) - 1) * p; i = int(r)
+    return v[i] + (v[min(i + 1, len(v) - 1)] - v[i]) * (r - i)
+print("| case | mode | success | replans / run | planning ms median / p95 / max | end error median m |")
+print("|---|---|---|---|---|---|")
+for c in cases:
+    base = f"{out}/{c.replace(':', '-')}"
+    for mode in ("open", "closed", "cable", "unknown"):
+        t = json.load(open(f"{base}.{mode}.json"))
+        runs = t["runs"]
+        ok = sum(r["verdict"] == "reached" for r in runs)
+        reps = [len(r.get("replans", [])) for r in runs]
+        ms = [p["planning_ms"] for r in runs for p in r.get("replans", [])]
+        err = [r["end_error_m"] for r in runs]
+        print(f"| {c} | {mode} | {ok}/{len(runs)} | {statistics.mean(reps):.1f} | "
+              f"{q(ms, .5):.1f} / {q(ms, .95):.1f} / {max(ms) if ms else 0:.1f} | {q(err, .5):.2f} |")
+PY
