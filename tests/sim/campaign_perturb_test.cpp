@@ -161,9 +161,9 @@ TEST(CampaignSummary, FiguresFromHandMadeRuns) {
 
 Plan twoStepPlan() {
   Plan p;
-  Segment s;
-  s.roll().steps.resize(3);
-  for (int i = 0; i < 3; ++i) s.roll().steps[i].center = Vec3(i * 0.5, 0, 0.3);
+  RollSegment s;
+  s.steps.resize(3);
+  for (int i = 0; i < 3; ++i) s.steps[i].center = Vec3(i * 0.5, 0, 0.3);
   p.segments.push_back(s);
   return p;
 }
