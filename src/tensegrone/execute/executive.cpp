@@ -307,9 +307,12 @@ class Executive {
           const Pose p = snapped(m, planned.on, surface_z);
           out_.trace.rolled_m += (p.center - done.steps.back().center).head<2>().norm();
           done.steps.push_back(stepOf(p, m.t, planned.steps[k].primitive));
-        } else if (++failures_[{from, to}] >= es_.max_failures_per_roll) {
-          repair_.loseRoll({from, to});  // a cable that no longer pulls or moves (a fault)
         }
+        // A command that keeps missing its face: a cable that no longer pulls or moves (a
+        // fault), or a roll this body cannot make here.
+        if (sortedFace(m.face) != sortedFace(to) &&
+            ++failures_[{from, to}] >= es_.max_failures_per_roll)
+          repair_.loseRoll({from, to});
         if (onPlan(m, planned.steps[k], planned.on, &why) && !newly_seen_) {
           ++k;
           continue;

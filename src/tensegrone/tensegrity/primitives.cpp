@@ -295,4 +295,25 @@ PlanarState planarState(const Tensegrity& t, const Pose& p) {
   return {p.center.head<2>(), t.yawOf(p), t.faceIndex(p.face)};
 }
 
+PrimitiveLibrary PrimitiveLibrary::withoutRolls(
+    const std::vector<std::pair<int, int>>& lost) const {
+  PrimitiveLibrary out = *this;
+  for (std::size_t f = 0; f < out.controls_.size(); ++f) {
+    auto& list = out.controls_[f];
+    list.erase(std::remove_if(list.begin(), list.end(),
+                              [&](const Control& c) {
+                                int at = static_cast<int>(f);
+                                for (int g : c.faces) {
+                                  if (std::find(lost.begin(), lost.end(), std::make_pair(at, g)) !=
+                                      lost.end())
+                                    return true;
+                                  at = g;
+                                }
+                                return false;
+                              }),
+               list.end());
+  }
+  return out;
+}
+
 }  // namespace tensegrone

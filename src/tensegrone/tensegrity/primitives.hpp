@@ -4,6 +4,7 @@
 // neighbour to roll to), each with its outcome in the contact face's frame. Outcomes are derived
 // from the geometry by default or loaded from a calibration file (docs/primitives.md).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tensegrone/core/math.hpp"
@@ -77,6 +78,9 @@ class PrimitiveLibrary {
   PlanarState apply(const PlanarState& s, int to_face) const;
   /// The state after a whole control.
   PlanarState apply(const PlanarState& s, const Control& c) const;
+  /// A copy without the controls that make any of the directed rolls `lost` (face indices
+  /// from, to): the library of a damaged body (docs/execute.md, Faults).
+  PrimitiveLibrary withoutRolls(const std::vector<std::pair<int, int>>& lost) const;
   /// Largest centre travel of any single roll (for bounds and heuristics).
   double maxRollTravel() const;
 

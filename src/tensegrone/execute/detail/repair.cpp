@@ -45,8 +45,11 @@ Repairer::~Repairer() = default;
 
 void Repairer::rebuild() {
   known_ = std::make_unique<world::World>(spec_);
-  rolling_ = std::make_unique<rolling::RollingPlanner>(*known_, body_, sc_.robot.tensegrity,
-                                                       sc_.planner.rolling, library_);
+  std::vector<std::pair<int, int>> lost;
+  for (const RollKey& k : lost_)
+    lost.emplace_back(body_.faceIndex(k.first), body_.faceIndex(k.second));
+  rolling_ = std::make_unique<rolling::RollingPlanner>(
+      *known_, body_, sc_.robot.tensegrity, sc_.planner.rolling, library_.withoutRolls(lost));
   stale_ = false;
 }
 

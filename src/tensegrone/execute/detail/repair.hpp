@@ -54,7 +54,9 @@ class Repairer {
   /// The executive's world: the scenario's plus the obstacles seen so far.
   const world::World& world() const { return *known_; }
   void addObstacle(const Obstacle& o);  ///< takes effect at the next repair
-  void loseRoll(const RollKey& k) { lost_.insert(k); }
+  void loseRoll(const RollKey& k) {
+    stale_ = stale_ || lost_.insert(k).second;  // the next repair plans without it
+  }
   const std::set<RollKey>& lost() const { return lost_; }
   /// A roll it has no command for, or one it lost.
   bool usesLostRoll(const std::vector<RollStep>& steps) const;
