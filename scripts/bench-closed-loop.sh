@@ -16,13 +16,13 @@ for c in "${cases[@]}"; do
   common=("$base.yaml" "$base.plan.json" --gait "$out/gait.json" --runs "$runs" --perturb default)
   "$cli" simulate "${common[@]}" -o "$base.open.json" >/dev/null
   "$cli" simulate "${common[@]}" --closed-loop -o "$base.closed.json" >/dev/null
-  "$cli" simulate "${common[@]}" --closed-loop --faults cable_break:0@roll:2 -o "$base.cable.json" >/dev/null
+  "$cli" simulate "${common[@]}" --closed-loop --faults "cable_break:${CABLE:-0}@roll:2" -o "$base.cable.json" >/dev/null
   # Unknown obstacles: spheres on the planned rolling path (python3 picks the points).
   python3 - "$base.plan.json" "$base.unknown.yaml" <<'PY'
 import json, sys
 plan = json.load(open(sys.argv[1]))
 steps = [s["center"] for g in plan["segments"] if g["mode"] == "roll" for s in g["steps"]]
-picks = [steps[int(len(steps) * f)] for f in (0.3, 0.5, 0.7)] if len(steps) > 10 else []
+picks = [steps[k] for k in (6, 10, 14) if k < len(steps)]  # early on the path: within reach
 with open(sys.argv[2], "w") as f:
     f.write("obstacles:\n" if picks else "obstacles: []\n")
     for p in picks:
@@ -39,8 +39,8 @@ def q(v, p):
     if not v: return 0.0
     r = (len(v) - 1) * p; i = int(r)
     return v[i] + (v[min(i + 1, len(v) - 1)] - v[i]) * (r - i)
-print("| case | mode | success | replans / run | planning ms median / p95 / max | end error median m |")
-print("|---|---|---|---|---|---|")
+print("| case | mode | success | rolls made / run | replans / run | planning ms median / p95 / max | end error median m |")
+print("|---|---|---|---|---|---|---|")
 for c in cases:
     base = f"{out}/{c.replace(':', '-')}"
     for mode in ("open", "closed", "cable", "unknown"):
@@ -50,6 +50,7 @@ for c in cases:
         reps = [len(r.get("replans", [])) for r in runs]
         ms = [p["planning_ms"] for r in runs for p in r.get("replans", [])]
         err = [r["end_error_m"] for r in runs]
-        print(f"| {c} | {mode} | {ok}/{len(runs)} | {statistics.mean(reps):.1f} | "
+        made = statistics.mean(len(r["rolls"]) for r in runs)
+        print(f"| {c} | {mode} | {ok}/{len(runs)} | {made:.1f} | {statistics.mean(reps):.1f} | "
               f"{q(ms, .5):.1f} / {q(ms, .95):.1f} / {max(ms) if ms else 0:.1f} | {q(err, .5):.2f} |")
 PY

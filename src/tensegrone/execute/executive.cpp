@@ -40,7 +40,7 @@ class Executive {
         es_(es),
         rs_(rs),
         body_(sc.robot.tensegrity),
-        repair_(sc, gait, rs.seed),
+        repair_(sc, gait, rs.seed, es.avoid_unverified),
         robot_(robot),
         out_(out),
         todo_(plan.segments) {
@@ -233,7 +233,7 @@ class Executive {
     }
     record("no plan reaches the goal from here", "none");
     std::string lost;
-    for (const RollKey& k : repair_.lost())
+    for (const RollKey& k : repair_.failed())
       lost += " " + faceText(k.first) + "->" + faceText(k.second);
     halt(Verdict::kWrongFace, "stopped at rest: no plan reaches the goal (" + why + ")" +
                                   (lost.empty() ? "" : "; lost rolls:" + lost));

@@ -30,13 +30,17 @@ Pose poseOf(const RollStep& s, SurfaceId on) {
   return p;
 }
 
-Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed)
+Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed,
+                   bool avoid_unverified)
     : sc_(sc),
       body_(sc.robot.tensegrity),
       spec_(sc.world),
       library_(PrimitiveLibrary::fromSpec(body_, sc.robot.tensegrity, sc.base_dir)),
       rng_(sc.planner.seed ^ (seed * 0x9E3779B97F4A7C15ULL), 7) {
-  for (const GaitRoll& g : gait.rolls) commands_.insert({g.from, g.to});
+  for (const GaitRoll& g : gait.rolls) {
+    commands_.insert({g.from, g.to});
+    if (avoid_unverified && !g.verified) lost_.insert({g.from, g.to});
+  }
   takeoff_ = body_.takeoffFaces(sc.robot.tensegrity);
   rebuild();
 }

@@ -48,16 +48,20 @@ struct Repair {
 
 class Repairer {
  public:
-  Repairer(const Scenario& scenario, const GaitTable& gait, std::uint64_t seed);
+  /// `avoid_unverified`: rolls whose command the gait search never saw land count as lost.
+  Repairer(const Scenario& scenario, const GaitTable& gait, std::uint64_t seed,
+           bool avoid_unverified);
   ~Repairer();
 
   /// The executive's world: the scenario's plus the obstacles seen so far.
   const world::World& world() const { return *known_; }
   void addObstacle(const Obstacle& o);  ///< takes effect at the next repair
   void loseRoll(const RollKey& k) {
+    failed_.insert(k);
     stale_ = stale_ || lost_.insert(k).second;  // the next repair plans without it
   }
-  const std::set<RollKey>& lost() const { return lost_; }
+  /// The rolls lost because their commands kept missing (not the unverified ones).
+  const std::set<RollKey>& failed() const { return failed_; }
   /// A roll it has no command for, or one it lost.
   bool usesLostRoll(const std::vector<RollStep>& steps) const;
 
@@ -73,7 +77,7 @@ class Repairer {
   std::unique_ptr<world::World> known_;
   PrimitiveLibrary library_;
   std::unique_ptr<rolling::RollingPlanner> rolling_;
-  std::set<RollKey> commands_, lost_;
+  std::set<RollKey> commands_, lost_, failed_;
   std::vector<FaceNodes> takeoff_;
   Rng rng_;
 };
