@@ -20,7 +20,7 @@ struct GaitArgs {
 
 int runGait(const GaitArgs& args) {
   refuseToOverwriteInputs({args.output}, {args.scenario});
-  const Scenario sc = loadCheckedScenario(args.scenario);
+  const Scenario sc = loadCheckedScenario(args.scenario).scenario;
   const GaitTable g = searchGait(sc, io::scenarioPhysics(sc), args.seed);
   io::writeFileAtomically(args.output, io::writeGaitJson(g));
   int verified = 0;

@@ -25,7 +25,7 @@ GaitTable searchGait(const Scenario& scenario, const PhysicsSpec& physics, std::
 SimInputs loadSimInputs(const std::string& scenario_path, const std::string& gait_path,
                         std::uint64_t seed, const std::string& command) {
   SimInputs in;
-  in.scenario = loadCheckedScenario(scenario_path);
+  in.scenario = loadCheckedScenario(scenario_path).scenario;
   in.physics = io::scenarioPhysics(in.scenario);
   const std::string robot = io::robotPhysicsSha256(in.scenario.robot, in.physics);
   if (!gait_path.empty()) {
