@@ -29,7 +29,7 @@ struct ExecuteSettings {
   double sensing_range_m = 1.0;             ///< an unknown obstacle is seen within this range
   int max_replans = 30;                     ///< then the executive stops, at rest
   int max_failures_per_roll = 2;            ///< a roll that failed this often is lost
-  bool avoid_unverified = true;  ///< repairs plan without the gait table's unverified rolls
+  bool avoid_unverified = false;  ///< repairs plan without the gait table's unverified rolls
 };
 
 struct ClosedLoopRun {
