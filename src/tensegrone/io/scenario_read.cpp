@@ -5,8 +5,8 @@
 
 #include "tensegrone/io/detail/scenario_reader.hpp"
 #include "tensegrone/io/files.hpp"
-#include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/physics_read.hpp"
+#include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/sha256.hpp"
 
 namespace tensegrone::io {
@@ -120,6 +120,21 @@ Scenario parseScenario(const std::string& text, const std::string& file_label,
     throw InputError(std::move(faults));
   }
   return std::move(*s);
+}
+
+std::vector<Obstacle> readObstacleFile(const std::string& path, const Aabb& bounds) {
+  auto s = std::make_unique<Scenario>();  // on the heap, as in parseScenario
+  s->source.file = path;
+  std::vector<Fault> faults;
+  const std::string text = readFile(path);
+  const YNode root = parseYamlTree(text, path, faults, s->source);
+  if (faults.empty()) {
+    YamlReader r(path, faults);
+    detail::ScenarioReader reader(r, *s, "");
+    reader.readObstacleFile(root, bounds);
+  }
+  if (!faults.empty()) throw InputError(std::move(faults));
+  return s->world.obstacles;
 }
 
 Scenario readScenarioFile(const std::string& path) {

@@ -60,6 +60,15 @@ class ScenarioReader {
       : r_(r), s_(s), base_dir_(std::move(base_dir)) {}
 
   void read(const YNode& root);
+  /// A file holding only `obstacles:` (docs/execute.md, Unknown obstacles), within `bounds`.
+  void readObstacleFile(const YNode& root, const Aabb& bounds) {
+    s_.world.bounds = bounds;
+    bounds_ok_ = true;
+    Fields f(r_, root);
+    if (!f.ok()) return;
+    if (const YNode* o = f.require("obstacles")) readObstacles(*o);
+    f.finish();
+  }
   // Rules between sections, checked once everything is read.
   void crossCheck(const YNode& root);
   std::vector<Fault> library_faults_;  ///< of the primitive library file, listed after the file's

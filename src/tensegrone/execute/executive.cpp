@@ -1,0 +1,427 @@
+// The closed-loop executive (docs/execute.md): execute, measure, compare, repair.
+#include "tensegrone/execute/executive.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "tensegrone/core/error.hpp"
+#include "tensegrone/execute/detail/repair.hpp"
+#include "tensegrone/execute/robot.hpp"
+#include "tensegrone/sim/body.hpp"
+#include "tensegrone/sim/bspline.hpp"
+#include "tensegrone/sim/observer.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone::execute {
+namespace {
+
+using detail::faceText;
+using detail::poseOf;
+using detail::RollKey;
+using detail::sortedFace;
+
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+struct Stop {
+  Verdict verdict;
+  std::string reason;
+};
+
+class Executive {
+ public:
+  Executive(const Scenario& sc, const Plan& plan, const GaitTable& gait, const sim::RunSettings& rs,
+            const ExecuteSettings& es, SimRobot& robot, ClosedLoopRun& out)
+      : sc_(sc),
+        es_(es),
+        rs_(rs),
+        body_(sc.robot.tensegrity),
+        repair_(sc, gait, rs.seed, es.avoid_unverified),
+        robot_(robot),
+        out_(out),
+        todo_(plan.segments) {
+    for (const GaitRoll& g : gait.rolls) commands_[{g.from, g.to}] = &g;
+    WorldSpec unknown = sc.world;
+    unknown.obstacles = es.unknown_obstacles;
+    unknown_world_ = std::make_unique<world::World>(unknown);
+    seen_.assign(es.unknown_obstacles.size(), false);
+    robot_.setListener([this](double t, const Nodes& n) { onMeasure(t, n); });
+    out_.executed = plan;
+    out_.executed.segments.clear();
+    out_.trace.closed_loop = true;
+    out_.trace.run = rs.run;
+    out_.trace.seed = rs.seed;
+    out_.trace.parameters = rs.parameters;
+  }
+
+  void run() {
+    try {
+      if (todo_.empty() || todo_.front().mode() != Mode::kRoll ||
+          todo_.front().roll().steps.empty())
+        throw InputError("the plan does not start with a roll segment's start pose");
+      robot_.place(poseOf(todo_.front().roll().steps.front(), todo_.front().roll().on));
+      robot_.settle(3.0);
+      for (si_ = 0; si_ < todo_.size() && !stop_; ++si_) {
+        if (todo_[si_].mode() == Mode::kRoll)
+          rollLeg();
+        else
+          flyLeg();
+      }
+    } catch (const sim::Unstable& e) {
+      halt(Verdict::kUnstable, e.what());
+    }
+    RunTrace& t = out_.trace;
+    const MeasuredPose end = measure();
+    t.end_error_m = sc_.goal.on == kAir
+                        ? (end.center - sc_.goal.position).norm()
+                        : (end.center.head<2>() - sc_.goal.position.head<2>()).norm();
+    if (stop_) {
+      t.verdict = stop_->verdict;
+      t.reason = stop_->reason;
+    } else if (t.end_error_m > sc_.goal.tolerance) {
+      t.verdict = Verdict::kOffTolerance;
+      t.reason = "ended farther than the goal's tolerance from the goal";
+    }
+    t.sim_s = robot_.time() + out_.planning_s;
+    t.steps = robot_.steps();
+  }
+
+ private:
+  const Scenario& sc_;
+  const ExecuteSettings& es_;
+  const sim::RunSettings& rs_;
+  Tensegrity body_;
+  detail::Repairer repair_;
+  std::unique_ptr<world::World> unknown_world_;
+  mutable std::unique_ptr<sim::BodyObserver> obs_;
+  mutable const world::World* obs_world_ = nullptr;
+  SimRobot& robot_;
+  ClosedLoopRun& out_;
+  std::vector<Segment> todo_;
+  std::size_t si_ = 0;
+  std::map<RollKey, const GaitRoll*> commands_;
+  std::map<RollKey, int> failures_;
+  std::vector<bool> seen_;
+  bool newly_seen_ = false;
+  long measures_ = 0;
+  double flown_s_ = 0.0;
+  std::optional<Stop> stop_;
+
+  // Measures on the executive's own world (rebuilt when it learnt an obstacle).
+  const sim::BodyObserver& observer() const {
+    if (obs_world_ != &repair_.world()) {
+      obs_world_ = &repair_.world();
+      obs_ = std::make_unique<sim::BodyObserver>(body_, *obs_world_, rs_.physics.rod_radius_m,
+                                                 sim::kFaceEpsilon * body_.rodLength());
+    }
+    return *obs_;
+  }
+
+  MeasuredPose measure() const { return observer().measure(robot_.nodes(), robot_.time()); }
+
+  // Every measurement: the viewer's path, and the sensing of obstacles the robot did not know.
+  void onMeasure(double t, const Nodes& nodes) {
+    if (measures_++ % 10 == 0 && static_cast<int>(out_.trace.path.size()) < rs_.max_path_samples)
+      out_.trace.path.push_back(observer().measure(nodes, t));
+    if (seen_.empty()) return;
+    for (const Vec3& n : nodes) {
+      int k = -1;
+      const double d = unknown_world_->signedDistance(n, kAir, &k);
+      if (k >= 0 && d <= es_.sensing_range_m && !seen_[static_cast<std::size_t>(k)]) {
+        seen_[static_cast<std::size_t>(k)] = true;
+        repair_.addObstacle(es_.unknown_obstacles[static_cast<std::size_t>(k)]);
+        newly_seen_ = true;
+      }
+    }
+  }
+
+  void halt(Verdict v, const std::string& why) {
+    if (!stop_) stop_ = Stop{v, why};
+  }
+
+  bool onPlan(const MeasuredPose& m, const RollStep& planned, SurfaceId on,
+              std::string* why) const {
+    if (!m.face_known) {
+      *why = "no face down";
+      return false;
+    }
+    if (sortedFace(m.face) != sortedFace(planned.face)) {
+      *why = "face " + faceText(m.face) + " down, planned " + faceText(planned.face);
+      return false;
+    }
+    const double e = (m.center.head<2>() - planned.center.head<2>()).norm();
+    if (e > es_.tolerance.center_m) {
+      *why = "centre " + std::to_string(e) + " m from the plan";
+      return false;
+    }
+    const double yaw = body_.yawOf(poseOf(planned, on)) * 180.0 / M_PI;
+    if (sim::angleDiffDeg(yaw, m.yaw_deg) > es_.tolerance.yaw_deg) {
+      *why = "yaw " + std::to_string(sim::angleDiffDeg(yaw, m.yaw_deg)) + " deg from the plan";
+      return false;
+    }
+    return true;
+  }
+
+  // The measured pose snapped to the resting pose on the face that is down (docs/execute.md).
+  Pose snapped(const MeasuredPose& m, SurfaceId on, double surface_z) const {
+    return body_.restingPose(on, surface_z, sortedFace(m.face), m.center.head<2>(),
+                             m.yaw_deg * M_PI / 180.0);
+  }
+
+  RollStep stepOf(const Pose& p, double t, const std::string& primitive) const {
+    return RollStep{t, primitive, sortedFace(p.face), p.center, p.rotation};
+  }
+
+  ReplanRecord& record(const std::string& why, const std::string& scope) {
+    ReplanRecord r;
+    r.t = robot_.time() + out_.planning_s;
+    r.segment = static_cast<int>(out_.executed.segments.size());
+    r.why = why;
+    r.scope = scope;
+    out_.trace.replans.push_back(r);
+    return out_.trace.replans.back();
+  }
+
+  // Repairs after a miss: the leg, else the mission, else stop at rest with the reason.
+  // Returns false when the executive stops, or a mission replan replaced todo_ from si_ on.
+  bool repair(RollSegment& planned, const Pose& start, const std::string& why, bool* mission) {
+    *mission = false;
+    if (static_cast<int>(out_.trace.replans.size()) >= es_.max_replans) {
+      halt(Verdict::kTimeout,
+           "stopped at rest after " + std::to_string(es_.max_replans) + " replans (" + why + ")");
+      return false;
+    }
+    const bool last = si_ + 1 == todo_.size();
+    detail::LegRequest q;
+    q.on = planned.on;
+    q.start = start;
+    q.takeoff = si_ + 1 < todo_.size() && todo_[si_ + 1].mode() == Mode::kFly;
+    q.goal = last ? Vec2(sc_.goal.position.head<2>()) : Vec2(planned.steps.back().center.head<2>());
+    q.tolerance =
+        last ? sc_.goal.tolerance : std::max(es_.tolerance.center_m, 0.5 * sc_.goal.tolerance);
+    double c0 = cpuSeconds();
+    {
+      ReplanRecord& r = record(why, "leg");
+      const detail::Repair leg = repair_.leg(q, robot_.time());
+      r.planning_ms = 1e3 * (cpuSeconds() - c0);
+      out_.planning_s += cpuSeconds() - c0;
+      r.ok = leg.ok;
+      r.change = leg.ok
+                     ? std::to_string(planned.steps.size() - 1) + " planned rolls -> " + leg.change
+                     : leg.change;
+      if (leg.ok) {
+        planned.steps = leg.steps;
+        return true;
+      }
+    }
+    c0 = cpuSeconds();
+    ReplanRecord& r = record(why, "mission");
+    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
+    r.planning_ms = 1e3 * (cpuSeconds() - c0);
+    out_.planning_s += cpuSeconds() - c0;
+    r.ok = m.ok;
+    r.change = m.change;
+    if (m.ok) {
+      todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
+      todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
+      *mission = true;
+      return false;
+    }
+    record("no plan reaches the goal from here", "none");
+    std::string lost;
+    for (const RollKey& k : repair_.failed())
+      lost += " " + faceText(k.first) + "->" + faceText(k.second);
+    halt(Verdict::kWrongFace, "stopped at rest: no plan reaches the goal (" + why + ")" +
+                                  (lost.empty() ? "" : "; lost rolls:" + lost));
+    return false;
+  }
+
+  void appendExecuted(const RollSegment& done) {
+    auto& segs = out_.executed.segments;
+    if (!segs.empty() && segs.back().mode() == Mode::kRoll && segs.back().roll().on == done.on) {
+      auto& steps = segs.back().roll().steps;
+      steps.insert(steps.end(), done.steps.begin() + 1, done.steps.end());
+    } else {
+      segs.push_back(done);
+    }
+  }
+
+  // A rolling leg, roll by roll: measure after each, repair when off the plan.
+  void rollLeg() {
+    RollSegment planned = todo_[si_].roll();
+    const double surface_z =
+        body_.worldNodes(poseOf(planned.steps.front(), planned.on))[planned.steps.front().face[0]]
+            .z();
+    RollSegment done;
+    done.on = planned.on;
+    MeasuredPose m = measure();
+    if (!m.face_known) {  // still moving (after a landing): give it time
+      robot_.settle(2.0);
+      m = measure();
+    }
+    if (!m.face_known) return halt(Verdict::kWrongFace, "stopped: no face down to start from");
+    done.steps.push_back(stepOf(snapped(m, planned.on, surface_z), m.t, "start"));
+    std::string why;
+    bool mission = false;
+    if (!onPlan(m, planned.steps.front(), planned.on, &why) || newly_seen_) {
+      if (newly_seen_) why = "saw an obstacle it did not know";
+      newly_seen_ = false;
+      if (!repair(planned, snapped(m, planned.on, surface_z), "leg start: " + why, &mission)) {
+        appendExecuted(done);
+        if (mission) --si_;  // the loop's ++ brings it back to the new plan's first segment
+        return;
+      }
+    }
+    std::size_t k = 1;
+    while (k < planned.steps.size()) {
+      const FaceNodes from = planned.steps[k - 1].face, to = planned.steps[k].face;
+      const auto it = commands_.find({from, to});
+      if (it == commands_.end()) {
+        repair_.loseRoll({from, to});
+        why = "the gait table has no command for " + faceText(from) + "->" + faceText(to);
+      } else {
+        robot_.roll(*it->second);
+        m = measure();
+        RollRecord rec;
+        rec.segment = static_cast<int>(out_.executed.segments.size());
+        rec.step = static_cast<int>(done.steps.size());
+        rec.planned_center = planned.steps[k].center;
+        rec.planned_yaw_deg = body_.yawOf(poseOf(planned.steps[k], planned.on)) * 180.0 / M_PI;
+        rec.planned_face = to;
+        rec.measured = m;
+        out_.trace.rolls.push_back(rec);
+        if (!m.face_known) {
+          robot_.settle(2.0);
+          m = measure();
+        }
+        if (!m.face_known) {
+          appendExecuted(done);
+          return halt(Verdict::kWrongFace, "stopped: no face down after a roll");
+        }
+        const bool moved = sortedFace(m.face) != sortedFace(from);
+        if (moved) {
+          const Pose p = snapped(m, planned.on, surface_z);
+          out_.trace.rolled_m += (p.center - done.steps.back().center).head<2>().norm();
+          done.steps.push_back(stepOf(p, m.t, planned.steps[k].primitive));
+        }
+        // A command that keeps missing its face: a cable that no longer pulls or moves (a
+        // fault), or a roll this body cannot make here.
+        if (sortedFace(m.face) != sortedFace(to) &&
+            ++failures_[{from, to}] >= es_.max_failures_per_roll)
+          repair_.loseRoll({from, to});
+        if (onPlan(m, planned.steps[k], planned.on, &why) && !newly_seen_) {
+          ++k;
+          continue;
+        }
+        if (newly_seen_) why = "saw an obstacle it did not know";
+        newly_seen_ = false;
+      }
+      if (robot_.steps() > rs_.max_steps) {
+        appendExecuted(done);
+        return halt(Verdict::kTimeout, "the run's step cap");
+      }
+      const Pose start = snapped(m, planned.on, surface_z);
+      if (!repair(planned, start,
+                  "after roll " + std::to_string(out_.trace.rolls.size()) + ": " + why, &mission)) {
+        appendExecuted(done);
+        if (mission) --si_;
+        return;
+      }
+      k = 1;
+    }
+    appendExecuted(done);
+    const double err = (m.center.head<2>() - planned.steps.back().center.head<2>()).norm();
+    out_.trace.legs.push_back(
+        {static_cast<int>(out_.executed.segments.size()) - 1,
+         err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached, err, ""});
+  }
+
+  // A flight from the actual takeoff pose: its curve's start moved onto the measured centre, the
+  // offset fading out along the control points (the landing stays where it was planned).
+  void flyLeg() {
+    FlySegment f = todo_[si_].fly();
+    const MeasuredPose m = measure();
+    const Vec3 offset = m.center - f.control_points.front();
+    const std::size_t n = f.control_points.size();
+    if (offset.norm() > 1e-3 && n > 1) {
+      // The start's cluster of equal points (the curve starts at rest) moves whole, the landing's
+      // stays; between them the offset fades linearly.
+      const double a = f.degree, b = static_cast<double>(n) - 1.0 - f.degree;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = static_cast<double>(i);
+        const double w = b > a ? std::clamp((b - x) / (b - a), 0.0, 1.0) : (x <= a ? 1.0 : 0.0);
+        f.control_points[i] += w * offset;
+      }
+      for (FlySample& s : f.samples) {
+        s.p = sim::flightCurve(f, s.t, 0);
+        s.v = sim::flightCurve(f, s.t, 1);
+        s.a = sim::flightCurve(f, s.t, 2);
+      }
+      bool clear = true;
+      for (std::size_t i = 1; i < n; ++i)
+        clear = clear && repair_.world().segmentClear(f.control_points[i - 1], f.control_points[i],
+                                                      body_.boundingRadius());
+      if (offset.head<2>().norm() > es_.tolerance.center_m || !clear) {
+        ReplanRecord& r = record(
+            "takeoff " + std::to_string(offset.norm()) + " m from the flight's start", "flight");
+        r.ok = clear;
+        r.change = clear ? "curve start moved onto the measured takeoff centre"
+                         : "the moved curve is not clear";
+      }
+    }
+    f.t0 = m.t;
+    robot_.fly(f);
+    flown_s_ += sim::flightDuration(f);
+    const MeasuredPose landed = measure();
+    FlightRecord rec;
+    rec.segment = static_cast<int>(out_.executed.segments.size());
+    rec.max_tracking_error_m = robot_.lastFlightMaxError();
+    rec.rms_tracking_error_m = robot_.lastFlightRmsError();
+    rec.landing_face = landed.face;
+    rec.landed = landed;
+    out_.trace.flights.push_back(rec);
+    out_.executed.segments.push_back(f);
+    const double err = (landed.center.head<2>() - f.control_points.back().head<2>()).norm();
+    out_.trace.legs.push_back(
+        {rec.segment, err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached, err,
+         ""});
+  }
+};
+
+}  // namespace
+
+double defaultSensingRange(const Scenario& sc) {
+  const AerialLimits& a = sc.robot.aerial;
+  return a.max_vel * a.max_vel / (2.0 * a.max_acc) + a.clearance +
+         Tensegrity(sc.robot.tensegrity).boundingRadius();
+}
+
+ClosedLoopRun runClosedLoop(const Scenario& scenario, const Plan& plan, const GaitTable& gait,
+                            const sim::RunSettings& run, const ExecuteSettings& settings) {
+  WorldSpec world = scenario.world;
+  world.obstacles.insert(world.obstacles.end(), settings.unknown_obstacles.begin(),
+                         settings.unknown_obstacles.end());
+  SimRobot robot(scenario, world, run, settings.faults);
+  ClosedLoopRun out;
+  Executive(scenario, plan, gait, run, settings, robot, out).run();
+  out.executed.executed = true;
+  out.executed.cost = PlanCost{};
+  for (const Segment& g : out.executed.segments) {
+    if (g.mode() == Mode::kFly) {
+      ++out.executed.cost.flights;
+      continue;
+    }
+    const auto& st = g.roll().steps;
+    out.executed.cost.rolls += static_cast<int>(st.size()) - 1;
+    for (std::size_t k = 1; k < st.size(); ++k)
+      out.executed.cost.roll_length_m += (st[k].center - st[k - 1].center).head<2>().norm();
+  }
+  out.executed.cost.duration_s = out.trace.sim_s;
+  return out;
+}
+
+}  // namespace tensegrone::execute
