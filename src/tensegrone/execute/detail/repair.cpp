@@ -35,7 +35,7 @@ Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed
     : sc_(sc),
       body_(sc.robot.tensegrity),
       spec_(sc.world),
-      library_(PrimitiveLibrary::fromSpec(body_, sc.robot.tensegrity, sc.base_dir)),
+      library_(PrimitiveLibrary::fromSpec(body_, sc.robot.tensegrity)),
       rng_(sc.planner.seed ^ (seed * 0x9E3779B97F4A7C15ULL), 7) {
   for (const GaitRoll& g : gait.rolls) {
     commands_.insert({g.from, g.to});
