@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace tensegrone::io {
+namespace tensegrone::io::detail {
 namespace {
 
 TEST(JsonTree, ValuesCarryTheirMarks) {
@@ -66,4 +66,4 @@ TEST(JsonTree, DuplicateKeysAtAnyDepthAndDeepNestingAreFaults) {
 }
 
 }  // namespace
-}  // namespace tensegrone::io
+}  // namespace tensegrone::io::detail

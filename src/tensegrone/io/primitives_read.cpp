@@ -12,6 +12,10 @@
 namespace tensegrone::io {
 namespace {
 
+using detail::JNode;
+using detail::kMaxJsonDepth;
+using detail::parseJsonTree;
+
 using Kind = JNode::Kind;
 
 /// "DLD" and the like: D (closed) and L (open) faces, at least two, no DD (docs/primitives.md).

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-namespace tensegrone::io {
+namespace tensegrone::io::detail {
 
 const JNode* JNode::find(const std::string& key) const {
   for (const auto& [k, v] : members)
@@ -182,4 +182,4 @@ JNode parseJsonTree(const std::string& text, const std::string& file, std::vecto
   return std::move(builder.root);
 }
 
-}  // namespace tensegrone::io
+}  // namespace tensegrone::io::detail

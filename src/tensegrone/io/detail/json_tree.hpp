@@ -9,7 +9,8 @@
 
 #include "tensegrone/core/error.hpp"
 
-namespace tensegrone::io {
+// In io::detail: io/json_tree.hpp is the gait and trace files' tree (another layout).
+namespace tensegrone::io::detail {
 
 struct JNode {
   enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject };
@@ -32,4 +33,4 @@ inline constexpr int kMaxJsonDepth = 32;
 /// kMaxJsonDepth, appends one fault naming `file` and returns a kNull root.
 JNode parseJsonTree(const std::string& text, const std::string& file, std::vector<Fault>& faults);
 
-}  // namespace tensegrone::io
+}  // namespace tensegrone::io::detail
