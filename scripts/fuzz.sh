@@ -28,4 +28,4 @@ run fuzz_scenario_reader "$quarter" tests/data/good tests/data/bad tests/data/fu
 run fuzz_primitives_reader "$quarter" tests/data/primitives tests/data/fuzz
 run fuzz_plan_reader "$quarter" tests/data/viz tests/data/plans tests/data/fuzz
 run fuzz_sim_readers "$(( budget - 3 * quarter ))" tests/data/sim tests/data/fuzz
-echo "fuzz: 3 passed, 0 failed"
+echo "fuzz: 4 passed, 0 failed"

@@ -7,7 +7,6 @@
 namespace tensegrone::io {
 namespace {
 
-constexpr double kInf = 1e300;
 
 #define TENSEGRONE_FIELD(member) [](PhysicsSpec& p, int) { return &p.member; }
 
