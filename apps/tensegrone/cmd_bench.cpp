@@ -13,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench_campaign.hpp"
 #include "command.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/generate/generate.hpp"
@@ -28,6 +29,8 @@ struct BenchArgs {
   std::string suite, seeds = "1-100", out_dir = "bench-results";
   double time_limit = 1.0;
   int improve = PlannerSettings().improve_attempts;
+  std::string shard;  ///< "I/N" (docs/campaigns.md); empty: the whole range
+  int jobs = 1;
 };
 
 struct Row {
@@ -178,20 +181,80 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
   return s.str();
 }
 
+/// Rows read back from the CSV, so that one run and a merge of shards summarise the same numbers.
+std::vector<Row> rowsOf(const std::vector<campaign::CsvRecord>& records) {
+  std::vector<Row> rows;
+  for (const campaign::CsvRecord& c : records) {
+    const auto num = [&](const char* col) { return std::atof(c.at(col).c_str()); };
+    Row r;
+    r.seed = std::atoi(c.at("seed").c_str());
+    r.solved = c.at("solved") == "1";
+    r.valid = c.at("valid") == "1";
+    r.t.world = num("world_ms");
+    r.t.roadmap = num("roadmap_ms");
+    r.t.rolling = num("rolling_ms");
+    r.t.aerial = num("aerial_ms");
+    r.t.total = num("total_ms");
+    r.wall_ms = num("wall_ms");
+    r.energy = num("energy");
+    r.lower_bound = num("energy_lower_bound");
+    r.rolls = std::atoi(c.at("rolls").c_str());
+    r.flights = std::atoi(c.at("flights").c_str());
+    r.cpu_ms = num("cpu_ms");
+    r.reason = c.at("reason");
+    rows.push_back(r);
+  }
+  return rows;
+}
+
 int runBench(const BenchArgs& args) {
   const auto [first, last] = parseSeeds(args.seeds);
   if (first > last || first < 0) throw InputError("--seeds: empty range '" + args.seeds + "'");
+  if (args.jobs < 1) throw InputError("--jobs: expected at least 1 thread");
   (void)generate::generateScenario(args.suite,
                                    static_cast<std::uint64_t>(first));  // fails early on a bad name
-  std::vector<Row> rows;
-  for (int seed = first; seed <= last; ++seed) {
-    rows.push_back(runOne(args.suite, seed, args.time_limit, args.improve));
-    progress(seed - first + 1, last - first + 1);
-  }
+  const campaign::Shard shard =
+      args.shard.empty() ? campaign::Shard{} : campaign::parseShard(args.shard);
+  const std::vector<int> seeds = campaign::seedsOf(first, last, shard);
+  std::vector<Row> rows(seeds.size());
+  campaign::forEachParallel(
+      seeds.size(), args.jobs,
+      [&](std::size_t i) { rows[i] = runOne(args.suite, seeds[i], args.time_limit, args.improve); },
+      [&](std::size_t done) { progress(static_cast<int>(done), static_cast<int>(seeds.size())); });
   std::filesystem::create_directories(args.out_dir);
-  const std::string md = markdownOf(args.suite, rows, args.time_limit, peakRssMiB());
-  io::writeFileAtomically(args.out_dir + "/" + args.suite + ".csv", csvOf(rows));
-  io::writeFileAtomically(args.out_dir + "/" + args.suite + ".md", md);
+  const std::string csv = csvOf(rows);
+  const std::string md =
+      markdownOf(args.suite, rowsOf(campaign::parseCsv(csv, args.suite + ".csv")), args.time_limit,
+                 peakRssMiB());
+  if (args.shard.empty()) {
+    io::writeFileAtomically(args.out_dir + "/" + args.suite + ".csv", csv);
+    io::writeFileAtomically(args.out_dir + "/" + args.suite + ".md", md);
+  } else {
+    std::ostringstream settings;
+    settings << "time_limit=" << args.time_limit << ",improve=" << args.improve;
+    const campaign::ShardHeader h{args.suite,
+                                  std::to_string(first) + "-" + std::to_string(last),
+                                  campaign::buildId(),
+                                  settings.str(),
+                                  shard,
+                                  peakRssMiB()};
+    io::writeFileAtomically(args.out_dir + "/" + campaign::shardFileName(args.suite, shard),
+                            campaign::headerLine(h) + csv);
+  }
+  std::cout << md;
+  return kExitOk;
+}
+
+/// tensegrone bench merge FILES... -o OUT: OUT/SUITE.csv and OUT/SUITE.md as one run writes them.
+int runMerge(const std::vector<std::string>& files, const std::string& out_dir) {
+  const campaign::Merged m = campaign::mergeShards(files);
+  const double time_limit =
+      std::atof(campaign::settingValue(m.header.settings, "time_limit").c_str());
+  const std::string md =
+      markdownOf(m.header.suite, rowsOf(m.rows), time_limit, m.header.peak_rss_mib);
+  std::filesystem::create_directories(out_dir);
+  io::writeFileAtomically(out_dir + "/" + m.header.suite + ".csv", campaign::csvText(m));
+  io::writeFileAtomically(out_dir + "/" + m.header.suite + ".md", md);
   std::cout << md;
   return kExitOk;
 }
@@ -201,8 +264,7 @@ const bool registered = registerCommand(
      [](CLI::App& sub) {
        auto args = std::make_shared<BenchArgs>();
        sub.add_option("suite", args->suite,
-                      "forest | city | wall | plateau | scale-10 | scale-100 | scale-1000")
-           ->required();
+                      "forest | city | wall | plateau | scale-10 | scale-100 | scale-1000");
        sub.add_option("--seeds", args->seeds, "Seed range A-B (default 1-100)");
        sub.add_option("--time-limit", args->time_limit, "Seconds per plan (default 1)")
            ->check(CLI::PositiveNumber);
@@ -210,7 +272,22 @@ const bool registered = registerCommand(
        sub.add_option("--improve", args->improve,
                       "Anytime: further guide paths tried after the first plan (default 3)")
            ->check(CLI::NonNegativeNumber);
-       return [args]() { return runBench(*args); };
+       sub.add_option("--shard", args->shard,
+                      "Plan only shard I of N: the seeds with seed mod N = I-1");
+       sub.add_option("-j,--jobs", args->jobs, "Threads planning seeds at once (default 1)")
+           ->check(CLI::PositiveNumber);
+       auto files = std::make_shared<std::vector<std::string>>();
+       auto merge_out = std::make_shared<std::string>("bench-results");
+       CLI::App* merge =
+           sub.add_subcommand("merge", "Combine bench --shard files into SUITE.csv and SUITE.md");
+       merge->add_option("files", *files, "Shard files SUITE.shard-I-of-N.csv")->required();
+       merge->add_option("-o,--out-dir", *merge_out, "Folder for SUITE.csv and SUITE.md");
+       return [args, files, merge_out, merge]() {
+         if (merge->parsed()) return runMerge(*files, *merge_out);
+         if (args->suite.empty())
+           throw InputError("bench: SUITE is required (or bench merge FILES...)");
+         return runBench(*args);
+       };
      }});
 
 }  // namespace
