@@ -15,6 +15,7 @@
 
 #include "bench_campaign.hpp"
 #include "command.hpp"
+#include "heap_meter.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/generate/generate.hpp"
 #include "tensegrone/io/files.hpp"
@@ -38,7 +39,7 @@ struct Row {
   bool solved = false, valid = false;
   std::string reason;
   PlanTiming t;
-  double wall_ms = 0.0, cpu_ms = 0.0, energy = 0.0, lower_bound = 0.0;
+  double wall_ms = 0.0, cpu_ms = 0.0, energy = 0.0, lower_bound = 0.0, heap_mib = 0.0;
   int rolls = 0, flights = 0;
 };
 
@@ -97,6 +98,7 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
   row.lower_bound = energyLowerBound(sc);
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = threadCpuMs();
+  heap_meter::restart();  // this plan's own peak, whatever other threads hold
   const Termination limit = Termination::afterSeconds(time_limit);  // the world build counts too
   planner::JointPlanner jp(sc);
   const planner::PlanOutcome out = jp.plan(limit);
@@ -114,6 +116,7 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
     row.rolls = out.plan.cost.rolls;
     row.flights = out.plan.cost.flights;
   }
+  row.heap_mib = heap_meter::peakMiB();
   return row;
 }
 
@@ -130,12 +133,12 @@ std::string csvOf(const std::vector<Row>& rows) {
   s.precision(6);
   s << "seed,solved,valid,world_ms,roadmap_ms,rolling_ms,aerial_ms,total_ms,wall_ms,energy,energy_"
        "lower_bound,"
-       "rolls,flights,cpu_ms,reason\n";
+       "rolls,flights,cpu_ms,peak_heap_mib,reason\n";
   for (const Row& r : rows) {
     s << r.seed << ',' << r.solved << ',' << r.valid << ',' << r.t.world << ',' << r.t.roadmap
       << ',' << r.t.rolling << ',' << r.t.aerial << ',' << r.t.total << ',' << r.wall_ms << ','
       << r.energy << ',' << r.lower_bound << ',' << r.rolls << ',' << r.flights << ',' << r.cpu_ms
-      << ",\"" << r.reason << "\"\n";
+      << ',' << r.heap_mib << ",\"" << r.reason << "\"\n";
   }
   return s.str();
 }
@@ -144,7 +147,9 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
                        double rss) {
   std::vector<double> world, roadmap, rolling, aerial, total, cpu, ratio, over;
   int ok = 0;
+  double heap = 0.0;
   for (const Row& r : rows) {
+    heap = std::max(heap, r.heap_mib);
     over.push_back(std::max(0.0, r.wall_ms - 1000.0 * time_limit));
     if (!r.valid) continue;
     ++ok;
@@ -164,15 +169,16 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
       "roadmap | rolling | "
       "aerial "
       "(medians, ms) | energy / lower bound (median) | wall past the limit, max ms | peak RSS MiB "
-      "|\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "| peak heap per plan, max MiB |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
       "| %s | %zu | %.1f %% | %.2f / %.2f | %.2f / %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %.1f "
       "| "
-      "%.0f |\n",
+      "%.0f | %.1f |\n",
       suite.c_str(), rows.size(), rows.empty() ? 0.0 : 100.0 * ok / rows.size(),
       quantile(total, 0.5), quantile(total, 0.95), quantile(cpu, 0.5), quantile(cpu, 0.95),
       quantile(world, 0.5), quantile(roadmap, 0.5), quantile(rolling, 0.5), quantile(aerial, 0.5),
-      quantile(ratio, 0.5), over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss);
+      quantile(ratio, 0.5), over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss,
+      heap);
   s << buf;
   for (const Row& r : rows) {
     if (!r.valid) s << "\n- seed " << r.seed << ": " << (r.reason.empty() ? "failed" : r.reason);
@@ -201,6 +207,7 @@ std::vector<Row> rowsOf(const std::vector<campaign::CsvRecord>& records) {
     r.rolls = std::atoi(c.at("rolls").c_str());
     r.flights = std::atoi(c.at("flights").c_str());
     r.cpu_ms = num("cpu_ms");
+    r.heap_mib = num("peak_heap_mib");
     r.reason = c.at("reason");
     rows.push_back(r);
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -127,6 +128,23 @@ TEST_F(Campaign, ThreadsDoNotChangeTheRows) {
   ASSERT_EQ(a.code, 0) << a.output;
   ASSERT_EQ(b.code, 0) << b.output;
   EXPECT_EQ(stableRows(slurp(dir / "j3/plateau.csv")), stableRows(slurp(dir / "j1/plateau.csv")));
+  // Each plan's heap peak is its own: three plans at once do not add up in any row.
+  const auto heapOf = [&](const std::string& file) {
+    const std::vector<std::string> lines = split(slurp(dir / file), '\n');
+    const std::vector<std::string> columns = split(lines.at(0), ',');
+    const auto col = std::find(columns.begin(), columns.end(), "peak_heap_mib") - columns.begin();
+    std::vector<double> mib;
+    for (std::size_t i = 1; i < lines.size(); ++i)
+      mib.push_back(std::stod(split(lines[i], ',').at(col)));
+    return mib;
+  };
+  const std::vector<double> one = heapOf("j1/plateau.csv"), three = heapOf("j3/plateau.csv");
+  ASSERT_EQ(one.size(), 5u);
+  ASSERT_EQ(three.size(), 5u);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_GT(one[i], 0.01) << "seed " << i + 1;
+    EXPECT_NEAR(three[i], one[i], 0.05 * one[i]) << "seed " << i + 1;
+  }
 }
 
 TEST_F(Campaign, MissingRepeatedOrMixedShardsAreBadInput) {
