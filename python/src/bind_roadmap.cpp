@@ -1,6 +1,7 @@
 // The roadmap (guards, bridges, edges, guide paths as arrays) and tensegrone.roadmap(), which
 // builds it as `tensegrone roadmap` does.
 #include "common.hpp"
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/roadmap_json.hpp"
 #include "tensegrone/planner/legs.hpp"
 #include "tensegrone/roadmap/query.hpp"
@@ -106,7 +107,8 @@ void bindRoadmap(py::module_& m) {
       .def_readonly("guide_paths", &Roadmap::guide_paths, "every graph's paths, cheapest first")
       .def_readonly("samples", &Roadmap::samples)
       .def_readonly("build_ms", &Roadmap::build_ms)
-      .def_readonly("stopped_by", &Roadmap::stopped_by)
+      .def_property_readonly("stopped_by",
+                             [](const Roadmap& r) { return std::string(io::toText(r.stopped_by)); })
       .def(
           "to_json",
           [](const Roadmap& r, const std::string& name, std::uint64_t seed) {
