@@ -41,7 +41,7 @@ LegField makeField(const world::World& world, const Aabb& box, const LegFrame& f
   if (settings.collision != CollisionMethod::kEsdf) return out;
   if (out.grid.size() <= kMaxEsdfVoxels) {
     out.esdf = std::make_unique<world::Esdf>(world, box, settings.resolution, stop);
-    out.grid = VoxelGrid{out.esdf->origin(), out.esdf->resolution(), out.esdf->dims()};
+    out.grid = out.esdf->grid();
   } else {
     // Exact up to every margin the back end asks for (d_min grows by 2 resolutions in retries).
     const double cap = f.R + settings.d_min + 4.0 * settings.resolution;

@@ -3,11 +3,9 @@
 // the inflated radius, the bounds, the resting ends and the tops of the vertical climb and descent.
 #include "tensegrone/aerial/aerial_planner.hpp"
 #include "tensegrone/core/math.hpp"
+#include "tensegrone/core/plan_format.hpp"
 
 namespace tensegrone::aerial {
-
-/// docs/plan.md: the take-off climb and landing descent stay this close to the resting centre.
-constexpr double kCorridorXY = 0.01;
 
 struct LegFrame {
   double r = 0.0;       ///< bounding radius
