@@ -207,6 +207,54 @@ SimBody::SimBody(const WorldSpec& world, const Tensegrity& body, const PhysicsSp
 
 SimBody::~SimBody() = default;
 
+struct SimBody::State {
+  mjData* d = nullptr;
+  RestLengths current{}, target{};
+  std::deque<std::pair<double, RestLengths>> pending;
+  long steps = 0;
+  Vec3 drone_force = Vec3::Zero(), drone_torque = Vec3::Zero(), gust = Vec3::Zero();
+  std::array<bool, kCables> broken{}, stuck{};
+  std::vector<mjtNum> eq_data;
+  std::vector<mjtByte> eq_active;
+  ~State() {
+    if (d) mj_deleteData(d);
+  }
+};
+
+std::shared_ptr<const SimBody::State> SimBody::save() const {
+  const Impl& s = *impl_;
+  auto st = std::make_shared<State>();
+  st->d = mj_copyData(nullptr, s.m, s.d);
+  st->current = s.current;
+  st->target = s.target;
+  st->pending = s.pending;
+  st->steps = s.steps;
+  st->drone_force = s.drone_force;
+  st->drone_torque = s.drone_torque;
+  st->gust = s.gust;
+  st->broken = s.broken;
+  st->stuck = s.stuck;
+  st->eq_data.assign(s.m->eq_data, s.m->eq_data + mjNEQDATA * s.m->neq);
+  st->eq_active.assign(s.m->eq_active, s.m->eq_active + s.m->neq);
+  return st;
+}
+
+void SimBody::restore(const State& st) {
+  Impl& s = *impl_;
+  mj_copyData(s.d, s.m, st.d);
+  s.current = st.current;
+  s.target = st.target;
+  s.pending = st.pending;
+  s.steps = st.steps;
+  s.drone_force = st.drone_force;
+  s.drone_torque = st.drone_torque;
+  s.gust = st.gust;
+  s.broken = st.broken;
+  s.stuck = st.stuck;
+  std::copy(st.eq_data.begin(), st.eq_data.end(), s.m->eq_data);
+  std::copy(st.eq_active.begin(), st.eq_active.end(), s.m->eq_active);
+}
+
 void SimBody::place(const Pose& pose) {
   Impl& s = *impl_;
   mj_resetData(s.m, s.d);

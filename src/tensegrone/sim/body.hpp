@@ -48,6 +48,12 @@ class SimBody {
   /// One time step (cables, octocopter, contacts). @throws Unstable.
   void step();
 
+  /// The whole simulated state (MuJoCo's data, rest lengths, pending commands, faults), to run
+  /// several commands from one settled state: restoring it continues bit for bit as it would have.
+  struct State;
+  std::shared_ptr<const State> save() const;
+  void restore(const State& state);
+
   Nodes nodes() const;
   double time() const;
   long steps() const;

@@ -4,6 +4,8 @@
 // symmetries map it to; the rest of the candidates come in a seeded order.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include "tensegrone/core/random.hpp"
@@ -34,12 +36,51 @@ struct Candidate {
   std::vector<double> fractions;  // rest-length change per cable, a fraction of the cable length
 };
 
+std::vector<int> cableNeighbours(int n) {
+  std::vector<int> out;
+  for (const Edge& c : Tensegrity::cables())
+    if (c[0] == n || c[1] == n) out.push_back(c[0] == n ? c[1] : c[0]);
+  return out;
+}
+
+bool contains(const std::vector<int>& v, int x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+// A roll across a virtual edge (a, b) from (a, b, p) to (a, b, q): p and q end one rod, and the
+// centre must pass over the edge, 0.47 h away horizontally: no cable of the two faces moves it so
+// far. The rod "above p" (p's two cable neighbours off the edge, X) can: its six other cables to
+// the edge and to X's common neighbour r contracted, its two cables to p let out (slack), so X
+// swings over the edge and takes the centre with it (docs/sim.md, Gait search).
+Candidate swingOverVirtualEdge(const FaceNodes& from, const Edge& edge, double contract) {
+  int p = -1;
+  for (int n : from)
+    if (n != edge[0] && n != edge[1]) p = n;
+  std::vector<int> x;
+  for (int n : cableNeighbours(p))
+    if (n != edge[0] && n != edge[1]) x.push_back(n);
+  int r = -1;
+  for (int n : cableNeighbours(x[0]))
+    if (n != p && contains(cableNeighbours(x[1]), n)) r = n;
+  Candidate c;
+  for (int xn : x)
+    for (int y : cableNeighbours(xn)) {
+      const bool out = y == p, in = y == edge[0] || y == edge[1] || y == r;
+      if (!out && !in) continue;
+      c.cables.push_back(cableIndex(xn, y));
+      c.fractions.push_back(out ? 0.2 : -contract);
+    }
+  return c;
+}
+
 // The two faces' own cables first (contracting an edge of the face that is down tips the body over
 // the next edge of that face: docs/sim.md, Gait search), then the cables at the landing face's free
-// node, then at the edge's nodes, then the rest; in a seeded order within each group. Singles at
-// 45 % of the two faces' cables; then, onto an open face, pairs: one of those contracted by 45 %
-// with a cable at the landing face's free node (not on that face) let out by 20 %, which keeps the
-// body from rolling on past the open face; then the remaining singles at 45 %, 30 % and 60 %.
+// node, then at the edge's nodes, then the rest; in a seeded order within each group. Across a
+// virtual edge the rod swing above comes first. Singles at 45 % of the two faces' cables; then,
+// onto an open face, pairs: one of those contracted by 45 % with a cable at the landing face's
+// free node (not on that face) let out by 20 %, which keeps the body from rolling on past the open
+// face; then triples with two of those let out (where the octocopter's mass tips the body on past
+// one let out); then the remaining singles at 45 %, 30 % and 60 %.
 std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng& rng) {
   const FaceNodes from = body.faces()[roll.from], to = body.faces()[roll.to];
   const int q = third(to, roll.edge);
@@ -65,11 +106,18 @@ std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng&
   for (auto& g : groups) rng.shuffle(g);
   rng.shuffle(at_q);
   std::vector<Candidate> out;
+  if (roll.kind == RollKind::kOpenToOpen)
+    for (double f : {0.6, 0.5, 0.7}) out.push_back(swingOverVirtualEdge(from, roll.edge, f));
   for (int c : groups[0]) out.push_back({{c}, {-0.45}});
-  if (!body.isClosed(roll.to))  // a closed face holds the body by itself
+  if (!body.isClosed(roll.to)) {  // a closed face holds the body by itself
     for (double f : {0.45, 0.55})
       for (int c : groups[0])
         for (int d : at_q) out.push_back({{c, d}, {-f, 0.2}});
+    for (int c : groups[0])
+      for (std::size_t i = 0; i < at_q.size(); ++i)
+        for (std::size_t j = i + 1; j < at_q.size(); ++j)
+          out.push_back({{c, at_q[i], at_q[j]}, {-0.45, 0.2, 0.2}});
+  }
   for (double f : {0.45, 0.3, 0.6})
     for (std::size_t g = 0; g < groups.size(); ++g)
       if (g > 0 || f != 0.45)
@@ -89,6 +137,8 @@ struct GaitSearch::Impl {
   BodyObserver obs;
   std::vector<Symmetry> symmetries;
   Rng rng;
+  // The body settled on each face once (null: it did not settle); every candidate starts there.
+  std::map<FaceNodes, std::shared_ptr<const SimBody::State>> settled;
 
   Impl(const Tensegrity& b, const PhysicsSpec& p, std::uint64_t seed, const GaitSearchSettings& s)
       : body(b),
@@ -113,14 +163,41 @@ GaitSearch::GaitSearch(const Tensegrity& body, const PhysicsSpec& physics, std::
     : impl_(std::make_unique<Impl>(body, physics, seed, settings)) {}
 GaitSearch::~GaitSearch() = default;
 
+namespace {
+
+// Ends a candidate early: a third face came down before the planned one (the body tipped the
+// wrong way; it never comes back by itself).
+struct WrongWay {};
+struct EarlyStop : Watch {
+  FaceNodes from, to;
+  bool landed = false;
+  void onMeasure(const MeasuredPose& m, const Nodes&) override {
+    if (!m.face_known) return;
+    if (m.face == to) landed = true;
+    if (!landed && m.face != from && m.face != to) throw WrongWay{};
+  }
+};
+
+}  // namespace
+
 bool GaitSearch::verify(const GaitRoll& cmd) {
   Impl& s = *impl_;
-  s.sim.place(s.body.restingPose(kGround, 0.0, cmd.from, Vec2::Zero(), 0.0));
   try {
-    if (!settle(s.sim, s.obs, s.physics, 3.0)) return false;
-    const RollResult r = executeRoll(s.sim, s.obs, s.physics, cmd);
-    return r.landed && r.settled && r.end.face_known && r.end.face == cmd.to;
+    auto [at, fresh] = s.settled.try_emplace(canonicalFace(cmd.from));
+    if (fresh) {
+      s.sim.place(s.body.restingPose(kGround, 0.0, cmd.from, Vec2::Zero(), 0.0));
+      if (settle(s.sim, s.obs, s.physics, 3.0)) at->second = s.sim.save();
+    }
+    if (!at->second) return false;
+    s.sim.restore(*at->second);
+    EarlyStop stop;
+    stop.from = canonicalFace(cmd.from);
+    stop.to = canonicalFace(cmd.to);
+    const RollResult r = executeRoll(s.sim, s.obs, s.physics, cmd, &stop);
+    return r.landed && r.settled && r.end.face_known && r.end.face == stop.to;
   } catch (const Unstable&) {
+    return false;
+  } catch (const WrongWay&) {
     return false;
   }
 }

@@ -1,0 +1,77 @@
+// The hard rolls: across a virtual edge (Λ→Λ), and onto an open face at the octocopter's rod pair;
+// and the saved state the search starts every candidate from.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "tensegrone/sim/gait.hpp"
+#include "tensegrone/sim/observer.hpp"
+#include "tensegrone/sim/roll.hpp"
+
+namespace tensegrone::sim {
+namespace {
+
+GaitRoll command(FaceNodes from, FaceNodes to, std::vector<int> cables, std::vector<double> f,
+                 const Tensegrity& body) {
+  GaitRoll g;
+  g.from = from;
+  g.to = to;
+  g.cables = std::move(cables);
+  for (double x : f) g.rest_change_m.push_back(x * body.cableLength());
+  g.timeout_s = 6.0;
+  return g;
+}
+
+// (0, 7, 8) -> (0, 7, 9) over the virtual edge 0-7: the landing face's own cables (0-9, 7-9)
+// contracted together only pull node 9 toward the edge; the rod above node 8 (4-5) swung over the
+// edge — 0-4, 5-7, 2-4, 2-5 contracted by 60 %, 4-8, 5-8 let out — carries the centre across.
+TEST(GaitRolls, OpenToOpenRollSwingsTheRodAboveOverTheVirtualEdge) {
+  const Tensegrity body(0.8, 45.0);
+  GaitSearch search(body, physicsDefaults(0.8), 7, {});
+  EXPECT_FALSE(search.verify(command({0, 7, 8}, {0, 7, 9}, {8, 17}, {-0.45, -0.45}, body)));
+  EXPECT_TRUE(search.verify(command({0, 7, 8}, {0, 7, 9}, {13, 22, 18, 11, 1, 23},
+                                    {-0.6, -0.6, -0.6, -0.6, 0.2, 0.2}, body)));
+}
+
+// (0, 9, 10) -> (0, 4, 10): node 4 carries the octocopter's rod end, and with one cable at node 4
+// let out the body rolls on over 0-4 to (0, 4, 8); with two (1-4 and 2-4) it stays.
+TEST(GaitRolls, ClosedToOpenRollAtTheOctocopterRodLetsTwoCablesOut) {
+  const Tensegrity body(0.8, 45.0);
+  GaitSearch search(body, physicsDefaults(0.8), 7, {});
+  EXPECT_FALSE(search.verify(command({0, 9, 10}, {0, 4, 10}, {8, 0}, {-0.45, 0.2}, body)));
+  EXPECT_TRUE(search.verify(command({0, 9, 10}, {0, 4, 10}, {8, 0, 18}, {-0.45, 0.2, 0.2}, body)));
+}
+
+// Restoring a saved state continues exactly as the run it was saved from.
+TEST(GaitRolls, RestoredStateRepeatsTheRunBitForBit) {
+  const double L = 0.8;
+  const Tensegrity body(L, 45.0);
+  const PhysicsSpec p = physicsDefaults(L);
+  WorldSpec flat;
+  flat.bounds = Aabb{Vec3(-5, -5, 0), Vec3(5, 5, 5)};
+  SimBody sim(flat, body, p);
+  sim.place(body.restingPose(kGround, 0.0, {0, 4, 8}, Vec2::Zero(), 0.0));
+  for (int i = 0; i < 100; ++i) sim.step();
+  RestLengths r = sim.nominalRestLengths();
+  r[13] -= 0.1;
+  sim.commandRestLengths(r);  // pending and moving rest lengths are part of the state
+  const auto saved = sim.save();
+  const Nodes before = sim.nodes();
+  const auto run = [&] {
+    for (int i = 0; i < 300; ++i) sim.step();
+    return sim.nodes();
+  };
+  const Nodes first = run();
+  const double t = sim.time();
+  sim.restore(*saved);
+  const Nodes again = run();
+  EXPECT_EQ(sim.time(), t);
+  for (int n = 0; n < Tensegrity::kNodes; ++n) EXPECT_EQ(first[n], again[n]) << "node " << n;
+  double moved = 0.0;
+  for (int n = 0; n < Tensegrity::kNodes; ++n)
+    moved = std::max(moved, (first[n] - before[n]).norm());
+  EXPECT_GT(moved, 1e-4);  // the cable's contraction moved the body: the runs compared are not rest
+}
+
+}  // namespace
+}  // namespace tensegrone::sim
