@@ -143,6 +143,23 @@ TEST_F(SimulateCli, SameSeedSameBytesAndAnyRunAlone) {
   EXPECT_EQ(n.runs[0].verdict, Verdict::kReached) << n.runs[0].reason;
 }
 
+// The progress bar is drawn on a terminal only: under a pseudo-terminal (util-linux `script`)
+// stderr shows it, run count and all; through a pipe nothing of it appears.
+TEST_F(SimulateCli, ProgressBarOnATerminalOnly) {
+  if (testing::runCommand("script --version").code != 0) GTEST_SKIP() << "no script(1)";
+  const std::string cmd = std::string(TENSEGRONE_CLI) + " " + simulate("--runs 2", out("bar.json"));
+  const CliRun tty = testing::runCommand("script -qec '" + cmd + "' /dev/null");
+  ASSERT_EQ(tty.code, 0) << tty.output;
+  EXPECT_NE(tty.output.find("\r[###############...............] 1/2 runs"), std::string::npos)
+      << tty.output;
+  EXPECT_NE(tty.output.find("\r[##############################] 2/2 runs"), std::string::npos)
+      << tty.output;
+  const CliRun piped = cli(simulate("--runs 2", out("bar.json")));
+  ASSERT_EQ(piped.code, 0) << piped.output;
+  EXPECT_EQ(piped.output.find('\r'), std::string::npos) << piped.output;
+  EXPECT_EQ(piped.output.find("] 2/2 runs"), std::string::npos) << piped.output;
+}
+
 TEST_F(SimulateCli, BadInputExitsTwoAndWritesNothing) {
   const std::string t = out("never.json");
   CliRun r = cli(simulate("--perturb friction=0.7:1.3,frition=1", t));
