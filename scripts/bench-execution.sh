@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Execution benchmark (docs/benchmarks.md, Execution): for each suite seed, plan with the geometric
 # primitive library and with the sim-calibrated one, then execute each plan open loop in the
-# simulator, nominal (one run) and with --perturb default (RUNS runs). Prints a markdown table with
-# the command of each row. Usage:
+# simulator, nominal (one run) and with --perturb default (RUNS runs). Prints a markdown table.
+# Files already in OUT_DIR are kept (delete them to measure again). Usage:
 #   scripts/bench-execution.sh BUILD_DIR OUT_DIR [RUNS] [SAMPLES] [SUITE:SEED ...]
 set -euo pipefail
 build=${1:?build dir}; out=${2:?output dir}; runs=${3:-3}; samples=${4:-5}; shift 4 || shift $#
@@ -24,10 +24,10 @@ for c in "${cases[@]}"; do
     scen="$base.yaml"; [ "$lib" = cal ] && scen="$base.cal.yaml"
     [ -f "$base.$lib.plan.json" ] || "$cli" plan "$scen" -o "$base.$lib.plan.json" >/dev/null || true
     [ -f "$base.$lib.plan.json" ] || continue  # no plan: the row says so
-    "$cli" simulate "$scen" "$base.$lib.plan.json" --gait "$out/gait.json" \
-      -o "$base.$lib.nominal.json" >/dev/null
-    "$cli" simulate "$scen" "$base.$lib.plan.json" --gait "$out/gait.json" --runs "$runs" \
-      --perturb default -o "$base.$lib.perturbed.json" >/dev/null
+    [ -f "$base.$lib.nominal.json" ] || "$cli" simulate "$scen" "$base.$lib.plan.json" \
+      --gait "$out/gait.json" -o "$base.$lib.nominal.json" >/dev/null
+    [ -f "$base.$lib.perturbed.json" ] || "$cli" simulate "$scen" "$base.$lib.plan.json" \
+      --gait "$out/gait.json" --runs "$runs" --perturb default -o "$base.$lib.perturbed.json" >/dev/null
   done
 done
 python3 - "$out" "$runs" "${cases[@]}" <<'PY'
