@@ -11,7 +11,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench_campaign.hpp"
 #include "command.hpp"
+#include "heap_meter.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/generate/generate.hpp"
@@ -29,6 +31,8 @@ struct BenchArgs {
   std::string suite, seeds = "1-100", out_dir = "bench-results";
   double time_limit = 1.0;
   int improve = PlannerSettings().improve_attempts;
+  std::string shard;  ///< "I/N" (docs/campaigns.md); empty: the whole range
+  int jobs = 1;
 };
 
 struct Row {
@@ -36,7 +40,7 @@ struct Row {
   bool solved = false, valid = false;
   std::string reason;
   PlanTiming t;
-  double wall_ms = 0.0, cpu_ms = 0.0, energy = 0.0, lower_bound = 0.0;
+  double wall_ms = 0.0, cpu_ms = 0.0, energy = 0.0, lower_bound = 0.0, heap_mib = 0.0;
   int rolls = 0, flights = 0;
   // Obstacle-aware yardsticks (rolling/quality_bound.hpp): -1 / 0 where they do not apply.
   int rolls_bound = -1;
@@ -90,6 +94,7 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
   row.lower_bound = energyLowerBound(sc);
   // The planner runs on this one thread: its CPU time is steadier than wall time on a busy machine.
   const Stopwatch watch;
+  heap_meter::restart();  // this plan's own peak, whatever other threads hold
   const Termination limit = Termination::afterSeconds(time_limit);  // the world build counts too
   planner::JointPlanner jp(sc);
   const planner::PlanOutcome out = jp.plan(limit);
@@ -113,6 +118,7 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
       row.rolls_bound = rolling::rollsBound(geodesic, rolling::bestProgressPerRoll(t));
     row.energy_bound = rolling::energyBound(sc, geodesic);
   }
+  row.heap_mib = heap_meter::peakMiB();
   return row;
 }
 
@@ -129,12 +135,13 @@ std::string csvOf(const std::vector<Row>& rows) {
   s.precision(6);
   s << "seed,solved,valid,world_ms,roadmap_ms,rolling_ms,aerial_ms,total_ms,wall_ms,energy,energy_"
        "lower_bound,"
-       "rolls,flights,cpu_ms,rolls_geodesic_bound,energy_obstacle_bound,reason\n";
+       "rolls,flights,cpu_ms,rolls_geodesic_bound,energy_obstacle_bound,peak_heap_mib,reason\n";
   for (const Row& r : rows) {
     s << r.seed << ',' << r.solved << ',' << r.valid << ',' << r.t.world << ',' << r.t.roadmap
       << ',' << r.t.rolling << ',' << r.t.aerial << ',' << r.t.total << ',' << r.wall_ms << ','
       << r.energy << ',' << r.lower_bound << ',' << r.rolls << ',' << r.flights << ',' << r.cpu_ms
-      << ',' << r.rolls_bound << ',' << r.energy_bound << ",\"" << r.reason << "\"\n";
+      << ',' << r.rolls_bound << ',' << r.energy_bound << ',' << r.heap_mib << ",\"" << r.reason
+      << "\"\n";
   }
   return s.str();
 }
@@ -144,7 +151,9 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
   std::vector<double> world, roadmap, rolling, aerial, total, cpu, ratio, over, rolls_ratio,
       energy_ratio;
   int ok = 0;
+  double heap = 0.0;
   for (const Row& r : rows) {
+    heap = std::max(heap, r.heap_mib);
     over.push_back(std::max(0.0, r.wall_ms - 1000.0 * time_limit));
     if (!r.valid) continue;
     ++ok;
@@ -168,19 +177,16 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
       "aerial "
       "(medians, ms) | energy / lower bound (median) | rolls / geodesic bound median / p95 (plans "
       "that only roll, n) | energy / obstacle-aware bound median / p95 | wall past the limit, max "
-      "ms | peak RSS MiB "
-      "|\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "ms | peak RSS MiB | peak heap per plan, max MiB |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
       "| %s | %zu | %.1f %% | %.2f / %.2f | %.2f / %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | "
-      "%.3f / %.3f (%zu) | %.3f / %.3f | %.1f "
-      "| "
-      "%.0f |\n",
+      "%.3f / %.3f (%zu) | %.3f / %.3f | %.1f | %.0f | %.1f |\n",
       suite.c_str(), rows.size(), rows.empty() ? 0.0 : 100.0 * ok / rows.size(),
       quantile(total, 0.5), quantile(total, 0.95), quantile(cpu, 0.5), quantile(cpu, 0.95),
       quantile(world, 0.5), quantile(roadmap, 0.5), quantile(rolling, 0.5), quantile(aerial, 0.5),
       quantile(ratio, 0.5), quantile(rolls_ratio, 0.5), quantile(rolls_ratio, 0.95),
       rolls_ratio.size(), quantile(energy_ratio, 0.5), quantile(energy_ratio, 0.95),
-      over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss);
+      over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss, heap);
   s << buf;
   for (const Row& r : rows) {
     if (!r.valid) s << "\n- seed " << r.seed << ": " << (r.reason.empty() ? "failed" : r.reason);
@@ -189,20 +195,83 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
   return s.str();
 }
 
+/// Rows read back from the CSV, so that one run and a merge of shards summarise the same numbers.
+std::vector<Row> rowsOf(const std::vector<campaign::CsvRecord>& records) {
+  std::vector<Row> rows;
+  for (const campaign::CsvRecord& c : records) {
+    const auto num = [&](const char* col) { return std::atof(c.at(col).c_str()); };
+    Row r;
+    r.seed = std::atoi(c.at("seed").c_str());
+    r.solved = c.at("solved") == "1";
+    r.valid = c.at("valid") == "1";
+    r.t.world = num("world_ms");
+    r.t.roadmap = num("roadmap_ms");
+    r.t.rolling = num("rolling_ms");
+    r.t.aerial = num("aerial_ms");
+    r.t.total = num("total_ms");
+    r.wall_ms = num("wall_ms");
+    r.energy = num("energy");
+    r.lower_bound = num("energy_lower_bound");
+    r.rolls = std::atoi(c.at("rolls").c_str());
+    r.flights = std::atoi(c.at("flights").c_str());
+    r.cpu_ms = num("cpu_ms");
+    r.rolls_bound = std::atoi(c.at("rolls_geodesic_bound").c_str());
+    r.energy_bound = num("energy_obstacle_bound");
+    r.heap_mib = num("peak_heap_mib");
+    r.reason = c.at("reason");
+    rows.push_back(r);
+  }
+  return rows;
+}
+
 int runBench(const BenchArgs& args) {
   const auto [first, last] = parseSeeds(args.seeds);
   if (first > last || first < 0) throw InputError("--seeds: empty range '" + args.seeds + "'");
+  if (args.jobs < 1) throw InputError("--jobs: expected at least 1 thread");
   (void)generate::generateScenario(args.suite,
                                    static_cast<std::uint64_t>(first));  // fails early on a bad name
-  std::vector<Row> rows;
-  for (int seed = first; seed <= last; ++seed) {
-    rows.push_back(runOne(args.suite, seed, args.time_limit, args.improve));
-    progress(seed - first + 1, last - first + 1);
-  }
+  const campaign::Shard shard =
+      args.shard.empty() ? campaign::Shard{} : campaign::parseShard(args.shard);
+  const std::vector<int> seeds = campaign::seedsOf(first, last, shard);
+  std::vector<Row> rows(seeds.size());
+  campaign::forEachParallel(
+      seeds.size(), args.jobs,
+      [&](std::size_t i) { rows[i] = runOne(args.suite, seeds[i], args.time_limit, args.improve); },
+      [&](std::size_t done) { progress(static_cast<int>(done), static_cast<int>(seeds.size())); });
   std::filesystem::create_directories(args.out_dir);
-  const std::string md = markdownOf(args.suite, rows, args.time_limit, peakRssMiB());
-  io::writeFileAtomically(args.out_dir + "/" + args.suite + ".csv", csvOf(rows));
-  io::writeFileAtomically(args.out_dir + "/" + args.suite + ".md", md);
+  const std::string csv = csvOf(rows);
+  const std::string md =
+      markdownOf(args.suite, rowsOf(campaign::parseCsv(csv, args.suite + ".csv")), args.time_limit,
+                 peakRssMiB());
+  if (args.shard.empty()) {
+    io::writeFileAtomically(args.out_dir + "/" + args.suite + ".csv", csv);
+    io::writeFileAtomically(args.out_dir + "/" + args.suite + ".md", md);
+  } else {
+    std::ostringstream settings;
+    settings << "time_limit=" << args.time_limit << ",improve=" << args.improve;
+    const campaign::ShardHeader h{args.suite,
+                                  std::to_string(first) + "-" + std::to_string(last),
+                                  campaign::buildId(),
+                                  settings.str(),
+                                  shard,
+                                  peakRssMiB()};
+    io::writeFileAtomically(args.out_dir + "/" + campaign::shardFileName(args.suite, shard),
+                            campaign::headerLine(h) + csv);
+  }
+  std::cout << md;
+  return kExitOk;
+}
+
+/// tensegrone bench merge FILES... -o OUT: OUT/SUITE.csv and OUT/SUITE.md as one run writes them.
+int runMerge(const std::vector<std::string>& files, const std::string& out_dir) {
+  const campaign::Merged m = campaign::mergeShards(files);
+  const double time_limit =
+      std::atof(campaign::settingValue(m.header.settings, "time_limit").c_str());
+  const std::string md =
+      markdownOf(m.header.suite, rowsOf(m.rows), time_limit, m.header.peak_rss_mib);
+  std::filesystem::create_directories(out_dir);
+  io::writeFileAtomically(out_dir + "/" + m.header.suite + ".csv", campaign::csvText(m));
+  io::writeFileAtomically(out_dir + "/" + m.header.suite + ".md", md);
   std::cout << md;
   return kExitOk;
 }
@@ -212,8 +281,7 @@ const bool registered = registerCommand(
      [](CLI::App& sub) {
        auto args = std::make_shared<BenchArgs>();
        sub.add_option("suite", args->suite,
-                      "forest | city | wall | plateau | maze | scale-10 | scale-100 | scale-1000")
-           ->required();
+                      "forest | city | wall | plateau | maze | scale-10 | scale-100 | scale-1000");
        sub.add_option("--seeds", args->seeds, "Seed range A-B (default 1-100)");
        sub.add_option("--time-limit", args->time_limit, "Seconds per plan (default 1)")
            ->check(CLI::PositiveNumber);
@@ -221,7 +289,22 @@ const bool registered = registerCommand(
        sub.add_option("--improve", args->improve,
                       "Anytime: further guide paths tried after the first plan (default 3)")
            ->check(CLI::NonNegativeNumber);
-       return [args]() { return runBench(*args); };
+       sub.add_option("--shard", args->shard,
+                      "Plan only shard I of N: the seeds with seed mod N = I-1");
+       sub.add_option("-j,--jobs", args->jobs, "Threads planning seeds at once (default 1)")
+           ->check(CLI::PositiveNumber);
+       auto files = std::make_shared<std::vector<std::string>>();
+       auto merge_out = std::make_shared<std::string>("bench-results");
+       CLI::App* merge =
+           sub.add_subcommand("merge", "Combine bench --shard files into SUITE.csv and SUITE.md");
+       merge->add_option("files", *files, "Shard files SUITE.shard-I-of-N.csv")->required();
+       merge->add_option("-o,--out-dir", *merge_out, "Folder for SUITE.csv and SUITE.md");
+       return [args, files, merge_out, merge]() {
+         if (merge->parsed()) return runMerge(*files, *merge_out);
+         if (args->suite.empty())
+           throw InputError("bench: SUITE is required (or bench merge FILES...)");
+         return runBench(*args);
+       };
      }});
 
 }  // namespace
