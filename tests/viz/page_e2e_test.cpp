@@ -73,6 +73,10 @@ TEST_F(PageInChromium, LoadsWithoutErrorsHoldsTheExpectedCountsAndAnimates) {
   EXPECT_EQ(c["control_points"], f_.controlPoints());
   EXPECT_EQ(c["rods"], 6);
   EXPECT_EQ(c["cables"], 24);
+  // The fixture's guide: 2 + 5 + 2 points, each leg starting where the one before ended; no leg
+  // has a roadmap_polyline, so no second guide is drawn.
+  EXPECT_EQ(c["guide_points"], 7);
+  EXPECT_EQ(c["guide_roadmap_points"], 0);
   // The three mode graphs of Fig. 9d-f: the ground graph has no air node, the joint graph all
   // nodes.
   EXPECT_EQ(c["graph"]["joint"]["nodes"], f_.roadmap["nodes"].size());
@@ -94,6 +98,31 @@ TEST_F(PageInChromium, TakesAScreenshot) {
   const std::string png = slurp(shot);
   EXPECT_EQ(png.substr(1, 3), "PNG");
   EXPECT_GT(png.size(), 30000u) << "a nearly empty screenshot: the scene did not render";
+}
+
+// The roadmap's own guide (roadmap_polyline, before shortening) drawn dashed beside the shortened
+// one, on a layer of its own; a leg without roadmap_polyline contributes its polyline to both.
+TEST_F(PageInChromium, DrawsTheRoadmapGuideBesideTheShortenedOne) {
+  Json roadmap = f_.roadmap;
+  Json& legs = roadmap["guide_paths"][0]["legs"];
+  const Json a = legs[0]["polyline"][0], b = legs[0]["polyline"][1];
+  const double z = a[2].get<double>();
+  // Leg 0 went round a corner (3 points, 1 more than its shortened 2); leg 1 climbed in two steps
+  // (6 points, shares its first with leg 0's last); leg 2 unchanged (2 points, 1 shared).
+  legs[0]["roadmap_polyline"] = Json::array({a, Json::array({7.5, 8.0, z}), b});
+  Json climb = legs[1]["polyline"];
+  climb.insert(climb.begin() + 1, Json::array({9.0, 7.0, 2.0}));
+  legs[1]["roadmap_polyline"] = climb;
+  page_ = artifactDir() / "raw-guide-view.html";
+  std::ofstream(page_) << viewerHtml(f_.scenario, f_.world, f_.robot, f_.plan_text, roadmap.dump());
+  const Json s = load("#t=1", "raw-guide");
+  ASSERT_TRUE(s.is_object()) << "no status element in the dumped page";
+  EXPECT_TRUE(s["errors"].empty()) << s["errors"].dump(1);
+  EXPECT_EQ(s["counts"]["guide_points"], 7);
+  EXPECT_EQ(s["counts"]["guide_roadmap_points"], 3 + 5 + 1);
+  const std::string dom = slurp(artifactDir() / "raw-guide.stdout");
+  EXPECT_NE(dom.find("data-layer=\"roadmap_guide\""), std::string::npos);
+  EXPECT_NE(dom.find("roadmap guide, before shortening"), std::string::npos);
 }
 
 // The trace layer: run 2 of the fixture trace drawn beside the plan, its path with every measured

@@ -26,6 +26,7 @@ export const COLOURS = {
   flight: '#e4572e',
   control: '#222222',
   guide: '#ffb000',
+  roadmapGuide: '#7b5800',
   rod: '#5a3b1c',
   cable: '#f0a030',
   obstacle: '#9aa0a6',

@@ -36,7 +36,10 @@ function roadmapEdges(roadmap) {
 /// (Fig. 9a-c), and the guide paths.
 export function buildRoadmap(roadmap, radius) {
   const group = new THREE.Group();
-  if (!roadmap) return { group, nodes: [], edges: [], counts: { guards: 0, bridges: 0, edges: 0, guide_paths: 0 } };
+  if (!roadmap) {
+    return { group, rawGuide: new THREE.Group(), nodes: [], edges: [],
+      counts: { guards: 0, bridges: 0, edges: 0, guide_paths: 0, guide_points: 0, guide_roadmap_points: 0 } };
+  }
   const nodes = roadmapNodes(roadmap);
   const edges = roadmapEdges(roadmap);
   // One instanced mesh per kind, coloured per instance: thousands of nodes stay a few draw calls.
@@ -92,16 +95,46 @@ export function buildRoadmap(roadmap, radius) {
   g.setAttribute('color', new THREE.Float32BufferAttribute(col, 3));
   group.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.7 })));
   const paths = roadmap.guide_paths || [];
-  paths.slice(0, 1).forEach((gp) => {
-    const pts = [];
-    (gp.legs || []).forEach((leg) => (leg.polyline || []).forEach((p) => pts.push(v3(p))));
-    if (pts.length < 2) return;
+  const guide = guideLines(paths[0]);
+  if (guide.shortened.length >= 2) {
     const curve = new THREE.CurvePath();
+    const pts = guide.shortened;
     for (let i = 1; i < pts.length; ++i) curve.add(new THREE.LineCurve3(pts[i - 1], pts[i]));
     group.add(new THREE.Mesh(new THREE.TubeGeometry(curve, pts.length * 8, radius * 0.35, 6, false),
       material(COLOURS.guide, { transparent: true, opacity: 0.8 })));
-  });
-  return { group, nodes, edges, counts: { guards, bridges, edges: edges.length, guide_paths: paths.length } };
+  }
+  // The roadmap's own guide beside it, dashed (its own layer): what the shortening removed.
+  const rawGroup = new THREE.Group();
+  if (guide.roadmap.length >= 2) {
+    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(guide.roadmap),
+      new THREE.LineDashedMaterial({ color: COLOURS.roadmapGuide, dashSize: radius * 2, gapSize: radius }));
+    line.computeLineDistances();
+    rawGroup.add(line);
+  }
+  return { group, rawGuide: rawGroup, nodes, edges, counts: { guards, bridges, edges: edges.length,
+    guide_paths: paths.length, guide_points: guide.shortened.length, guide_roadmap_points: guide.roadmap.length } };
+}
+
+/// The cheapest guide path's legs joined, twice: as pulled tight (`polyline`) and as the roadmap
+/// found it (`roadmap_polyline`, docs/roadmap.md; a leg without one was not shortened). Repeated
+/// points (one leg's last is the next one's first) are kept once; `roadmap` is empty when the
+/// shortening changed nothing.
+function guideLines(gp) {
+  const join = (key) => {
+    const out = [];
+    ((gp && gp.legs) || []).forEach((leg) => {
+      const pts = Array.isArray(leg[key]) && leg[key].length ? leg[key] : leg.polyline || [];
+      pts.forEach((p) => {
+        const q = v3(p);
+        if (!out.length || out.at(-1).distanceTo(q) > 1e-9) out.push(q);
+      });
+    });
+    return out;
+  };
+  const shortened = join('polyline');
+  const roadmap = join('roadmap_polyline');
+  const same = roadmap.length === shortened.length && roadmap.every((p, i) => p.distanceTo(shortened[i]) <= 1e-9);
+  return { shortened, roadmap: same ? [] : roadmap };
 }
 
 /// The flight B-splines (curve, control polygon, control points) of every fly segment (Fig. 10).

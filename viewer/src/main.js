@@ -118,7 +118,7 @@ function run() {
   const traced = buildTraceLayer(trace, markRadius);
   const simBody = trace ? buildRobot({ ...robot, nodes_body: nodesBody }, rodLength,
     { rod: COLOURS.simRod, cable: COLOURS.measured, opacity: 0.55 }) : null;
-  [world.obstacles, world.surfaces, map.group, flights.curves, flights.controls, esdf.group, feet.group, body.group,
+  [world.obstacles, world.surfaces, map.group, map.rawGuide, flights.curves, flights.controls, esdf.group, feet.group, body.group,
     traced.group, simBody && simBody.group].filter(Boolean).forEach((g) => root.add(g));
 
   const counts = { ...world.counts, ...map.counts, ...flights.counts, ...feet.counts, ...body.counts, ...traced.counts };
@@ -147,6 +147,7 @@ function run() {
     obstacles: { label: 'obstacles', objects: [world.obstacles] },
     surfaces: { label: 'rollable surfaces', objects: [world.surfaces] },
     roadmap: { label: 'roadmap', objects: [map.group] },
+    roadmap_guide: { label: 'roadmap guide (before shortening)', objects: [map.rawGuide] },
     graph: { label: 'connectivity graph', objects: [graphHost] },
     flight: { label: 'flight B-spline', objects: [flights.curves] },
     control: { label: 'control points', objects: [flights.controls] },
