@@ -263,6 +263,49 @@ void readFly(Reader& r, const Json& j, const std::string& p, FlySegment& seg) {
   }
 }
 
+void readTiming(Reader& r, const Json& j, PlanTiming& t) {
+  t.world = r.number(j, "world", "timing_ms");
+  t.roadmap = r.number(j, "roadmap", "timing_ms");
+  t.rolling = r.number(j, "rolling", "timing_ms");
+  t.aerial = r.number(j, "aerial", "timing_ms");
+  t.total = r.number(j, "total", "timing_ms");
+}
+
+// The extra field `guide` as guideJson writes it (a leg's `on` is "air" for a flight).
+void readGuide(Reader& r, const Json& j, GuidePath& g) {
+  g.graph = r.text(j, "graph", "guide");
+  g.cost = r.number(j, "cost", "guide");
+  const Json* legs = r.array(j, "legs", "guide");
+  for (std::size_t i = 0; legs != nullptr && i < legs->size(); ++i) {
+    const std::string p = "guide.legs[" + std::to_string(i) + "]";
+    const Json& l = (*legs)[i];
+    GuideLeg leg;
+    const std::string mode = r.text(l, "mode", p);
+    if (mode == "fly")
+      leg.mode = Mode::kFly;
+    else if (mode != "roll" && !mode.empty())
+      r.fault(p + ".mode", "must be \"roll\" or \"fly\"");
+    const bool air = l.is_object() && l.contains("on") && l.at("on") == "air";
+    leg.surface = air ? kAir : r.surfaceOf(l, p);
+    leg.cost = r.number(l, "cost", p);
+    if (const Json* pts = r.array(l, "polyline", p)) {
+      for (std::size_t k = 0; k < pts->size(); ++k)
+        leg.polyline.push_back(r.numbers((*pts)[k], 3, p + ".polyline[" + std::to_string(k) + "]"));
+    }
+    g.legs.push_back(std::move(leg));
+  }
+}
+
+void readAttempts(Reader& r, const Json& j, std::vector<std::string>& out) {
+  if (!j.is_array()) return r.fault("attempts", "must be an array of strings");
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    if (j[i].is_string())
+      out.push_back(j[i].get<std::string>());
+    else
+      r.fault("attempts[" + std::to_string(i) + "]", "must be a string");
+  }
+}
+
 void readCost(Reader& r, const Json& j, PlanCost& c) {
   c.energy = r.number(j, "energy", "cost");
   c.roll_length_m = r.number(j, "roll_length_m", "cost");
@@ -357,6 +400,11 @@ Plan parsePlanJson(const std::string& text, const std::string& file_label) {
   }
   if (const Json* robot = r.field(j, "robot", "")) readRobot(r, *robot, plan.robot);
   if (const Json* cost = r.field(j, "cost", "")) readCost(r, *cost, plan.cost);
+  // What the run left beside the plan: read back when present (older files and hand-made plans
+  // may lack them; they mean nothing to a checker).
+  if (j.contains("timing_ms")) readTiming(r, j.at("timing_ms"), plan.timing);
+  if (j.contains("guide")) readGuide(r, j.at("guide"), plan.guide);
+  if (j.contains("attempts")) readAttempts(r, j.at("attempts"), plan.attempts);
   if (const Json* segs = r.array(j, "segments", "")) {
     for (std::size_t i = 0; i < segs->size(); ++i) {
       const std::string p = "segments[" + std::to_string(i) + "]";
