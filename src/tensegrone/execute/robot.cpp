@@ -21,6 +21,7 @@ struct SimRobot::Impl : sim::Watch {
   std::vector<bool> applied;
   std::vector<bool> ended;  // gusts that blew out
   Robot::Listener* listener = nullptr;
+  const std::atomic<bool>* stop;  // the caller's stop flag (sim::RunSettings::stop)
   int rolls = 0;
   sim::FlightResult last_flight;
 
@@ -33,7 +34,8 @@ struct SimRobot::Impl : sim::Watch {
         obs(body, world, rs.physics.rod_radius_m, sim::kFaceEpsilon * body.rodLength()),
         faults(std::move(f)),
         applied(faults.size(), false),
-        ended(faults.size(), false) {}
+        ended(faults.size(), false),
+        stop(rs.stop) {}
 
   void apply(const InjectedFault& f) {
     switch (f.kind) {
@@ -53,6 +55,7 @@ struct SimRobot::Impl : sim::Watch {
 
   // Timed faults, checked at every measurement.
   void onMeasure(const MeasuredPose& pose, const sim::Nodes& nodes) override {
+    sim::checkStop(stop);
     for (std::size_t i = 0; i < faults.size(); ++i) {
       const InjectedFault& f = faults[i];
       if (f.at_t < 0.0) continue;

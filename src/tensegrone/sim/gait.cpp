@@ -115,6 +115,7 @@ GaitSearch::~GaitSearch() = default;
 
 bool GaitSearch::verify(const GaitRoll& cmd) {
   Impl& s = *impl_;
+  checkStop(s.settings.stop);
   s.sim.place(s.body.restingPose(kGround, 0.0, cmd.from, Vec2::Zero(), 0.0));
   try {
     if (!settle(s.sim, s.obs, s.physics, 3.0)) return false;

@@ -23,6 +23,7 @@ struct RunWatch : Watch {
   const Tensegrity& body;
   RunTrace& trace;
   int max_samples;
+  const std::atomic<bool>* stop = nullptr;
   SurfaceId surface = kGround;  // the surface the present leg rolls on (its tops are expected)
   bool flying = false;
   long measures = 0;
@@ -36,6 +37,7 @@ struct RunWatch : Watch {
   }
 
   void onMeasure(const MeasuredPose& pose, const Nodes& nodes) override {
+    checkStop(stop);
     if (measures++ % 10 == 0 && static_cast<int>(trace.path.size()) < max_samples)
       trace.path.push_back(pose);
     std::set<std::pair<int, std::string>> now;
@@ -97,6 +99,7 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
   trace.seed = settings.seed;
   trace.parameters = settings.parameters;
   RunWatch watch(sim, world, body, trace, settings.max_path_samples);
+  watch.stop = settings.stop;
   std::map<std::pair<FaceNodes, FaceNodes>, const GaitRoll*> commands;
   for (const GaitRoll& g : gait.rolls) commands[{g.from, g.to}] = &g;
   const double tol = scenario.goal.tolerance;

@@ -1,8 +1,10 @@
 #pragma once
 // Executes a plan on a MuJoCo model of the tensegrone (docs/sim.md): six rods, 24 cables, the
 // octocopter, the world's obstacles. What it reports is what a robot would measure.
+#include <atomic>
 #include <cstdint>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include "tensegrone/core/physics.hpp"
@@ -22,15 +24,32 @@ struct RunSettings {
   std::map<std::string, double> parameters;  ///< copied into the trace (the drawn values)
   long max_steps = 20'000'000;               ///< the trace's size cap is in steps
   int max_path_samples = 4000;               ///< measured poses kept for the viewer
+  /// The caller's stop flag (a Ctrl-C in the Python binding): raised, the run throws StopRequested
+  /// at its next measurement.
+  const std::atomic<bool>* stop = nullptr;
 };
 
-/// Runs `plan` open loop. Throws InputError (with MuJoCo's message) for a model MuJoCo refuses.
+/// A run left at RunSettings::stop's request: it has no trace.
+class StopRequested : public std::runtime_error {
+ public:
+  StopRequested() : std::runtime_error("the simulation was stopped") {}
+};
+
+/// Throws StopRequested when `stop` is set and raised (called at every measurement).
+inline void checkStop(const std::atomic<bool>* stop) {
+  if (stop != nullptr && stop->load(std::memory_order_relaxed)) throw StopRequested();
+}
+
+/// Runs `plan` open loop. Throws InputError (with MuJoCo's message) for a model MuJoCo refuses,
+/// StopRequested when settings.stop is raised.
 RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& gait,
                  const RunSettings& settings);
 
 struct GaitSearchSettings {
   int max_candidates_per_roll = 64;
   double max_roll_s = 6.0;
+  /// The caller's stop flag: raised, the search throws StopRequested before its next candidate.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Finds, on flat ground, a cable command for every directed roll (tensegrone gait).
