@@ -5,6 +5,7 @@
 #include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/plan_json.hpp"
+#include "tensegrone/io/sha256.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
 #include "tensegrone/verify/plan_check.hpp"
 #include "tensegrone/world/world.hpp"
@@ -54,7 +55,7 @@ py::dict timingDict(const PlanTiming& t) {
 }
 
 PlanObject fromJson(const std::string& text, const std::string& label) {
-  return PlanObject{io::parsePlanJson(text, label), nullptr, 0.0};
+  return PlanObject{io::parsePlanJson(text, label), nullptr, 0.0, io::sha256Hex(text)};
 }
 
 void bindSegments(py::module_& m) {
@@ -133,6 +134,10 @@ void bindSegments(py::module_& m) {
 
 }  // namespace
 
+std::string planFileSha256(const PlanObject& p) {
+  return p.source_sha256.empty() ? io::sha256Hex(io::writePlanJson(p.plan)) : p.source_sha256;
+}
+
 void bindPlan(py::module_& m) {
   bindSegments(m);
   py::class_<verify::Violation>(m, "Violation", "One broken rule of docs/verify.md")
@@ -185,10 +190,7 @@ void bindPlan(py::module_& m) {
       .def_static("from_json", &fromJson, py::arg("text"), py::arg("label") = "<string>",
                   "Reads plan JSON; raises InputError naming label, line, column and field")
       .def_static(
-          "read",
-          [](const std::string& path) {
-            return PlanObject{io::readPlanFile(path), {}, 0.0};
-          },
+          "read", [](const std::string& path) { return fromJson(io::readFile(path), path); },
           py::arg("path"));
 
   m.def(
@@ -230,7 +232,7 @@ void bindPlan(py::module_& m) {
           for (const auto& v : violations) text += "\n  " + v.str();
           throw std::runtime_error(text);
         }
-        return PlanObject{std::move(out.plan), roadmap, cpu_s};
+        return PlanObject{std::move(out.plan), roadmap, cpu_s, ""};
       },
       py::arg("scenario"), py::arg("seed"), py::arg("time_limit_s"), py::arg("improve_attempts"),
       py::arg("check"));

@@ -17,9 +17,11 @@
 
 #include "tensegrone/core/guide_path.hpp"
 #include "tensegrone/core/math.hpp"
+#include "tensegrone/core/physics.hpp"
 #include "tensegrone/core/plan.hpp"
 #include "tensegrone/core/scenario.hpp"
 #include "tensegrone/core/termination.hpp"
+#include "tensegrone/core/trace.hpp"
 
 namespace tensegrone::python {
 
@@ -89,11 +91,30 @@ Termination limitWithStop(double seconds, const std::atomic<bool>& stop);
 double threadCpuSeconds();
 
 /// A plan with what the run left beside it: the roadmap it searched (empty for a plan read from
-/// JSON) and the CPU time of the C++ call (0 for a plan read from JSON).
+/// JSON), the CPU time of the C++ call (0 for a plan read from JSON) and, for a plan read from
+/// JSON, the SHA-256 of those bytes (a trace's plan_sha256, as `tensegrone simulate` takes it).
 struct PlanObject {
   Plan plan;
   std::shared_ptr<const Roadmap> roadmap;
   double cpp_cpu_s = 0.0;
+  std::string source_sha256;
+};
+
+/// The SHA-256 of the plan's file: the bytes it was read from, else its JSON.
+std::string planFileSha256(const PlanObject& p);
+
+/// A gait table (tensegrone-gait/1) with the digest of its file's bytes (a trace's gait_sha256) and
+/// the label its faults name.
+struct GaitObject {
+  GaitTable table;
+  std::string sha256;
+  std::string label;
+};
+
+/// A simulation trace (tensegrone-trace/1) and, closed loop, the plan one run really executed.
+struct TraceObject {
+  Trace trace;
+  std::optional<PlanObject> executed;
 };
 
 /// Raised for a plan search that ends without a plan (the CLI's exit 3).
@@ -105,6 +126,8 @@ void bindWorld(py::module_& m);
 void bindTensegrity(py::module_& m);
 void bindRoadmap(py::module_& m);
 void bindPlan(py::module_& m);
+void bindTrace(py::module_& m);
+void bindSimulate(py::module_& m);
 void bindBenchHooks(py::module_& m);
 
 }  // namespace tensegrone::python

@@ -77,5 +77,7 @@ PYBIND11_MODULE(_tensegrone, m) {
   tp::bindTensegrity(m);
   tp::bindRoadmap(m);
   tp::bindPlan(m);
+  tp::bindTrace(m);
+  tp::bindSimulate(m);
   tp::bindBenchHooks(m);
 }

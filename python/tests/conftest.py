@@ -69,3 +69,39 @@ def one_box_dict(**box):
         "start": {"position": [1.5, 1.5], "on": "ground", "face": [0, 9, 10]},
         "goal": {"position": [8.5, 8.5], "on": "ground"},
     }
+
+
+class ShortRoll:
+    """A two-roll ground plan, its scenario and a gait table of its two rolls, in files too."""
+
+    def __init__(self, folder):
+        d = {
+            "format": "tensegrone-scenario/1",
+            "name": "short-roll",
+            "world": {"bounds": {"min": [-5, -5, 0], "max": [5, 5, 5]}},
+            "robot": {"tensegrity": {"rod_length": 0.8}, "modes": ["roll"]},
+            "start": {"position": [0.0, 0.0], "face": [0, 4, 10]},
+            "goal": {"position": [0.334, 0.256], "tolerance": 0.1},
+        }
+        self.scenario_path = folder / "short_roll.yaml"
+        tensegrone.scenario_from_dict(d).write(str(self.scenario_path))
+        self.scenario = tensegrone.read_scenario(str(self.scenario_path))
+        self.plan = tensegrone.plan(self.scenario, seed=1)
+        self.plan_path = folder / "plan.json"
+        self.plan.write(str(self.plan_path))
+        # Only the plan's rolls: the whole table takes minutes (docs/python.md, Simulation).
+        self.gait = tensegrone.gait(self.scenario, rolls=self.plan)
+        self.gait_path = folder / "gait.json"
+        self.gait.write(str(self.gait_path))
+
+
+@pytest.fixture(scope="session")
+def short_roll(tmp_path_factory):
+    return ShortRoll(tmp_path_factory.mktemp("short_roll"))
+
+
+@pytest.fixture(scope="session")
+def short_roll_trace(short_roll):
+    """Two runs of the short plan in perturbed worlds."""
+    return tensegrone.simulate(short_roll.scenario, short_roll.plan, runs=2, seed=5, perturb="default",
+                               gait=short_roll.gait)
