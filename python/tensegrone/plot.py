@@ -1,4 +1,4 @@
-"""Drawings of scenarios, roadmaps and plans with matplotlib (docs/python.md), top-down and 3D.
+"""Drawings of scenarios, roadmaps, plans and simulation traces with matplotlib (docs/python.md), top-down and 3D.
 
 Only this module needs matplotlib; `import tensegrone` does not.
 """
@@ -10,7 +10,7 @@ try:
 except ImportError as e:  # pragma: no cover - the message says what to install
     raise ImportError("tensegrone.plot needs matplotlib (Debian: python3-matplotlib)") from e
 
-__all__ = ["scenario", "roadmap", "plan", "figure"]
+__all__ = ["scenario", "roadmap", "plan", "trace", "figure"]
 
 _OBSTACLE = dict(facecolor="0.6", edgecolor="0.3", alpha=0.8)
 _ROLLABLE = dict(facecolor="#9bc59d", edgecolor="#3d7a41", alpha=0.8)
@@ -126,4 +126,33 @@ def plan(p, ax=None, three_d=False, dt=0.05):
         else:
             _, pos, _, _ = seg.sample(dt)
             _line(ax, pos, three_d, c="tab:red", lw=1.5)
+    return ax
+
+
+_draw_plan = plan  # trace()'s argument `plan` hides the function
+
+
+def trace(tr, plan=None, ax=None, three_d=False, runs=None):
+    """Draws what each run measured beside what was planned.
+
+    Per run (all, or the run numbers in `runs`): the measured centre path (its own colour, labelled
+    with the run and its verdict) and the measured centre after each roll (dots). The plan: `plan`
+    drawn by plot.plan when given, else the planned centres after each roll (grey, dashed, crosses
+    at each planned pose).
+    """
+    ax = _axes(ax, three_d)
+    chosen = [r for r in tr.runs if runs is None or r.run in runs]
+    if plan is not None:
+        _draw_plan(plan, ax, three_d)
+    elif chosen:
+        _line(ax, chosen[0].planned_centres, three_d, c="0.4", ls="--", marker="x", lw=1, label="planned")
+    # tab10 without blue and red, plot.plan's rolls and flights
+    colours = [plt.get_cmap("tab10")(k) for k in (1, 2, 4, 5, 6, 8, 9, 7)]
+    for i, r in enumerate(chosen):
+        c = colours[i % len(colours)]
+        _line(ax, r.path_centres, three_d, c=c, lw=1.2, label=f"run {r.run}: {r.verdict}")
+        _line(ax, r.measured_centres, three_d, c=c, ls="none", marker="o", ms=4)
+    ax.set_xlabel("x (m)"), ax.set_ylabel("y (m)")
+    if three_d:
+        ax.set_zlabel("z (m)")
     return ax

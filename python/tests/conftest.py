@@ -3,6 +3,7 @@ import hashlib
 import os
 import pathlib
 import subprocess
+import sys
 
 import pytest
 import yaml
@@ -10,6 +11,8 @@ import yaml
 import tensegrone
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+from simulate_and_plot import SHORT_ROLL  # noqa: E402  (the example's scenario)
 CLI = os.environ.get("TENSEGRONE_CLI", str(ROOT / "build" / "bin" / "tensegrone"))
 
 
@@ -72,19 +75,12 @@ def one_box_dict(**box):
 
 
 class ShortRoll:
-    """A two-roll ground plan, its scenario and a gait table of its two rolls, in files too."""
+    """The simulation example's two-roll ground plan, its scenario and a gait table of its two
+    rolls, in files too."""
 
     def __init__(self, folder):
-        d = {
-            "format": "tensegrone-scenario/1",
-            "name": "short-roll",
-            "world": {"bounds": {"min": [-5, -5, 0], "max": [5, 5, 5]}},
-            "robot": {"tensegrity": {"rod_length": 0.8}, "modes": ["roll"]},
-            "start": {"position": [0.0, 0.0], "face": [0, 4, 10]},
-            "goal": {"position": [0.334, 0.256], "tolerance": 0.1},
-        }
         self.scenario_path = folder / "short_roll.yaml"
-        tensegrone.scenario_from_dict(d).write(str(self.scenario_path))
+        tensegrone.scenario_from_dict(SHORT_ROLL).write(str(self.scenario_path))
         self.scenario = tensegrone.read_scenario(str(self.scenario_path))
         self.plan = tensegrone.plan(self.scenario, seed=1)
         self.plan_path = folder / "plan.json"

@@ -23,6 +23,19 @@ def test_the_example_runs(tmp_path):
         assert (tmp_path / name).read_bytes()[:4] == b"\x89PNG"
 
 
+def test_the_simulation_example_runs(tmp_path):
+    pytest.importorskip("matplotlib")
+    env = dict(os.environ, MPLBACKEND="Agg")
+    out = subprocess.run([sys.executable, str(ROOT / "examples" / "simulate_and_plot.py"), "-o", str(tmp_path),
+                          "--runs", "2"], capture_output=True, text=True, env=env, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert "2 runs, success" in out.stdout
+    trace = tensegrone.Trace.read(str(tmp_path / "trace.json"))
+    assert len(trace.runs) == 2 and trace.perturb == "default"
+    for name in ("trace-top.png", "trace-3d.png"):
+        assert (tmp_path / name).read_bytes()[:4] == b"\x89PNG"
+
+
 def test_import_needs_no_matplotlib():
     code = "import sys, tensegrone; print('matplotlib' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

@@ -106,10 +106,7 @@ def test_bspline_matches_the_plans_samples(default_plan):
 def test_json_round_trip_and_bad_json(default_plan, tmp_path):
     text = default_plan.to_json()
     back = tensegrone.Plan.from_json(text).to_json()
-    # io's plan reader keeps the plan, not the extra fields of the run (timings, attempts, guide).
-    without_run = lambda t: {k: v for k, v in json.loads(t).items() if k not in ("timing_ms", "attempts", "guide")}
-    assert without_run(back) == without_run(text)
-    assert tensegrone.Plan.from_json(back).to_json() == back
+    assert back == text  # every field, the run's extra ones (timings, attempts, guide) too
     path = tmp_path / "p.json"
     default_plan.write(str(path))
     assert path.read_text() == text

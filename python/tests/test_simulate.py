@@ -248,3 +248,26 @@ except KeyboardInterrupt:
     words = out.stdout.split()
     assert words[0] == "interrupted", out.stdout
     assert float(words[-1]) < 30.0
+
+
+def test_plot_draws_each_runs_path_beside_the_plan(short_roll, short_roll_trace):
+    matplotlib = pytest.importorskip("matplotlib")  # optional: python3-matplotlib
+
+    matplotlib.use("Agg")
+    import tensegrone.plot as tplot
+
+    t = short_roll_trace
+    ax = tplot.trace(t)
+    # The planned roll centres, then per run its path and its roll ends.
+    assert len(ax.lines) == 1 + 2 * len(t.runs)
+    np.testing.assert_array_equal(ax.lines[0].get_xydata(), t.runs[0].planned_centres[:, :2])
+    for i, run in enumerate(t.runs):
+        path, ends = ax.lines[1 + 2 * i], ax.lines[2 + 2 * i]
+        np.testing.assert_array_equal(path.get_xydata(), run.path_centres[:, :2])
+        np.testing.assert_array_equal(ends.get_xydata(), run.measured_centres[:, :2])
+        assert path.get_label() == f"run {run.run}: {run.verdict}"
+    ax3 = tplot.trace(t, plan=short_roll.plan, three_d=True, runs=[2])
+    assert ax3.name == "3d" and len(ax3.lines) == len(short_roll.plan.segments) + 2
+    xs, ys, zs = ax3.lines[-2].get_data_3d()
+    np.testing.assert_array_equal(np.column_stack([xs, ys, zs]), t.runs[1].path_centres)
+    tplot.scenario(short_roll.scenario, ax=tplot.trace(t))  # they draw onto the same axes
