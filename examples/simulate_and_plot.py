@@ -12,7 +12,7 @@ import numpy as np
 import tensegrone
 
 # Two rolls on flat ground: a plan small enough for a gait table of its own rolls (the whole
-# table's search takes minutes; `tensegrone gait` saves one to reuse).
+# table's search takes some 10 s of CPU; `tensegrone gait` saves one to reuse).
 SHORT_ROLL = {
     "format": "tensegrone-scenario/1",
     "name": "short-roll",

@@ -84,10 +84,11 @@ def plan_rolls(p):
 def gait(scenario, seed=1, rolls=None, max_candidates_per_roll=64, max_roll_s=6.0):
     """Searches the cable command of each directed roll in simulation and returns a Gait.
 
-    rolls=None searches every roll of the body, as `tensegrone gait SCENARIO --seed SEED` (slow:
-    minutes of CPU). rolls may name only some, as (from_face, to_face) pairs or a Plan (the rolls
-    it makes): a table of those alone, searched in the body's order (the commands may differ from
-    a full table's). The GIL is released; Ctrl-C stops the search before its next candidate.
+    rolls=None searches every roll of the body, as `tensegrone gait SCENARIO --seed SEED` (some
+    10 s of CPU, docs/sim.md). rolls may name only some, as (from_face, to_face) pairs or a Plan
+    (the rolls it makes): a table of those alone, searched in the body's order (the commands may
+    differ from a full table's). The GIL is released; Ctrl-C stops the search before its next
+    candidate.
     """
     if isinstance(rolls, Plan):
         rolls = plan_rolls(rolls)
@@ -118,7 +119,7 @@ def simulate(scenario, plan, runs=1, seed=1, run=None, perturb=None, gait=None, 
     """Executes `plan` in simulation as `tensegrone simulate` does and returns a Trace.
 
     runs, seed, run (run K alone), perturb (None, "default", a SPEC str or a dict), gait (a Gait,
-    a gait file's path, or None: the whole table is searched first, slowly), closed_loop, faults
+    a gait file's path, or None: the whole table is searched first), closed_loop, faults
     (a str or a list of fault texts), unknown_obstacles (a YAML file's path), sensing_range and
     max_steps mean what the CLI's options mean (docs/trace.md, docs/execute.md). Bad input raises
     InputError naming the argument (or the file) and the field. The GIL is released while it runs;

@@ -85,7 +85,7 @@ class ShortRoll:
         self.plan = tensegrone.plan(self.scenario, seed=1)
         self.plan_path = folder / "plan.json"
         self.plan.write(str(self.plan_path))
-        # Only the plan's rolls: the whole table takes minutes (docs/python.md, Simulation).
+        # Only the plan's rolls: a few seconds of CPU, the whole table some 10 s (docs/sim.md).
         self.gait = tensegrone.gait(self.scenario, rolls=self.plan)
         self.gait_path = folder / "gait.json"
         self.gait.write(str(self.gait_path))

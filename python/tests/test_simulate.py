@@ -225,7 +225,7 @@ def test_the_gil_is_released_while_simulating(short_roll):
 
 @pytest.mark.parametrize("call", ["simulate", "gait"])
 def test_ctrl_c_stops_a_simulation_and_a_gait_search(short_roll, call):
-    # A million runs, or the whole gait table (minutes): only the stop flag ends them early.
+    # A million runs, or the whole gait table (some 10 s of CPU): only the stop flag ends them early.
     work = {
         "simulate": f"tensegrone.simulate(s, tensegrone.Plan.read({str(short_roll.plan_path)!r}), runs=1000000, "
                     f"gait={str(short_roll.gait_path)!r})",
