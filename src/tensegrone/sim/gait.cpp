@@ -182,6 +182,7 @@ struct EarlyStop : Watch {
 
 bool GaitSearch::verify(const GaitRoll& cmd) {
   Impl& s = *impl_;
+  checkStop(s.settings.stop);
   try {
     auto [at, fresh] = s.settled.try_emplace(canonicalFace(cmd.from));
     if (fresh) {
