@@ -15,6 +15,7 @@ option(TENSEGRONE_BENCH "Build the benchmarks" ON)
 option(TENSEGRONE_PEERS "Build the OMPL peer benchmarks when OMPL is found" ON)
 option(TENSEGRONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TENSEGRONE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(TENSEGRONE_OCTOMAP "Read and write OctoMap maps and build occupancy from clouds (liboctomap-dev; docs/maps.md)" ON)
 option(TENSEGRONE_PYTHON "Build the Python package (pybind11; docs/python.md)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -24,7 +25,18 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the files a plan names
 find_package(CLI11 REQUIRED)
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
-include(cmake/mujoco.cmake)  # MuJoCo 2.2.2 (libmujoco-dev) for sim, docs/sim.md
+include(cmake/mujoco.cmake)
+# OctoMap 1.9 (liboctomap-dev) for maps, docs/maps.md: on by default, off only when asked.
+set(TENSEGRONE_OCTOMAP_LIBS "")
+if(TENSEGRONE_OCTOMAP)
+  find_package(octomap QUIET)
+  if(NOT octomap_FOUND)
+    message(FATAL_ERROR "OctoMap not found: install liboctomap-dev (scripts/install-deps.sh), or configure with "
+      "-DTENSEGRONE_OCTOMAP=OFF to build without .bt/.ot maps and without clouds' free space (docs/maps.md)")
+  endif()
+  message(STATUS "OctoMap ${OCTOMAP_VERSION}: maps from .bt/.ot files and point clouds")
+  set(TENSEGRONE_OCTOMAP_LIBS ${OCTOMAP_LIBRARIES})
+endif()  # MuJoCo 2.2.2 (libmujoco-dev) for sim, docs/sim.md
 
 # Determinism (docs/architecture.md): no fused multiply-add, no fast-math, no -march=native.
 set(TENSEGRONE_WARNINGS -Wall -Wextra -Wpedantic -Werror)
@@ -44,7 +56,7 @@ include(cmake/modules.cmake)
 # The pipeline, module by module; each may use only the modules to its left (docs/architecture.md;
 # scripts/module-graph.sh --check holds the #include lines to the same walls).
 tensegrone_module(core PUBLIC_DEPS Eigen3::Eigen)
-tensegrone_module(world DEPS core)
+tensegrone_module(world DEPS core PRIVATE_DEPS ${TENSEGRONE_OCTOMAP_LIBS})
 tensegrone_module(tensegrity DEPS core)
 tensegrone_module(roadmap DEPS core world PRIVATE_DEPS $<BUILD_INTERFACE:nanoflann::nanoflann>)
 tensegrone_module(aerial DEPS core world PRIVATE_INCLUDES ${LBFGSPP_INCLUDE_DIR})
@@ -52,7 +64,13 @@ tensegrone_module(rolling DEPS core world tensegrity PRIVATE_DEPS $<BUILD_INTERF
 tensegrone_module(planner DEPS core world tensegrity roadmap aerial rolling)
 tensegrone_module(verify DEPS core world tensegrity)
 tensegrone_module(io DEPS core PRIVATE_DEPS yaml-cpp OpenSSL::Crypto
-  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> ${TENSEGRONE_OCTOMAP_LIBS})
+if(TENSEGRONE_OCTOMAP)
+  foreach(m world io)
+    target_compile_definitions(tensegrone_${m} PRIVATE TENSEGRONE_HAVE_OCTOMAP)
+    target_include_directories(tensegrone_${m} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  endforeach()
+endif()
 tensegrone_module(viz DEPS core world tensegrity io PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # The MuJoCo tensegrone that executes plans (docs/sim.md); below the planner, beside verify.
 tensegrone_module(sim DEPS core world tensegrity io PRIVATE_DEPS mujoco::mujoco)

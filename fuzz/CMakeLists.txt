@@ -1,8 +1,9 @@
-# libFuzzer targets (clang): the scenario, primitive library and plan readers, the gait and trace readers.
+# libFuzzer targets (clang): the scenario, primitive library and plan readers, the gait and trace readers,
+# the map readers.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TENSEGRONE_FUZZ needs clang (CXX=clang++)")
 endif()
-foreach(name scenario_reader primitives_reader plan_reader sim_readers)
+foreach(name scenario_reader primitives_reader plan_reader sim_readers map_readers)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_compile_options(fuzz_${name} PRIVATE ${TENSEGRONE_WARNINGS} -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bounded libFuzzer run of the scenario, primitive library, plan, gait and trace readers (ASan + UBSan + libFuzzer, clang).
+# Bounded libFuzzer run of the scenario, primitive library, plan, gait, trace and map readers (ASan + UBSan + libFuzzer, clang).
 #   scripts/fuzz.sh [SECONDS]   total budget, split between the targets (default 60)
 # Seeds come from tests/data and scenarios/; a crash, leak or sanitizer report fails the run and leaves
 # the reproducer in fuzz-out/ (add it to tests/data/fuzz/ as a regression file).
@@ -10,7 +10,8 @@ build=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTENSEGRONE_FUZZ=ON \
   -DTENSEGRONE_SANITIZE=ON -DTENSEGRONE_TESTS=OFF -DTENSEGRONE_BENCH=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
-cmake --build "$build" -j2 --target fuzz_scenario_reader fuzz_primitives_reader fuzz_plan_reader fuzz_sim_readers
+cmake --build "$build" -j2 --target fuzz_scenario_reader fuzz_primitives_reader fuzz_plan_reader fuzz_sim_readers \
+  fuzz_map_readers
 mkdir -p fuzz-out
 run() {
   local target=$1 seconds=$2; shift 2
@@ -23,9 +24,10 @@ run() {
   grep -E "stat::number_of_executed_units|Done" fuzz-out/"$target".log | tail -n 2 || true
   rm -rf "$corpus"
 }
-quarter=$(( budget / 4 ))
-run fuzz_scenario_reader "$quarter" tests/data/good tests/data/bad tests/data/fuzz scenarios
-run fuzz_primitives_reader "$quarter" tests/data/primitives tests/data/fuzz
-run fuzz_plan_reader "$quarter" tests/data/viz tests/data/plans tests/data/fuzz
-run fuzz_sim_readers "$(( budget - 3 * quarter ))" tests/data/sim tests/data/fuzz
-echo "fuzz: 4 passed, 0 failed"
+fifth=$(( budget / 5 ))
+run fuzz_scenario_reader "$fifth" tests/data/good tests/data/bad tests/data/fuzz scenarios
+run fuzz_primitives_reader "$fifth" tests/data/primitives tests/data/fuzz
+run fuzz_plan_reader "$fifth" tests/data/viz tests/data/plans tests/data/fuzz
+run fuzz_sim_readers "$fifth" tests/data/sim tests/data/fuzz
+run fuzz_map_readers "$(( budget - 4 * fifth ))" tests/data/maps tests/data/fuzz
+echo "fuzz: 5 passed, 0 failed"

@@ -9,7 +9,7 @@ set -euo pipefail
 
 packages=(build-essential cmake ninja-build pkg-config git
   libeigen3-dev libnanoflann-dev liblbfgspp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
-  libmujoco-dev libgtest-dev libgmock-dev libbenchmark-dev clang clang-format libclang-rt-14-dev
+  libmujoco-dev liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev clang clang-format libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-matplotlib)  # python/: docs/python.md
 for arg in "$@"; do
   case "$arg" in

@@ -1,0 +1,168 @@
+#include "tensegrone/io/map_read.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+
+#include "tensegrone/core/error.hpp"
+#include "tensegrone/io/detail/map_header.hpp"
+#include "tensegrone/io/detail/map_readers.hpp"
+#include "tensegrone/io/files.hpp"
+#ifdef TENSEGRONE_HAVE_OCTOMAP
+#include <octomap/OcTree.h>
+#endif
+
+namespace tensegrone::io {
+namespace {
+
+constexpr std::size_t kMaxMapBytes = std::size_t{4} << 30;  // a 200 m x 200 m scan fits well below
+
+std::string lowerExtension(const std::string& path) {
+  std::size_t slash = path.find_last_of('/');
+  std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext;
+}
+
+void appendFloat(std::string& s, float v) {
+  char b[4];
+  std::memcpy(b, &v, 4);
+  s.append(b, 4);
+}
+
+std::string numberText(double v) {
+  std::ostringstream o;
+  o.precision(9);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+bool haveOctomap() {
+#ifdef TENSEGRONE_HAVE_OCTOMAP
+  return true;
+#else
+  return false;
+#endif
+}
+
+MapFormat mapFormatOf(const std::string& path) {
+  std::string ext = lowerExtension(path);
+  if (ext == "bt") return MapFormat::kOctomapBinary;
+  if (ext == "ot") return MapFormat::kOctomapFull;
+  if (ext == "pcd") return MapFormat::kPcd;
+  if (ext == "ply") return MapFormat::kPly;
+  if (ext == "xyz" || ext == "txt") return MapFormat::kXyz;
+  detail::LineCursor::failAt(path, 0,
+                             "not a map file: expected .bt, .ot, .pcd, .ply, .xyz or .txt");
+}
+
+MapData parseMap(const std::string& bytes, MapFormat format, const std::string& name) {
+  MapData out;
+  out.format = format;
+  out.file = name;
+  if (bytes.empty()) detail::LineCursor::failAt(name, 0, "the map file is empty");
+  switch (format) {
+    case MapFormat::kOctomapBinary:
+      detail::parseOctomap(bytes, true, name, out);
+      break;
+    case MapFormat::kOctomapFull:
+      detail::parseOctomap(bytes, false, name, out);
+      break;
+    case MapFormat::kPcd:
+      detail::parsePcd(bytes, name, out);
+      break;
+    case MapFormat::kPly:
+      detail::parsePly(bytes, name, out);
+      break;
+    case MapFormat::kXyz:
+      detail::parseXyz(bytes, name, out);
+      break;
+  }
+  if (out.isCloud() && out.points.empty())
+    detail::LineCursor::failAt(name, 0, "the cloud holds no finite point");
+  if (!out.isCloud() && out.cells.empty())
+    detail::LineCursor::failAt(name, 0, "the octree holds no known cell");
+  return out;
+}
+
+MapData readMapFile(const std::string& path) {
+  MapFormat format = mapFormatOf(path);
+  std::string bytes;
+  std::string wrong = tryReadFile(path, kMaxMapBytes, bytes);
+  if (!wrong.empty()) detail::LineCursor::failAt(path, 0, "the map file " + wrong);
+  return parseMap(bytes, format, path);
+}
+
+std::string formatPointCloud(const std::vector<Vec3>& points, MapFormat format,
+                             CloudEncoding encoding) {
+  bool binary = encoding == CloudEncoding::kBinary && format != MapFormat::kXyz;
+  std::string n = std::to_string(points.size()), s;
+  if (format == MapFormat::kPcd) {
+    s = "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F "
+        "F F\n"
+        "COUNT 1 1 1\nWIDTH " +
+        n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA " +
+        (binary ? "binary\n" : "ascii\n");
+  } else if (format == MapFormat::kPly) {
+    s = std::string("ply\nformat ") + (binary ? "binary_little_endian" : "ascii") +
+        " 1.0\nelement vertex " + n +
+        "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  } else if (format != MapFormat::kXyz) {
+    throw InternalError("formatPointCloud: not a cloud format");
+  }
+  for (const Vec3& p : points) {
+    if (binary) {
+      for (int k = 0; k < 3; ++k) appendFloat(s, static_cast<float>(p[k]));
+    } else {
+      s += numberText(p.x()) + " " + numberText(p.y()) + " " + numberText(p.z()) + "\n";
+    }
+  }
+  return s;
+}
+
+void writePointCloud(const std::string& path, const std::vector<Vec3>& points,
+                     CloudEncoding encoding) {
+  MapFormat format = mapFormatOf(path);
+  if (!MapData{format, "", {}, 0.0, {}}.isCloud())
+    detail::LineCursor::failAt(path, 0, "a point cloud is written as .pcd, .ply, .xyz or .txt");
+  writeFileAtomically(path, formatPointCloud(points, format, encoding));
+}
+
+void writeOctomap(const std::string& path, const std::vector<MapCell>& cells, double resolution) {
+  MapFormat format = mapFormatOf(path);
+  if (format != MapFormat::kOctomapBinary && format != MapFormat::kOctomapFull)
+    detail::LineCursor::failAt(path, 0, "an OctoMap is written as .bt or .ot");
+#ifdef TENSEGRONE_HAVE_OCTOMAP
+  octomap::OcTree tree(resolution);
+  for (const MapCell& c : cells) {
+    // A cell of side 2^k * resolution is set leaf by leaf; OctoMap prunes them back when it can.
+    int n = std::max(1, static_cast<int>(std::lround(c.size / resolution)));
+    float value = octomap::logodds(std::clamp(c.occupancy, 0.001, 0.999));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          Vec3 p = c.center + resolution * (Vec3(i, j, k) - Vec3::Constant((n - 1) / 2.0));
+          tree.setNodeValue(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                             static_cast<float>(p.z())),
+                            value, true);
+        }
+  }
+  tree.updateInnerOccupancy();
+  std::ostringstream out;
+  bool ok = format == MapFormat::kOctomapBinary ? tree.writeBinary(out) : tree.write(out);
+  if (!ok) detail::LineCursor::failAt(path, 0, "OctoMap could not write the tree");
+  writeFileAtomically(path, out.str());
+#else
+  (void)cells;
+  (void)resolution;
+  detail::LineCursor::failAt(path, 0, "this tensegrone was built without OctoMap (liboctomap-dev)");
+#endif
+}
+
+}  // namespace tensegrone::io
