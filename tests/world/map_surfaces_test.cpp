@@ -22,6 +22,7 @@ std::vector<MapSurface> scanSurfaces(const World& w, const std::vector<Vec3>& vi
   st.step_deg = 0.7;
   st.max_elevation_deg = 10.0;
   st.dropout = 0.05;
+  st.max_range_m = 12.0;  // OctoMap's ray casting costs the rays' length: keep the test quick
   Scan scan = simulateScan(w, st);
   MapData d;
   d.format = MapFormat::kPly;
@@ -30,6 +31,7 @@ std::vector<MapSurface> scanSurfaces(const World& w, const std::vector<Vec3>& vi
   MapSettings ms;
   ms.resolution_m = res;
   ms.sensor_origins = views;
+  ms.max_range_m = st.max_range_m;
   OccupancyMap m = OccupancyMap::fromData(d, w.bounds(), ms, scan.viewpoint);
   return findSurfaces(m, MapSurfaceSettings{});
 }
@@ -88,9 +90,8 @@ TEST(MapSurfaces, RandomRollableBoxesAreFoundWithTheirHeights) {
       for (int j = 0; j < 3; ++j) {
         Vec3 c(2.5 + 5.5 * i, 2.5 + 5.5 * j, 0.0);
         double h = rng.uniform(0.3, 3.0), size = rng.uniform(1.6, 3.0);
-        if ((i + j + trial) % 2 == 0)
-          s.obstacles.push_back(
-              testing::makeBox(Vec3(c.x(), c.y(), h / 2), Vec3(size, size * 0.8, h), 0.0, true));
+        if ((i + j + trial) % 2 != 0) continue;  // a view over each box only
+        s.obstacles.push_back(testing::makeBox(Vec3(c.x(), c.y(), h / 2), Vec3(size, size * 0.8, h), 0.0, true));
         views.push_back(Vec3(c.x() + 2.5, c.y() + 2.5, 5.5));
       }
     World w(s);
