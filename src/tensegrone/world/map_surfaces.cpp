@@ -103,11 +103,23 @@ std::vector<MapSurface> findSurfaces(const OccupancyMap& map, const MapSurfaceSe
   std::vector<char> is_ground(static_cast<std::size_t>(n.x()) * static_cast<std::size_t>(n.y()), 0);
   for (int c : ground_cols) is_ground[static_cast<std::size_t>(c)] = 1;
   std::vector<double> all_ground;
+  // The ground's height from columns whose eight neighbours are ground too: walls' lowest points
+  // scatter into the columns beside them.
+  auto interiorGround = [&](int i, int j) {
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= n.x() || b >= n.y() ||
+            !is_ground[static_cast<std::size_t>(a + b * n.x())])
+          return false;
+      }
+    return true;
+  };
   for (const Vec3& p : map.points()) {
     Eigen::Vector3i c = map.cellOf(p);
     if (c.x() < 0 || c.y() < 0 || c.x() >= n.x() || c.y() >= n.y()) continue;
     if (c.z() <= 0) {
-      if (is_ground[static_cast<std::size_t>(c.x() + c.y() * n.x())]) all_ground.push_back(p.z());
+      if (interiorGround(c.x(), c.y())) all_ground.push_back(p.z());
       continue;
     }
     for (int k : {c.z(), c.z() + 1}) {

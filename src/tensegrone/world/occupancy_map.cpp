@@ -147,8 +147,11 @@ OccupancyMap OccupancyMap::fromData(const MapData& data, const Aabb& bounds, con
   }
   // A static world: a cell holding a return is occupied, whatever rays from other viewpoints passed
   // through it (they graze a top's cell layer on their way to the top's far side).
+  // The ground's returns just below the grid count in its lowest layer (else the columns whose
+  // returns all fell below would not be ground, and the ground's height would come out high).
   for (const Vec3& p : inside) {
     Eigen::Vector3i c = m.cellOf(p);
+    c.z() = std::max(c.z(), 0);
     if ((c.array() >= 0).all() && (c.array() < m.dims_.array()).all())
       m.state_[m.index(c.x(), c.y(), c.z())] = CellState::kOccupied;
   }
