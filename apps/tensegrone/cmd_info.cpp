@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "map_report.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/verify/scenario_check.hpp"
@@ -74,13 +75,15 @@ void printRobotStartGoal(const Scenario& s) {
             << " s\n";
 }
 
-int runInfo(const std::string& path) {
+int runInfo(const std::string& path, const std::string& map_file,
+            const world::MapSettings& map_settings) {
   const Scenario s = io::readScenarioFile(path);
   verify::requireValidScenario(s);
   const world::World w(s.world);
   std::cout << "scenario: " << s.name << "  (" << path << ", sha256 " << s.sha256 << ")\n";
   printWorld(s, w);
   printRobotStartGoal(s);
+  if (!map_file.empty()) printMapInfo(map_file, s.world.bounds, map_settings);
   return kExitOk;
 }
 
@@ -88,7 +91,16 @@ const bool registered = registerCommand(
     {"info", "summarize a scenario: bounds, obstacles, surfaces, start, goal", [](CLI::App& sub) {
        auto file = std::make_shared<std::string>();
        sub.add_option("file", *file, "scenario file")->required();
-       return [file]() { return runInfo(*file); };
+       // A map over the scenario's bounds (docs/maps.md): what it holds and the surfaces found in
+       // it.
+       auto map = std::make_shared<std::string>();
+       auto ms = std::make_shared<world::MapSettings>();
+       sub.add_option("--map", *map,
+                      "a map file (.bt .ot .pcd .ply .xyz) to summarize over the bounds");
+       sub.add_option("--map-resolution", ms->resolution_m, "a cloud's cell, m (default 0.1)");
+       sub.add_flag("--unknown-free", ms->unknown_is_free,
+                    "unknown space is free (default: an obstacle)");
+       return [file, map, ms]() { return runInfo(*file, *map, *ms); };
      }});
 
 }  // namespace

@@ -1,10 +1,10 @@
 // tensegrone scan SCENARIO: the simulated scanner of docs/maps.md over the scenario's world; writes
 // the point cloud and/or an OctoMap, and lists the surfaces found in the map beside the scenario's.
-#include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "command.hpp"
+#include "map_report.hpp"
 #include "scenario_loading.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/map_read.hpp"
@@ -22,18 +22,6 @@ struct ScanArgs {
   double resolution = 0.1;
   bool ascii = false;
 };
-
-void printSurfaces(const std::vector<world::MapSurface>& found) {
-  std::cout << "surfaces found: " << found.size() << "\n";
-  for (const world::MapSurface& s : found)
-    std::cout << "  " << std::left << std::setw(12)
-              << (s.id == kGround ? "ground" : "map " + std::to_string(s.id)) << std::right
-              << std::fixed << std::setprecision(3) << " height " << std::setw(7) << s.height
-              << " m, area " << std::setw(9) << std::setprecision(2) << s.area << " m^2, "
-              << s.points << " points, x " << s.box.min.x() << ".." << s.box.max.x() << ", y "
-              << s.box.min.y() << ".." << s.box.max.y() << "\n";
-  std::cout.unsetf(std::ios::fixed);
-}
 
 int runScan(ScanArgs a) {
   refuseToOverwriteInputs({a.cloud, a.octomap}, {a.scenario});
@@ -68,7 +56,7 @@ int runScan(ScanArgs a) {
             << " cells of " << map.resolution() << " m, " << map.blockedCells()
             << " blocked (occupied or unknown)\n";
   if (!a.octomap.empty()) io::writeOctomap(a.octomap, map.knownCells(), map.resolution());
-  printSurfaces(world::findSurfaces(map, world::MapSurfaceSettings{}));
+  printMapSurfaces(world::findSurfaces(map, world::MapSurfaceSettings{}));
   return kExitOk;
 }
 

@@ -33,7 +33,22 @@ TEST(ScanCli, WritesACloudAndAnOctomapThatReadBack) {
     const tensegrone::MapData cells = tensegrone::io::readMapFile(tree);
     EXPECT_DOUBLE_EQ(cells.resolution, 0.2);
     EXPECT_GT(cells.cells.size(), 1000u);
+    // info --map reads it back over the same bounds: the plateau's top again (to the cell: no
+    // points).
+    const auto info = tensegrone::testing::runCommand(std::string(TENSEGRONE_CLI) + " info " +
+                                                      TENSEGRONE_SOURCE_DIR +
+                                                      "/scenarios/plateau.yaml --map " + tree);
+    ASSERT_EQ(info.code, 0) << info.output;
+    EXPECT_NE(info.output.find("known octree leaves"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("map 1        height   4.100"), std::string::npos) << info.output;
   }
+  const auto lie = tensegrone::testing::runCommand(
+      std::string(TENSEGRONE_CLI) + " info " + TENSEGRONE_SOURCE_DIR +
+      "/scenarios/plateau.yaml --map " + TENSEGRONE_SOURCE_DIR +
+      "/tests/data/maps/lie_points_ascii.pcd");
+  EXPECT_EQ(lie.code, 2) << lie.output;
+  EXPECT_NE(lie.output.find("the header says 6 points, the data holds 4"), std::string::npos)
+      << lie.output;
   const auto blind = tensegrone::testing::runCommand(std::string(TENSEGRONE_CLI) + " scan " +
                                                      TENSEGRONE_SOURCE_DIR +
                                                      "/scenarios/plateau.yaml --view 50,1,1");

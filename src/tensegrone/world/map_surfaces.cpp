@@ -73,9 +73,8 @@ std::vector<MapSurface> findSurfaces(const OccupancyMap& map, const MapSurfaceSe
   const Eigen::Vector3i n = map.dims();
   const double res = map.resolution();
   auto occupied = [&](int i, int j, int k) { return map.state(i, j, k) == CellState::kOccupied; };
-  auto freeAbove = [&](int i, int j, int k) {
-    return k + 1 < n.z() && map.state(i, j, k + 1) == CellState::kFree && !map.blocked(i, j, k + 1);
-  };
+  // Free above: not an obstacle, so known free, or unknown when the air policy calls it free.
+  auto freeAbove = [&](int i, int j, int k) { return k + 1 < n.z() && !map.blocked(i, j, k + 1); };
   // Top cells by column; ground cells (lowest layer) apart.
   std::vector<TopCell> tops;
   std::map<std::size_t, int> top_at;  // cell index -> tops[]

@@ -29,7 +29,8 @@ struct MapSurface {
 };
 
 /// The ground (cells of the lowest layer with a return and known free space above; first, when
-/// there is any) and the tops: occupied cells under a known free one, above the lowest layer.
+/// there is any) and the tops: occupied cells under one that is not an obstacle (known free, or
+/// unknown under `unknown: free`), above the lowest layer.
 std::vector<MapSurface> findSurfaces(const OccupancyMap& map, const MapSurfaceSettings& settings);
 
 }  // namespace tensegrone::world
