@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "peers/rolling_legs.hpp"
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/rolling/geodesic.hpp"
 #include "tensegrone/rolling/reachability.hpp"
 #include "tensegrone/rolling/reference_search.hpp"
@@ -188,9 +189,9 @@ void judgeFailure(const WorldSpec& spec, const world::World& w, const Tensegrity
   const rolling::RollingPlanner reference(w, t, ts, rs);
   Rng rng(1);
   const rolling::RollResult ref = reference.plan(req, rng, Termination::afterSeconds(60.0));
-  if (!ref.ok && ref.reason == "goal enclosed") {
+  if (!ref.ok() && ref.reason == "goal enclosed") {
     ++row->ref_unsolved;
-  } else if (!ref.ok) {
+  } else if (!ref.ok()) {
     ++row->undecided;
   }
 }
@@ -219,15 +220,16 @@ void rollingLegs(benchmark::State& state) {
       const rolling::RollResult r = planLeg(w, t, ts, settings, req, rng, &ms);
       row.cpu_ms.push_back(ms);
       if (std::getenv("TENSEGRONE_BENCH_VERBOSE") != nullptr)
-        std::fprintf(stderr, "seed %d ok %d reason '%s' cpu %.1f ms s1 %d s2 %d exp %ld fb %d\n",
-                     seed, r.ok, r.reason.c_str(), row.cpu_ms.back(), r.stage1_iterations,
+        std::fprintf(stderr,
+                     "seed %d status %s reason '%s' cpu %.1f ms s1 %d s2 %d exp %ld fb %d\n", seed,
+                     io::toText(r.status), r.reason.c_str(), row.cpu_ms.back(), r.stage1_iterations,
                      r.stage2_iterations, r.reference_expansions, r.fallback_used);
       fallback_used += r.fallback_used;
-      fallback_solved += r.fallback_used && r.ok;
-      if (!r.ok) {
-        ++(r.reason == "goal enclosed" ? fail_stage1
-           : r.reason == "time limit"  ? fail_time
-                                       : fail_stage2);
+      fallback_solved += r.fallback_used && r.ok();
+      if (!r.ok()) {
+        ++(r.status == PlannerStatus::kTimeout ? fail_time
+           : r.reason == "goal enclosed"       ? fail_stage1
+                                               : fail_stage2);
         if (judge()) judgeFailure(spec, w, t, ts, req, &row);
         continue;
       }
@@ -242,7 +244,7 @@ void rollingLegs(benchmark::State& state) {
       const rolling::RollResult ref =
           reference.plan(req, rng, Termination::afterSeconds(refSeconds()));
       row.ref_cpu_ms.push_back(cpuMs() - c1);
-      if (!ref.ok) continue;
+      if (!ref.ok()) continue;
       ++row.ref_solved;
       row.over_ref.push_back(static_cast<double>(r.rolls) / ref.rolls);
     }
@@ -315,9 +317,10 @@ void rollingWitnessLegs(benchmark::State& state) {
       cpu_ms.push_back(ms);
       if (std::getenv("TENSEGRONE_BENCH_VERBOSE") != nullptr)
         std::fprintf(stderr,
-                     "seed %d ok %d reason '%s' cpu %.1f ms rolls %d witness %d miss %.1f m\n",
-                     seed, r.ok, r.reason.c_str(), cpu_ms.back(), r.rolls, witness_rolls, miss);
-      if (!r.ok) continue;
+                     "seed %d status %s reason '%s' cpu %.1f ms rolls %d witness %d miss %.1f m\n",
+                     seed, io::toText(r.status), r.reason.c_str(), cpu_ms.back(), r.rolls,
+                     witness_rolls, miss);
+      if (!r.ok()) continue;
       ++solved;
       over_witness.push_back(static_cast<double>(r.rolls) / std::max(1, witness_rolls));
     }

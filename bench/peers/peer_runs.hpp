@@ -88,7 +88,7 @@ inline Run runOurs(const LegContext& c, std::uint64_t seed) {
   const Stopwatch watch;
   const rolling::RollResult r = planner.plan(req, rng, Termination::afterSeconds(c.time_limit_s));
   watch.stop(&run);
-  run.planned = run.ok = r.ok;
+  run.planned = run.ok = r.ok();
   run.rolls = r.rolls;
   return run;
 }

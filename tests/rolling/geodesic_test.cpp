@@ -133,7 +133,7 @@ TEST(GeodesicField, ProvesAnEnclosedGoal) {
     const char* name = planner == RollingMethod::kSst ? "sst" : "reference";
     Rng rng(1);
     const RollResult r = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
-    EXPECT_FALSE(r.ok) << name;
+    EXPECT_FALSE(r.ok()) << name;
     EXPECT_EQ(r.reason, "goal enclosed") << name;
     EXPECT_EQ(r.reference_expansions, 0) << name;
   }

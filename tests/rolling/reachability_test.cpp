@@ -94,7 +94,7 @@ TEST(ProveNoPlan, SlotThePlannerRollsThroughIsNotClaimedClosed) {
   const RollingPlanner planner(w, s.t, s.ts, RollingSettings{});
   Rng rng(3);
   const RollResult plan = planner.plan(req, rng, Termination::afterSeconds(30.0));
-  ASSERT_TRUE(plan.ok) << plan.reason;  // solvable
+  ASSERT_TRUE(plan.ok()) << plan.reason;  // solvable
   const ReachResult r = s.prove(width);
   ASSERT_EQ(r.stopped_by, StopReason::kNone);
   EXPECT_FALSE(r.no_plan);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "rolling_test_worlds.hpp"
@@ -52,7 +53,7 @@ TEST(RollingPlanner, TwentyMetreLegEndsOnATakeoffFace) {
   req.final_faces = t.takeoffFaces(ts);
   Rng rng(1);
   const RollResult r = planner.plan(req, rng, Termination());
-  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_TRUE(r.ok()) << r.reason;
   expectValidSteps(w, t, r, ts.clearance);
   const Pose& end = r.steps.back().pose;
   EXPECT_LE((end.center.head<2>() - req.goal).norm(), req.tolerance);
@@ -65,6 +66,37 @@ TEST(RollingPlanner, TwentyMetreLegEndsOnATakeoffFace) {
   ASSERT_EQ(again.steps.size(), r.steps.size());
   for (std::size_t i = 0; i < r.steps.size(); ++i)
     EXPECT_EQ(again.steps[i].pose.center, r.steps[i].pose.center);
+}
+
+TEST(RollingPlanner, StatusSaysSolvedTimedOutOrWhyNot) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(30, 10, 4)};
+  const world::World w(spec);
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  const RollingPlanner planner(w, t, ts, RollingSettings());
+  RollRequest req;
+  req.start = t.restingPose(kGround, 0.0, {0, 4, 8}, Vec2(2, 5), 0.0);
+  req.goal = Vec2(22, 5);
+  Rng rng(1);
+  const RollResult solved = planner.plan(req, rng, Termination());
+  EXPECT_EQ(solved.status, PlannerStatus::kExactSolution);
+  EXPECT_TRUE(solved.reason.empty());
+  // A raised stop flag: a timeout that names its stop, with no reason text of its own.
+  const std::atomic<bool> stop{true};
+  Rng again(1);
+  const RollResult stopped = planner.plan(req, again, Termination().withStopFlag(&stop));
+  EXPECT_EQ(stopped.status, PlannerStatus::kTimeout);
+  EXPECT_EQ(stopped.stopped_by, StopReason::kStopRequested);
+  EXPECT_FALSE(stopped.ok());
+  EXPECT_TRUE(stopped.reason.empty()) << stopped.reason;
+  // A start pose inside a post: no solution, and why.
+  spec.obstacles = {cylinder(2, 5, 0.6)};
+  const world::World posted(spec);
+  const RollResult invalid =
+      RollingPlanner(posted, t, ts, RollingSettings()).plan(req, again, Termination());
+  EXPECT_EQ(invalid.status, PlannerStatus::kNoSolution);
+  EXPECT_EQ(invalid.reason, "start pose is not valid");
 }
 
 //   (Fig. 12b) obstacles right next to the end point:   o o
@@ -88,7 +120,7 @@ TEST(RollingPlanner, TakeoffFaceNextToObstaclesAtTheEnd) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     Rng rng(seed);
     const RollResult r = planner.plan(req, rng, Termination());
-    if (!r.ok) continue;
+    if (!r.ok()) continue;
     ++ok;
     expectValidSteps(w, t, r, ts.clearance);
     EXPECT_LE((r.steps.back().pose.center.head<2>() - req.goal).norm(), req.tolerance);
@@ -118,7 +150,7 @@ TEST(RollingPlanner, EnclosedGoalAndReferenceByName) {
   req.tolerance = 0.3;
   Rng rng(3);
   const RollResult r = planner.plan(req, rng, Termination());
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.reason, "goal enclosed");
 
   // The reference search by name: a short open leg, optimal in rolls, and SST within 1.3x of it.
@@ -127,11 +159,11 @@ TEST(RollingPlanner, EnclosedGoalAndReferenceByName) {
   req.goal = Vec2(3.5, 2.5);
   req.final_faces = t.takeoffFaces(ts);
   const RollResult ref = reference.plan(req, rng, Termination());
-  ASSERT_TRUE(ref.ok) << ref.reason;
+  ASSERT_TRUE(ref.ok()) << ref.reason;
   expectValidSteps(w, t, ref, ts.clearance);
   Rng rng2(4);
   const RollResult s = planner.plan(req, rng2, Termination());
-  ASSERT_TRUE(s.ok) << s.reason;
+  ASSERT_TRUE(s.ok()) << s.reason;
   EXPECT_GE(s.rolls, ref.rolls);
   EXPECT_LE(s.rolls, ref.rolls * 1.3 + 2);
 }
@@ -152,7 +184,7 @@ TEST(RollingPlanner, GuideFallbackThroughAGap) {
   req.guide = {Vec3(5.0, 9.2, 0), Vec3(7.0, 9.2, 0)};
   Rng rng(5);
   const RollResult r = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
-  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_TRUE(r.ok()) << r.reason;
   expectValidSteps(w, t, r, ts.clearance);
   const Pose& end = r.steps.back().pose;
   EXPECT_LE((end.center.head<2>() - req.goal).norm(), req.tolerance);
@@ -167,15 +199,15 @@ TEST(RollingPlanner, GuideFallbackThroughAGap) {
   RollRequest straight = req;
   straight.guide.clear();
   const RollResult own = RollingPlanner(w, t, ts, settings).plan(straight, rng, Termination());
-  ASSERT_TRUE(own.ok) << own.reason;
+  ASSERT_TRUE(own.ok()) << own.reason;
   expectValidSteps(w, t, own, ts.clearance);
   // ... and with none of the additions, SST's two iterations do not.
   settings.geodesic_guide = false;
   settings.fallback_max_expansions = 0;
-  EXPECT_FALSE(RollingPlanner(w, t, ts, settings).plan(straight, rng, Termination()).ok);
+  EXPECT_FALSE(RollingPlanner(w, t, ts, settings).plan(straight, rng, Termination()).ok());
   settings.guide_fallback_spacing = 0.0;
   const RollResult off = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
-  EXPECT_FALSE(off.ok);
+  EXPECT_FALSE(off.ok());
   EXPECT_EQ(off.reason, "goal enclosed");
 }
 
@@ -192,7 +224,7 @@ TEST(RollingPlanner, LastResortThroughAGapWithoutGuide) {
   req.final_faces = t.takeoffFaces(ts);
   Rng rng(5);
   const RollResult r = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
-  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_TRUE(r.fallback_used);
   expectValidSteps(w, t, r, ts.clearance);
   const Pose& end = r.steps.back().pose;

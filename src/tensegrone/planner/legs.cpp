@@ -98,8 +98,9 @@ class LegRunner {
     req.guide = guide;
     const rolling::RollResult res = ctx_.rolling.plan(req, rng_, ctx_.termination);
     a_.rolling_ms += watch.ms();
-    if (!res.ok) {
-      fail(what + " on " + surfaceName(surface) + ": " + res.reason);
+    if (!res.ok()) {
+      const std::string why = res.status == PlannerStatus::kTimeout ? "time limit" : res.reason;
+      fail(what + " on " + surfaceName(surface) + ": " + why);
       return;
     }
     appendRollSteps(surface, res.steps);

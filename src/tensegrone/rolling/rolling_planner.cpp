@@ -36,9 +36,9 @@ namespace {
 
 RollResult fail(const std::string& reason, StopReason stopped) {
   RollResult r;
-  r.reason = stopped == StopReason::kDeadline || stopped == StopReason::kStopRequested
-                 ? "time limit"
-                 : reason;
+  const bool timed_out = stopped == StopReason::kDeadline || stopped == StopReason::kStopRequested;
+  r.status = timed_out ? PlannerStatus::kTimeout : PlannerStatus::kNoSolution;
+  if (!timed_out) r.reason = reason;
   r.stopped_by = stopped == StopReason::kNone ? StopReason::kBudget : stopped;
   return r;
 }
@@ -57,7 +57,7 @@ RollResult failAfter(const std::string& reason, StopReason stopped, const Termin
 }
 
 void finish(const RollSpace& space, const RolledPath& path, SurfaceId surface, RollResult* r) {
-  r->ok = true;
+  r->status = PlannerStatus::kExactSolution;
   r->steps.push_back({space.pose(path.states[0]), "start"});
   r->steps[0].pose.surface = surface;
   for (std::size_t i = 1; i < path.states.size(); ++i) {

@@ -12,6 +12,7 @@
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/core/scenario.hpp"
 #include "tensegrone/core/settings.hpp"
+#include "tensegrone/core/status.hpp"
 #include "tensegrone/core/termination.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/tensegrity/primitives.hpp"
@@ -37,9 +38,11 @@ struct RolledStep {
 };
 
 struct RollResult {
-  bool ok = false;
-  /// Why there is no plan: "goal enclosed", "no takeoff face reachable in the region",
-  /// "time limit", "start pose is not valid".
+  /// kExactSolution: steps reach the goal as asked; kTimeout: the Termination expired first;
+  /// kNoSolution: none found within the budgets (reason says why).
+  PlannerStatus status = PlannerStatus::kNoSolution;
+  /// Why kNoSolution: "goal enclosed", "no takeoff face reachable in the region", "start pose is
+  /// not valid", "no plan within the reference search's budget"; empty otherwise.
   std::string reason;
   std::vector<RolledStep> steps;  ///< step 0 = start pose
   int rolls = 0;
@@ -52,6 +55,7 @@ struct RollResult {
   long reference_expansions = 0;
   bool fallback_used = false;    ///< the last-resort weighted search ran
   bool enclosed_proven = false;  ///< the flood fill does not connect the start to the goal disc
+  bool ok() const { return hasSolution(status); }  ///< with steps
 };
 
 class RollingPlanner {

@@ -82,7 +82,7 @@ Repair Repairer::leg(const LegRequest& q, double t) {
   // A few random streams, for a path that uses no lost roll (docs/execute.md).
   for (int attempt = 0; attempt < 4 && !r.ok; ++attempt) {
     const rolling::RollResult res = rolling_->plan(req, rng_, Termination());
-    if (!res.ok) {
+    if (!res.ok()) {
       r.change = "rolling planner: " + res.reason;
       continue;
     }
