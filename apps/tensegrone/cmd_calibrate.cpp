@@ -1,6 +1,6 @@
 // tensegrone calibrate SCENARIO -o LIBRARY.json: every roll of the gait table sampled in
 // simulation on flat ground, the mean outcomes and their spread as a primitive library
-// (tensegrone-primitives/2, or /1 with --format 1; docs/sim.md).
+// (tensegrone-primitives/2, which plan and verify read, or /1 with --format 1; docs/sim.md).
 #include <iostream>
 
 #include "command.hpp"

@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
+#include "run_command.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
@@ -108,6 +110,37 @@ TEST_F(CalibratedLibrary, AChangedLibraryFileIsNamed) {
   Scenario other = scenario();
   other.robot.tensegrity.primitives_sha256 = planned.robot.tensegrity.primitives_sha256;
   EXPECT_TRUE(has(rules(other, out.plan), "roll.library"));
+}
+
+// A calibrated library as `tensegrone calibrate` writes it (tensegrone-primitives/2): `plan` plans
+// with its mean outcomes and `verify` accepts that plan against the same file.
+TEST_F(CalibratedLibrary, PlanAndVerifyThroughTheCliWithAVersion2Library) {
+  fs::copy_file(fs::path(TENSEGRONE_SOURCE_DIR) / "tests/data/primitives/calibrated2.json",
+                dir / "measured.json", fs::copy_options::overwrite_existing);
+  const std::string yaml = (dir / "calibrated.yaml").string();
+  const std::string plan = (dir / "plan.json").string();
+  const testing::CommandRun p =
+      testing::runCommand(std::string(TENSEGRONE_CLI) + " plan " + yaml + " -o " + plan);
+  ASSERT_EQ(p.code, 0) << p.output;
+  const testing::CommandRun v =
+      testing::runCommand(std::string(TENSEGRONE_CLI) + " verify " + yaml + " " + plan);
+  EXPECT_EQ(v.code, 0) << v.output;
+  // The plan is the library's: the same scenario read in code plans the same steps, and each
+  // step from [0, 4, 8] to [0, 4, 10] moved by the file's mean (0.112, -0.201) in its frame.
+  const Scenario sc = scenario();
+  EXPECT_EQ(sc.robot.tensegrity.primitives_data->version, 2);
+  const planner::PlanOutcome out = planner::JointPlanner(sc).plan(Termination());
+  ASSERT_TRUE(out.solved()) << out.reason;
+  EXPECT_TRUE(rules(sc, out.plan).empty());
+  std::ifstream in(plan);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(sc.robot.tensegrity.primitives_sha256), std::string::npos);
+  // Tampered by 2 mm, the CLI's verify names the library rule.
+  planner::PlanOutcome moved = out;
+  auto& steps = moved.plan.segments.at(0).roll().steps;
+  ASSERT_GE(steps.size(), 2u);
+  steps[1].center.x() += 0.002;
+  EXPECT_TRUE(has(rules(sc, moved.plan), "roll.library"));
 }
 
 }  // namespace

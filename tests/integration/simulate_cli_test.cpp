@@ -241,12 +241,19 @@ TEST_F(SimulateCli, CalibrateWritesTheMeansAndTheirSpread) {
   EXPECT_NE(v2.find("\"spread\""), std::string::npos);
   EXPECT_NE(v2.find("\"provenance\""), std::string::npos);
   ASSERT_EQ(cli(base + lib1 + " --format 1").code, 0);
-  // The /1 file plans today: a scenario naming it validates (the library reader accepts it).
-  std::string sc = io::readFile(fixture().scenario);
-  sc.replace(sc.find("{rod_length: 0.8}"), 17, "{rod_length: 0.8, primitives: lib1.json}");
-  io::writeFileAtomically(out("calibrated.yaml"), sc);
-  const CliRun v = cli("plan " + out("calibrated.yaml") + " -o " + out("cplan.json"));
-  EXPECT_NE(v.code, 2) << v.output;
+  // Both files are libraries a scenario may name: the reader accepts them, and a plan made with
+  // calibrate's /2 output verifies against it.
+  const std::string sc = io::readFile(fixture().scenario);
+  for (const std::string lib : {"lib1.json", "lib2.json"}) {
+    std::string named = sc;
+    named.replace(named.find("{rod_length: 0.8}"), 17,
+                  "{rod_length: 0.8, primitives: " + lib + "}");
+    io::writeFileAtomically(out("calibrated.yaml"), named);
+    const CliRun v = cli("plan " + out("calibrated.yaml") + " -o " + out("cplan.json"));
+    EXPECT_NE(v.code, 2) << lib << ": " << v.output;
+    if (v.code == 0)
+      EXPECT_EQ(cli("verify " + out("calibrated.yaml") + " " + out("cplan.json")).code, 0);
+  }
   EXPECT_EQ(cli("calibrate " + fixture().scenario + " --gait " + fixture().gait +
                 " --samples 0 -o " + lib2)
                 .code,

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/primitives_json.hpp"
@@ -60,6 +61,56 @@ TEST(PrimitivesReader, ReadsEveryField) {
   EXPECT_TRUE(minimal.rolls.empty());
 }
 
+// tensegrone-primitives/2 (what `tensegrone calibrate` writes): the means as in /1, the spread,
+// counts and provenance kept beside them.
+TEST(PrimitivesReader, ReadsVersion2WithSpreadAndProvenance) {
+  std::ifstream in(std::string(TENSEGRONE_SOURCE_DIR) + "/tests/data/primitives/calibrated2.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const PrimitiveData d = io::parsePrimitives(text, "cal.json");
+  EXPECT_EQ(d.version, 2);
+  ASSERT_EQ(d.rolls.size(), 2u);
+  const PrimitiveRollData& r = d.rolls[1];
+  EXPECT_EQ(r.from, (FaceNodes{0, 4, 10}));
+  EXPECT_EQ(r.to, (FaceNodes{0, 4, 8}));
+  EXPECT_DOUBLE_EQ(r.dx, -0.112);
+  EXPECT_DOUBLE_EQ(r.dyaw_deg, -12.5);
+  EXPECT_DOUBLE_EQ(*r.duration_s, 1.3);
+  ASSERT_TRUE(r.spread.has_value());
+  EXPECT_DOUBLE_EQ(r.spread->dx, 0.006);
+  EXPECT_DOUBLE_EQ(r.spread->dyaw_deg, 1.1);
+  EXPECT_DOUBLE_EQ(r.spread->duration_s, 0.04);
+  EXPECT_EQ(r.samples, 5);
+  EXPECT_EQ(r.landed, 4);
+  EXPECT_EQ(r.mark, (FileMark{15, 3}));
+  ASSERT_TRUE(d.provenance.has_value());
+  EXPECT_EQ(d.provenance->seed, 1u);
+  EXPECT_EQ(d.provenance->samples, 5);
+  EXPECT_EQ(d.provenance->perturb, "default");
+  EXPECT_EQ(d.provenance->gait_sha256.substr(0, 6), "ffeedd");
+  EXPECT_EQ(io::parsePrimitives(R"({"format": "tensegrone-primitives/1"})", "a").version, 1);
+}
+
+TEST(PrimitivesReader, Version2IsAsStrictAsVersion1) {
+  std::ifstream in(std::string(TENSEGRONE_SOURCE_DIR) + "/tests/data/primitives/faulty2.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string what = faultsOf(text);
+  for (const char* needle : {"lib.json:5:21: rolls[0].spread.dx: must be >= 0",
+                             "lib.json:5:93: rolls[0].landed: must be <= samples",
+                             "lib.json:7:25: provenance.seed: must be a whole number >= 0",
+                             "lib.json:7:55: provenance.perturb: must be a string",
+                             "lib.json:7:68: provenance.colour: unknown key"}) {
+    EXPECT_NE(what.find(needle), std::string::npos) << needle << "\nfaults: " << what;
+  }
+  // /1 knows none of the calibration's keys; a duplicate key is refused in /2 too.
+  expectFault(R"({"format": "tensegrone-primitives/1", "provenance": {}})",
+              "lib.json:1:53: provenance: unknown key");
+  expectFault(R"({"format": "tensegrone-primitives/1", "rolls": [{"from": [0, 4, 8], )"
+              R"("to": [0, 4, 10], "dx": 0, "dy": 0, "dyaw_deg": 0, "samples": 2}]})",
+              "rolls[0].samples: unknown key");
+  expectFault(R"({"format": "tensegrone-primitives/2", "provenance": {"seed": 1, "seed": 2}})",
+              "the key \"seed\" is given twice in provenance");
+}
+
 TEST(PrimitivesReader, TheDigestIsOfTheBytesParsed) {
   const std::string text = "{\"format\": \"tensegrone-primitives/1\"}\n";
   EXPECT_EQ(io::parsePrimitives(text, "a").sha256, io::sha256Hex(text));
@@ -67,17 +118,18 @@ TEST(PrimitivesReader, TheDigestIsOfTheBytesParsed) {
 }
 
 TEST(PrimitivesReader, FaultsNameLineColumnAndField) {
-  expectFault(R"({"format": "other"})",
-              "lib.json:1:12: format: must be \"tensegrone-primitives/1\"");
+  expectFault(
+      R"({"format": "other"})",
+      "lib.json:1:12: format: must be \"tensegrone-primitives/1\" or \"tensegrone-primitives/2\"");
   expectFault(R"({"rolls": []})", "lib.json:1:1: missing key \"format\"");
   expectFault(R"({"format": "tensegrone-primitives/1", "extra": 1})",
               "lib.json:1:48: extra: unknown key");
   expectFault(R"({"format": "tensegrone-primitives/1", "format": "x"})",
-              "lib.json:1:39: duplicate key \"format\"");
+              "lib.json:1:39: the key \"format\" is given twice in the file");
   expectFault(
       R"({"format": "tensegrone-primitives/1", "rolls": [{"from": [0, 4, 8], "to": [0, 4, 10],
       "dx": 0, "dx": 1, "dy": 0, "dyaw_deg": 0}]})",
-      "lib.json:2:16: duplicate key \"dx\"");
+      "lib.json:2:16: the key \"dx\" is given twice in rolls[0]");
   expectFault("{\"format\": \"tensegrone-primitives/1\",\n \"primitives\": [\"DD\"]}",
               "lib.json:2:17: primitives[0]: must be a roll sequence");
   expectFault(R"({"format": "tensegrone-primitives/1", "primitives": []})",

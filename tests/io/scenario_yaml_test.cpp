@@ -136,10 +136,9 @@ TEST(ScenarioYaml, CollectsAllFaultsInFileOrder) {
   EXPECT_EQ(faultsOf(t),
             "t.yaml:4:42: world.bounds.max[2]: must be > min[2] (0), got -4\n"
             "t.yaml:7:1: extra: unknown key 'extra'");
+  // A goal outside the bounds is a rule between sections: verify::checkScenario's, not io's.
   t.replace(t.find("max: [10, 10, -4]"), 17, "max: [10, 10, 4]");
-  EXPECT_EQ(faultsOf(t),
-            "t.yaml:6:18: goal.position: lies outside world.bounds\n"
-            "t.yaml:7:1: extra: unknown key 'extra'");
+  EXPECT_EQ(faultsOf(t), "t.yaml:7:1: extra: unknown key 'extra'");
 }
 
 TEST(ScenarioYaml, RefusesFilesOver16MiB) {

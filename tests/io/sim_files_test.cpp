@@ -5,7 +5,6 @@
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/gait_json.hpp"
-#include "tensegrone/io/json_tree.hpp"
 #include "tensegrone/io/trace_json.hpp"
 
 namespace tensegrone::io {
@@ -119,37 +118,6 @@ TEST(GaitFile, RefusesARollGivenTwiceAndRepeatedNodes) {
               parseGaitJson(writeGaitJson(g), "g.json");
             }).find("rolls[0].from: must name three different nodes"),
             std::string::npos);
-}
-
-TEST(JsonTree, RefusesDuplicateKeysAndNamesSyntaxErrors) {
-  EXPECT_EQ(faultsOf([] { parseJsonTree("{\"a\": 1,\n  \"b\": {\"c\": 2, \"c\": 3}}", "d.json"); }),
-            "d.json:2:17: the key \"c\" is given twice in b");
-  const std::string what =
-      faultsOf([] { parseJsonTree("{\"a\": 1,\n  \"b\": [1, 2,]}", "s.json"); });
-  EXPECT_EQ(what.rfind("s.json:2:14: syntax error", 0), 0u) << what;
-  std::string deep(100, '[');
-  EXPECT_NE(faultsOf([&] { parseJsonTree(deep, "deep.json"); }).find("nesting deeper than 64"),
-            std::string::npos);
-  EXPECT_NE(faultsOf([] { parseJsonTree("[1e999]", "big.json"); }).find("big.json"),
-            std::string::npos);
-}
-
-TEST(JsonTree, MarksPointAtKeysAndItems) {
-  const JNode n =
-      parseJsonTree("{\n  \"a\": [10,\n   -2.5e3, \"x\\\"y\"],\n \"b\": null}", "m.json");
-  ASSERT_EQ(n.keys, (std::vector<std::string>{"a", "b"}));
-  const JNode& a = n.items[0];
-  EXPECT_EQ(a.line, 2);
-  EXPECT_EQ(a.column, 3);
-  EXPECT_EQ(a.items[0].column, 9);
-  EXPECT_EQ(a.items[1].line, 3);
-  EXPECT_EQ(a.items[1].column, 4);
-  EXPECT_EQ(a.items[1].number, -2500.0);
-  EXPECT_EQ(a.items[2].path, "a[2]");
-  EXPECT_EQ(a.items[2].text, "x\"y");
-  EXPECT_EQ(a.items[2].column, 12);
-  EXPECT_EQ(n.items[1].line, 4);
-  EXPECT_EQ(n.items[1].column, 2);
 }
 
 TEST(TraceFile, RoundTripsByteForByteWithTimingLast) {

@@ -1,6 +1,6 @@
 // The strict YAML tree (io/yaml_tree.hpp): kinds, quoting, 1-based marks, paths, and the faults
 // for what the scenario format refuses (docs/scenario.md).
-#include "tensegrone/io/yaml_tree.hpp"
+#include "tensegrone/io/detail/yaml_tree.hpp"
 
 #include <gtest/gtest.h>
 

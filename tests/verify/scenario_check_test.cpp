@@ -95,6 +95,66 @@ TEST(ScenarioCheck, AScenarioBuiltInCodeIsCheckedWithoutWritingYaml) {
       << got;
 }
 
+// The rules between fields and sections (once io's): built in code, each names its field path;
+// they come first, alone, as the world and the poses read the fields they relate.
+TEST(ScenarioCheck, RulesBetweenSectionsNameTheirFieldsInCode) {
+  Scenario s = sound();
+  s.start.on = 0;            // a prism: no rollable top
+  s.goal.on = 3;             // the world has one obstacle
+  s.start.face = {0, 1, 2};  // a shape fault, not reported while these stand
+  EXPECT_EQ(text(checkScenario(s)),
+            "start.on: obstacle 0 (prism) has no rollable top\n"
+            "goal.on: names obstacle 3, but the world has 1 obstacles\n");
+  EXPECT_EQ(text(checkShapes(s)), text(checkScenario(s)));  // the CLI's first check has them too
+
+  Scenario out = sound();
+  out.start.position = Vec2(-1, 2);
+  out.goal.on = kAir;
+  out.goal.position = Vec3(18, 18, 7);  // above the 6 m bounds
+  out.robot.can_fly = false;
+  EXPECT_EQ(text(checkScenario(out)),
+            "start.position: lies outside world.bounds\n"
+            "goal.position: lies outside world.bounds\n"
+            "goal.on: on: air needs a robot that can fly, but modes has no fly\n");
+  out.goal.on = kGround;  // a surface goal's z is not checked, a hover goal's is
+  out.goal.position.z() = 70;
+  out.start.position = Vec2(2, 2);
+  EXPECT_EQ(text(checkScenario(out)), "");
+
+  Scenario flying = sound();
+  flying.robot.can_fly = true;
+  flying.robot.tensegrity.takeoff_faces.clear();
+  EXPECT_EQ(text(checkScenario(flying)),
+            "robot.tensegrity.takeoff_faces: must not be empty while the robot can fly (modes has "
+            "fly)\n");
+  flying.robot.tensegrity.thrust_axis = Vec3(0, 0, -1);
+  flying.robot.tensegrity.max_takeoff_tilt_deg = 90;
+  EXPECT_EQ(text(checkScenario(flying)), "");
+  flying.robot.tensegrity.takeoff_faces = {{0, 9, 10}};
+  EXPECT_EQ(text(checkScenario(flying)),
+            "robot.tensegrity.thrust_axis: give takeoff_faces or thrust_axis, not both\n");
+}
+
+// The same rules from a file keep io's FILE:LINE:COL: io hands the marks of the fields it read.
+TEST(ScenarioCheck, RulesBetweenSectionsNameFileLineAndColumn) {
+  const std::string base =
+      "format: tensegrone-scenario/1\nname: x\n"
+      "world:\n  bounds: {min: [0, 0, 0], max: [20, 20, 6]}\n"
+      "  obstacles: [{type: cylinder, center: [4, 15], radius: 1, z: [0, 3]}]\n";
+  const auto faults = [&](const std::string& rest) {
+    return text(checkScenario(io::parseScenario(base + rest, "f.yaml")));
+  };
+  EXPECT_EQ(faults("start: {position: [4, 15], on: 0}\ngoal: {position: [18, 30]}\n"),
+            "f.yaml:6:32: start.on: obstacle 0 (cylinder) has no rollable top\n"
+            "f.yaml:7:18: goal.position: lies outside world.bounds\n");
+  EXPECT_EQ(faults("start: {position: [2, 2]}\ngoal: {position: [18, 18], on: 1}\n"
+                   "robot: {tensegrity: {takeoff_faces: [], thrust_axis: [0, 0, -1], "
+                   "max_takeoff_tilt_deg: 20}}\n"),
+            "f.yaml:7:32: goal.on: names obstacle 1, but the world has 1 obstacles\n"
+            "f.yaml:8:54: robot.tensegrity.thrust_axis: give takeoff_faces or thrust_axis, not "
+            "both\n");
+}
+
 TEST(ScenarioCheck, ALibraryFaultAgainstTheBodyNamesTheLibraryFile) {
   const fs::path dir =
       fs::temp_directory_path() / ("tensegrone-check-" + std::to_string(::getpid()));

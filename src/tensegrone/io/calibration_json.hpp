@@ -1,7 +1,8 @@
 #pragma once
 // The library `tensegrone calibrate` writes (docs/sim.md, Calibrating primitives):
 // tensegrone-primitives/2 is a /1 file (docs/primitives.md) whose rolls also carry their spread and
-// sample counts, with the calibration's provenance; version 1 writes the same means alone.
+// sample counts, with the calibration's provenance (read back by io::parsePrimitives); version 1
+// writes the same means alone.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,9 +28,8 @@ struct Calibration {
   int samples = 0;
 };
 
-/// The library as JSON: `version` 2 (spread, counts, provenance) or 1 (the means alone, which
-/// today's primitive reader accepts). Rolls that never landed are left out (they keep the
-/// geometric outcome).
+/// The library as JSON: `version` 2 (spread, counts, provenance; io::parsePrimitives reads it) or
+/// 1 (the means alone). Rolls that never landed are left out (they keep the geometric outcome).
 std::string writeCalibrationJson(const Calibration& c, int version);
 
 }  // namespace tensegrone::io

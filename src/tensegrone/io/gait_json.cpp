@@ -4,12 +4,18 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "tensegrone/io/detail/json_tree.hpp"
+#include "tensegrone/io/detail/yaml_reader.hpp"
 #include "tensegrone/io/files.hpp"
-#include "tensegrone/io/json_tree.hpp"
 #include "tensegrone/io/physics_read.hpp"
 #include "tensegrone/io/sha256.hpp"
 
 namespace tensegrone::io {
+
+using detail::JFields;
+using detail::JNode;
+using detail::JsonReader;
+using detail::parseJsonTree;
 namespace {
 
 using Json = nlohmann::ordered_json;

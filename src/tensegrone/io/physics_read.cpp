@@ -1,12 +1,13 @@
 #include "tensegrone/io/physics_read.hpp"
 
+#include "tensegrone/io/detail/physics_block.hpp"
+
 #include <sstream>
 
 #include "tensegrone/io/sha256.hpp"
 
 namespace tensegrone::io {
 namespace {
-
 
 #define TENSEGRONE_FIELD(member) [](PhysicsSpec& p, int) { return &p.member; }
 

@@ -7,8 +7,6 @@
 
 #include "tensegrone/core/physics.hpp"
 #include "tensegrone/core/scenario.hpp"
-#include "tensegrone/io/yaml_reader.hpp"
-#include "tensegrone/io/yaml_tree.hpp"
 
 namespace tensegrone::io {
 
@@ -23,10 +21,6 @@ struct PhysicsKey {
 /// Every key of the block, in the documented order.
 const std::vector<PhysicsKey>& physicsKeys();
 
-/// Reads the block into `out` (strictly: unknown key, wrong type or a value out of range is a
-/// fault at its mark).
-void readPhysicsBlock(YamlReader& r, const YNode& n, PhysicsKeys& out);
-
 /// `base` (physicsDefaults(rod_length)) with the keys the file gives.
 PhysicsSpec applyPhysics(PhysicsSpec base, const PhysicsKeys& given);
 
@@ -35,10 +29,5 @@ PhysicsSpec scenarioPhysics(const Scenario& scenario);
 
 /// The block as YAML lines indented by `indent` ("" when nothing is given).
 std::string writePhysicsBlock(const PhysicsKeys& given, const std::string& indent);
-
-/// The scenario file's hash: SHA-256 of its bytes with the lines of a block-style
-/// `robot.physics` entry removed (its key line and every later line indented deeper, with the
-/// blank and comment lines between them). A file without the block hashes as its plain bytes.
-std::string scenarioSha256(const std::string& text, const YNode& root);
 
 }  // namespace tensegrone::io

@@ -1,5 +1,5 @@
-// The primitive library reader (docs/primitives.md): syntax and types; the faces are checked
-// against the body by PrimitiveLibrary::fromData.
+// The primitive library reader (docs/primitives.md, /1 and /2): syntax and types; the faces are
+// checked against the body by PrimitiveLibrary::fromData.
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -13,7 +13,6 @@ namespace tensegrone::io {
 namespace {
 
 using detail::JNode;
-using detail::kMaxJsonDepth;
 using detail::parseJsonTree;
 
 using Kind = JNode::Kind;
@@ -34,11 +33,25 @@ class LibraryReader {
       : file_(std::move(file)), faults_(faults) {}
 
   void read(const JNode& doc, PrimitiveData& out) {
-    if (!object(doc, "", {"format", "geometric_apex_deg", "roll_s", "primitives", "rolls"})) return;
-    if (const JNode* f = member(doc, "", "format");
-        f && (f->kind != Kind::kString || f->text != kPrimitivesFormat)) {
-      fault(*f, "format", std::string("must be \"") + kPrimitivesFormat + "\"");
+    if (doc.kind != Kind::kObject) {
+      fault(doc, "", "must be an object");
+      return;
     }
+    // The version first: /2 allows more keys.
+    if (const JNode* f = member(doc, "", "format")) {
+      const bool string = f->kind == Kind::kString;
+      if (string && f->text == kPrimitivesFormat2) {
+        out.version = 2;
+      } else if (!string || f->text != kPrimitivesFormat) {
+        fault(
+            *f, "format",
+            std::string("must be \"") + kPrimitivesFormat + "\" or \"" + kPrimitivesFormat2 + "\"");
+      }
+    }
+    v2_ = out.version == 2;
+    std::set<std::string> keys{"format", "geometric_apex_deg", "roll_s", "primitives", "rolls"};
+    if (v2_) keys.insert("provenance");
+    object(doc, "", keys);
     if (const JNode* v = doc.find("roll_s")) {
       double x = 0.0;
       if (number(*v, "roll_s", x) && !(x > 0.0)) fault(*v, "roll_s", "must be > 0");
@@ -53,6 +66,7 @@ class LibraryReader {
     }
     if (const JNode* v = doc.find("primitives")) readPrimitives(*v, out);
     if (const JNode* v = doc.find("rolls")) readRolls(*v, out);
+    if (const JNode* v = doc.find("provenance"); v && v2_) readProvenance(*v, out);
   }
 
  private:
@@ -64,8 +78,10 @@ class LibraryReader {
       fault(n, path, "must be an object");
       return false;
     }
-    for (const auto& [k, v] : n.members) {
-      if (keys.count(k) == 0) fault(v, path + (path.empty() ? "" : ".") + k, "unknown key");
+    for (std::size_t i = 0; i < n.keys.size(); ++i) {
+      const std::string& k = n.keys[i];
+      if (keys.count(k) == 0)
+        fault(n.items[i], path + (path.empty() ? "" : ".") + k, "unknown key");
     }
     return true;
   }
@@ -75,11 +91,29 @@ class LibraryReader {
     return v;
   }
   bool number(const JNode& n, const std::string& path, double& out) {
-    if (n.kind != Kind::kNumber) {
+    if (!n.isNumber()) {
       fault(n, path, "must be a number");
       return false;
     }
     out = n.number;
+    return true;
+  }
+  /// A whole number in [lo, hi].
+  bool integer(const JNode& n, const std::string& path, double lo, double hi, double& out) {
+    if (!number(n, path, out)) return false;
+    if (out != std::floor(out) || out < lo || out > hi) {
+      fault(n, path, "must be a whole number in [" + wholeText(lo) + ", " + wholeText(hi) + "]");
+      return false;
+    }
+    return true;
+  }
+  static std::string wholeText(double v) { return std::to_string(static_cast<long long>(v)); }
+  bool text(const JNode& n, const std::string& path, std::string& out) {
+    if (n.kind != Kind::kString) {
+      fault(n, path, "must be a string");
+      return false;
+    }
+    out = n.text;
     return true;
   }
   /// A required number member; false (with a fault) when absent or not a number.
@@ -130,8 +164,9 @@ class LibraryReader {
     for (std::size_t i = 0; i < v.items.size(); ++i) {
       const JNode& e = v.items[i];
       const std::string path = "rolls[" + std::to_string(i) + "]";
-      if (!object(e, path, {"from", "to", "dx", "dy", "dyaw_deg", "duration_s", "energy"}))
-        continue;
+      std::set<std::string> keys{"from", "to", "dx", "dy", "dyaw_deg", "duration_s", "energy"};
+      if (v2_) keys.insert({"spread", "samples", "landed"});
+      if (!object(e, path, keys)) continue;
       PrimitiveRollData r;
       r.mark = {e.line, e.column};
       if (const JNode* f = member(e, path, "from")) {
@@ -154,12 +189,69 @@ class LibraryReader {
         if (x < 0.0) fault(*d, path + ".energy", "must be >= 0");
         r.energy = x;
       }
+      if (v2_) readCalibration(e, path, r);
       out.rolls.push_back(r);
     }
   }
 
+  /// A /2 roll's spread and sample counts (docs/primitives.md, Version 2).
+  void readCalibration(const JNode& e, const std::string& path, PrimitiveRollData& r) {
+    if (const JNode* sp = e.find("spread");
+        sp && object(*sp, path + ".spread", {"dx", "dy", "dyaw_deg", "duration_s"})) {
+      PrimitiveRollSpread spread;
+      const std::pair<const char*, double*> fields[] = {{"dx", &spread.dx},
+                                                        {"dy", &spread.dy},
+                                                        {"dyaw_deg", &spread.dyaw_deg},
+                                                        {"duration_s", &spread.duration_s}};
+      for (const auto& [key, value] : fields) {
+        const std::string at = path + ".spread." + key;
+        if (required(*sp, path + ".spread", key, *value) && *value < 0.0) {
+          fault(*sp->find(key), at, "must be >= 0");
+        }
+      }
+      r.spread = spread;
+    }
+    double samples = 0.0, landed = 0.0;
+    if (const JNode* n = e.find("samples");
+        n && integer(*n, path + ".samples", 1, kMaxSamples, samples)) {
+      r.samples = static_cast<int>(samples);
+    }
+    if (const JNode* n = e.find("landed");
+        n && integer(*n, path + ".landed", 0, kMaxSamples, landed)) {
+      r.landed = static_cast<int>(landed);
+      if (r.samples && landed > samples) fault(*n, path + ".landed", "must be <= samples");
+    }
+  }
+  void readProvenance(const JNode& v, PrimitiveData& out) {
+    const std::string path = "provenance";
+    if (!object(v, path,
+                {"scenario_sha256", "robot_sha256", "gait_sha256", "seed", "samples", "perturb"})) {
+      return;
+    }
+    PrimitiveProvenance p;
+    const std::pair<const char*, std::string*> texts[] = {{"scenario_sha256", &p.scenario_sha256},
+                                                          {"robot_sha256", &p.robot_sha256},
+                                                          {"gait_sha256", &p.gait_sha256},
+                                                          {"perturb", &p.perturb}};
+    for (const auto& [key, value] : texts)
+      if (const JNode* n = v.find(key)) text(*n, path + "." + key, *value);
+    if (const JNode* n = v.find("seed")) {  // a 64-bit count: read exactly, not as a double
+      if (n->kind != Kind::kInteger || n->negative) {
+        fault(*n, path + ".seed", "must be a whole number >= 0");
+      } else {
+        p.seed = n->integer;
+      }
+    }
+    double x = 0.0;
+    if (const JNode* n = v.find("samples"); n && integer(*n, path + ".samples", 1, kMaxSamples, x))
+      p.samples = static_cast<int>(x);
+    out.provenance = p;
+  }
+
+  static constexpr double kMaxSamples = 1e6;
   std::string file_;
   std::vector<Fault>& faults_;
+  bool v2_ = false;
 };
 
 }  // namespace

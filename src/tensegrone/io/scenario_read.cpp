@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <memory>
 
+#include "tensegrone/io/detail/physics_block.hpp"
 #include "tensegrone/io/detail/scenario_reader.hpp"
 #include "tensegrone/io/files.hpp"
-#include "tensegrone/io/physics_read.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/io/sha256.hpp"
 
@@ -70,18 +70,6 @@ void ScenarioReader::readPlanner(const YNode& n) {
   f.finish();
 }
 
-// Rules between sections, checked once everything is read.
-void ScenarioReader::crossCheck(const YNode& root) {
-  const RobotSpec& robot = s_.robot;
-  if (robot.can_fly && !robot.tensegrity.thrust_axis && robot.tensegrity.takeoff_faces.empty()) {
-    r_.fault(takeoff_node_ ? *takeoff_node_ : root,
-             "must not be empty while the robot can fly (modes has fly)");
-  }
-  if (s_.goal.on == kAir && !robot.can_fly && goal_on_node_) {
-    r_.fault(*goal_on_node_, "on: air needs a robot that can fly, but modes has no fly");
-  }
-}
-
 }  // namespace detail
 
 namespace {
@@ -109,7 +97,6 @@ Scenario parseScenario(const std::string& text, const std::string& file_label,
     YamlReader r(file_label, faults);
     detail::ScenarioReader reader(r, *s, base_dir);
     reader.read(root);
-    reader.crossCheck(root);
     library_faults = std::move(reader.library_faults_);
   }
   if (!faults.empty()) {

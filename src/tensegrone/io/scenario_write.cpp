@@ -3,10 +3,10 @@
 #include <sstream>
 #include <type_traits>
 
+#include "tensegrone/io/detail/yaml_reader.hpp"
 #include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/physics_read.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
-#include "tensegrone/io/yaml_reader.hpp"
 
 namespace tensegrone::io {
 namespace {

@@ -2,10 +2,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tensegrone/io/detail/json_tree.hpp"
 #include "tensegrone/io/files.hpp"
-#include "tensegrone/io/json_tree.hpp"
 
 namespace tensegrone::io {
+
+using detail::JFields;
+using detail::JNode;
+using detail::JsonReader;
+using detail::parseJsonTree;
 namespace {
 
 using Json = nlohmann::ordered_json;

@@ -148,11 +148,63 @@ void sortByMark(std::vector<Fault>& faults) {
   });
 }
 
+/// The rules between fields and sections, before any other (the shapes and the poses read the
+/// fields they relate): each `on` names an obstacle of the world with a rollable top; the start
+/// and the goal lie in the bounds; `on: air` only for a robot that can fly; a flying robot has
+/// takeoff faces or a thrust axis, never both (docs/scenario.md, Faults).
+std::vector<Fault> fieldFaults(const Scenario& s) {
+  std::vector<Fault> faults;
+  const auto fault = [&](const std::string& path, const std::string& message) {
+    const auto [line, column] = s.source.find(path);
+    faults.push_back(Fault{s.source.file, line, column, path, message});
+  };
+  const auto& obstacles = s.world.obstacles;
+  const auto on = [&](const std::string& path, SurfaceId id) {
+    if (id < 0) return;  // the ground or the air
+    const std::string name = std::to_string(id);
+    if (static_cast<std::size_t>(id) >= obstacles.size()) {
+      fault(path, "names obstacle " + name + ", but the world has " +
+                      std::to_string(obstacles.size()) + " obstacles");
+    } else if (!obstacles[id].top_rollable) {
+      fault(path,
+            "obstacle " + name + " (" + toString(obstacles[id].type) + ") has no rollable top");
+    }
+  };
+  const auto inBounds = [&](const std::string& path, const Vec3& p, int axes) {
+    const Aabb& b = s.world.bounds;
+    for (int i = 0; i < axes; ++i) {
+      if (p[i] < b.min[i] || p[i] > b.max[i]) {
+        fault(path, "lies outside world.bounds");
+        return;
+      }
+    }
+  };
+  on("start.on", s.start.on);
+  inBounds("start.position", Vec3(s.start.position.x(), s.start.position.y(), 0.0), 2);
+  on("goal.on", s.goal.on);
+  inBounds("goal.position", s.goal.position, s.goal.on == kAir ? 3 : 2);
+  if (s.goal.on == kAir && !s.robot.can_fly) {
+    fault("goal.on", "on: air needs a robot that can fly, but modes has no fly");
+  }
+  const TensegritySpec& t = s.robot.tensegrity;
+  const std::string takeoff = "robot.tensegrity.takeoff_faces";
+  // A file that gives takeoff_faces (even empty) beside thrust_axis gives both.
+  if (t.thrust_axis && (!t.takeoff_faces.empty() || s.source.marks.count(takeoff) > 0)) {
+    fault("robot.tensegrity.thrust_axis", "give takeoff_faces or thrust_axis, not both");
+  }
+  if (s.robot.can_fly && !t.thrust_axis && t.takeoff_faces.empty()) {
+    fault(takeoff, "must not be empty while the robot can fly (modes has fly)");
+  }
+  sortByMark(faults);
+  return faults;
+}
+
 /// The rules every later one relies on (the world is built from the obstacles, poses from the
 /// faces): each named face is a face of the body's hull, each prism's outline a simple polygon
 /// with area, and no obstacle lies wholly outside the bounds (docs/scenario.md, Faults).
 std::vector<Fault> shapeFaults(const Scenario& s, const Tensegrity& t) {
-  std::vector<Fault> faults;
+  std::vector<Fault> faults = fieldFaults(s);
+  if (!faults.empty()) return faults;
   const auto fault = [&](const std::string& path, const std::string& message) {
     const auto [line, column] = s.source.find(path);
     faults.push_back(Fault{s.source.file, line, column, path, message});

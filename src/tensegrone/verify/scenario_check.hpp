@@ -15,7 +15,10 @@ class World;
 
 namespace tensegrone::verify {
 
-/// The meaning of a scenario, the one place for its rules (io checks syntax and types): each named
+/// The meaning of a scenario, the one place for its rules (io checks syntax and types). First the
+/// rules between fields and sections: each `on` names an obstacle with a rollable top, the start
+/// and goal lie in the bounds, `on: air` needs fly, a flying robot has takeoff faces or a thrust
+/// axis but not both (when one fails, only these are reported). Then each named
 /// face is a face of the hull, each prism a simple polygon with area, no obstacle wholly outside
 /// the bounds (when one of these fails, only these are reported); then the start's resting body
 /// (its face on its surface at start.position, turned by yaw_deg) collides with an obstacle,
@@ -36,8 +39,9 @@ std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& w
 /// in code as for one read from a file.
 std::vector<Fault> checkScenario(const Scenario& scenario);
 
-/// Only the rules a World needs before it can be built (hull faces, prism outlines, obstacles in
-/// the bounds): a caller that builds the World itself checks these first.
+/// Only the rules a World needs before it can be built (those between fields and sections, hull
+/// faces, prism outlines, obstacles in the bounds): a caller that builds the World itself checks
+/// these first.
 std::vector<Fault> checkShapes(const Scenario& scenario);
 
 /// @throws InputError with every fault of checkScenario(scenario), when there is one.

@@ -4,12 +4,13 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <utility>
 
 namespace tensegrone::io::detail {
 
 const JNode* JNode::find(const std::string& key) const {
-  for (const auto& [k, v] : members)
-    if (k == key) return &v;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (keys[i] == key) return &items[i];
   return nullptr;
 }
 
@@ -35,11 +36,22 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
     if (n) n->boolean = v;
     return n != nullptr;
   }
-  bool number_integer(number_integer_t v) override { return number(static_cast<double>(v), true); }
-  bool number_unsigned(number_unsigned_t v) override {
-    return number(static_cast<double>(v), true);
+  bool number_integer(number_integer_t v) override {
+    JNode* n = number(JNode::Kind::kInteger, static_cast<double>(v));
+    if (n) {
+      n->negative = v < 0;
+      n->integer = v < 0 ? static_cast<std::uint64_t>(-(v + 1)) + 1 : static_cast<std::uint64_t>(v);
+    }
+    return n != nullptr;
   }
-  bool number_float(number_float_t v, const string_t&) override { return number(v, false); }
+  bool number_unsigned(number_unsigned_t v) override {
+    JNode* n = number(JNode::Kind::kInteger, static_cast<double>(v));
+    if (n) n->integer = v;
+    return n != nullptr;
+  }
+  bool number_float(number_float_t v, const string_t&) override {
+    return number(JNode::Kind::kFloat, v) != nullptr;
+  }
   bool string(string_t& v) override {
     JNode* n = add(JNode::Kind::kString, stringLength());
     if (n) n->text = std::move(v);
@@ -50,9 +62,14 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
   bool key(string_t& k) override {
     const auto [line, column] = token(stringLength());
     if (!keys_.back().insert(k).second) {
-      return fail(line, column, "duplicate key \"" + k + "\"");
+      const std::string& where = stack_.back()->path;
+      return fail(
+          line, column,
+          "the key \"" + k + "\" is given twice in " + (where.empty() ? "the file" : where));
     }
     key_ = std::move(k);
+    key_line_ = line;
+    key_column_ = column;
     return true;
   }
   bool end_object() override { return close(); }
@@ -75,19 +92,16 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
 
  private:
   bool value(JNode::Kind kind, std::size_t length) { return add(kind, length) != nullptr; }
-  bool number(double v, bool integral) {
+  JNode* number(JNode::Kind kind, double v) {
     std::size_t length = 0;
     const std::size_t start = skipSeparators();
     while (start + length < text_.size() && std::strchr("+-0123456789.eE", text_[start + length]) &&
            text_[start + length] != '\0') {
       ++length;
     }
-    JNode* n = add(JNode::Kind::kNumber, length);
-    if (n) {
-      n->number = v;
-      n->integral = integral;
-    }
-    return n != nullptr;
+    JNode* n = add(kind, length);
+    n->number = v;
+    return n;
   }
   /// Length of the string token at the next position (quotes included).
   std::size_t stringLength() {
@@ -122,19 +136,27 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
   JNode* add(JNode::Kind kind, std::size_t length) {
     const auto [line, column] = token(length);
     JNode* n = &root;
+    std::string path;
+    int key_line = line, key_column = column;
     if (!stack_.empty()) {
       JNode& parent = *stack_.back();
       if (parent.kind == JNode::Kind::kArray) {
-        parent.items.emplace_back();
-        n = &parent.items.back();
+        path = parent.path + "[" + std::to_string(parent.items.size()) + "]";
       } else {
-        parent.members.emplace_back(std::move(key_), JNode{});
-        n = &parent.members.back().second;
+        path = parent.path.empty() ? key_ : parent.path + "." + key_;
+        parent.keys.push_back(std::move(key_));
+        key_line = key_line_;
+        key_column = key_column_;
       }
+      parent.items.emplace_back();
+      n = &parent.items.back();
     }
     n->kind = kind;
     n->line = line;
     n->column = column;
+    n->key_line = key_line;
+    n->key_column = key_column;
+    n->path = std::move(path);
     return n;
   }
   bool open(JNode::Kind kind) {
@@ -167,6 +189,7 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
   std::vector<JNode*> stack_;  ///< open arrays and objects (items only grow at the innermost)
   std::vector<std::set<std::string>> keys_;
   std::string key_;
+  int key_line_ = 0, key_column_ = 0;
 };
 
 }  // namespace
@@ -180,6 +203,13 @@ JNode parseJsonTree(const std::string& text, const std::string& file, std::vecto
     return JNode{};
   }
   return std::move(builder.root);
+}
+
+JNode parseJsonTree(const std::string& text, const std::string& file) {
+  std::vector<Fault> faults;
+  JNode root = parseJsonTree(text, file, faults);
+  if (!faults.empty()) throw InputError(std::move(faults));
+  return root;
 }
 
 }  // namespace tensegrone::io::detail

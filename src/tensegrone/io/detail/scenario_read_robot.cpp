@@ -1,8 +1,8 @@
 // The robot block of a scenario file (docs/scenario.md), its primitive library read once here
 // (docs/primitives.md).
+#include "tensegrone/io/detail/physics_block.hpp"
 #include "tensegrone/io/detail/scenario_reader.hpp"
 #include "tensegrone/io/files.hpp"
-#include "tensegrone/io/physics_read.hpp"
 #include "tensegrone/io/primitives_json.hpp"
 
 namespace tensegrone::io::detail {
@@ -54,10 +54,8 @@ void ScenarioReader::readTakeoffFaces(const YNode& n) {
 
 void ScenarioReader::readThrust(Fields& f, const YNode& n) {
   TensegritySpec& t = s_.robot.tensegrity;
-  if (takeoff_node_ != nullptr) {
-    r_.fault(n, "give takeoff_faces or thrust_axis, not both");
-  }
-  t.takeoff_faces.clear();
+  // Given with takeoff_faces, both are kept: verify::checkScenario refuses the pair.
+  if (takeoff_node_ == nullptr) t.takeoff_faces.clear();
   Vec3 axis = Vec3::Zero();
   if (r_.vec3(n, axis)) {
     if (axis.norm() == 0.0) r_.fault(n, "must not be the zero vector");

@@ -34,28 +34,16 @@ bool ScenarioReader::readOn(const YNode& n, bool allow_air, SurfaceId& out) {
                     " or an obstacle index, got " + describe(n));
     return false;
   }
-  const long long count = static_cast<long long>(s_.world.obstacles.size());
-  if (!r_.integer(n, 0, LLONG_MAX, k)) return false;
-  if (k >= count) {
-    r_.fault(n, "names obstacle " + n.value + ", but the world has " + std::to_string(count) +
-                    " obstacles");
-    return false;
-  }
+  // Which obstacle it names, and whether that one has a rollable top, is verify's rule.
+  if (!r_.integer(n, 0, INT_MAX, k)) return false;
   out = static_cast<SurfaceId>(k);
-  const Obstacle& o = s_.world.obstacles[k];
-  if (obstacle_ok_[k] && !o.top_rollable) {
-    r_.fault(n, "obstacle " + n.value + " (" + toString(o.type) + ") has no rollable top");
-    return false;
-  }
   return true;
 }
 
 void ScenarioReader::readStart(const YNode& n) {
   StartSpec& st = s_.start;
   Fields f(r_, n);
-  if (const YNode* v = f.require("position"); v && r_.vec2(*v, st.position)) {
-    checkInBounds(*v, Vec3(st.position.x(), st.position.y(), s_.world.bounds.min.z()), 2);
-  }
+  if (const YNode* v = f.require("position")) r_.vec2(*v, st.position);
   if (const YNode* v = f.get("on")) readOn(*v, false, st.on);
   if (const YNode* v = f.get("face")) readFace(*v, st.face);
   if (const YNode* v = f.get("yaw_deg")) r_.coordinate(*v, st.yaw_deg);
@@ -65,10 +53,7 @@ void ScenarioReader::readStart(const YNode& n) {
 void ScenarioReader::readGoal(const YNode& n) {
   GoalSpec& g = s_.goal;
   Fields f(r_, n);
-  if (const YNode* v = f.get("on")) {
-    goal_on_node_ = v;
-    readOn(*v, true, g.on);
-  }
+  if (const YNode* v = f.get("on")) readOn(*v, true, g.on);
   if (const YNode* v = f.require("position")) readGoalPosition(*v);
   if (const YNode* v = f.get("tolerance")) r_.positive(*v, g.tolerance);
   if (const YNode* v = f.get("face")) readGoalFace(*v);
@@ -89,7 +74,6 @@ void ScenarioReader::readGoalPosition(const YNode& n) {
     if (!r_.vec2(n, p)) return;
     g.position = Vec3(p.x(), p.y(), s_.world.bounds.min.z());
   }
-  checkInBounds(n, g.position, air ? 3 : 2);
 }
 
 void ScenarioReader::readGoalFace(const YNode& n) {
@@ -103,17 +87,6 @@ void ScenarioReader::readGoalFace(const YNode& n) {
     return;
   }
   if (readFace(n, g.face)) g.face_requirement = FaceRequirement::kFace;
-}
-
-void ScenarioReader::checkInBounds(const YNode& n, const Vec3& p, int axes) {
-  if (!bounds_ok_) return;
-  const Aabb& b = s_.world.bounds;
-  for (int i = 0; i < axes; ++i) {
-    if (p[i] < b.min[i] || p[i] > b.max[i]) {
-      r_.fault(n, "lies outside world.bounds");
-      return;
-    }
-  }
 }
 
 }  // namespace tensegrone::io::detail

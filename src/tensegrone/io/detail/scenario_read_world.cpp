@@ -25,8 +25,7 @@ void ScenarioReader::readBounds(const YNode& n) {
   if (lo == nullptr || hi == nullptr) return;
   const bool lo_ok = r_.vec3(*lo, s_.world.bounds.min);  // both read, so both report faults
   const bool hi_ok = r_.vec3(*hi, s_.world.bounds.max);
-  const bool ok = lo_ok && hi_ok;
-  bounds_ok_ = ok && increasing(*lo, *hi, s_.world.bounds.min, s_.world.bounds.max, 3);
+  if (lo_ok && hi_ok) increasing(*lo, *hi, s_.world.bounds.min, s_.world.bounds.max, 3);
 }
 
 // hi[i] > lo[i] for each axis, faulting at hi's item.
@@ -47,12 +46,7 @@ bool ScenarioReader::increasing(const YNode& lo_node, const YNode& hi_node, cons
 void ScenarioReader::readObstacles(const YNode& n) {
   if (!r_.list(n, 0, kMaxObstacles)) return;
   s_.world.obstacles.resize(n.items.size());
-  obstacle_ok_.assign(n.items.size(), false);
-  for (std::size_t i = 0; i < n.items.size(); ++i) {
-    const std::size_t before = r_.faultCount();
-    readObstacle(n.items[i], s_.world.obstacles[i]);
-    obstacle_ok_[i] = r_.faultCount() == before;
-  }
+  for (std::size_t i = 0; i < n.items.size(); ++i) readObstacle(n.items[i], s_.world.obstacles[i]);
 }
 
 void ScenarioReader::readObstacle(const YNode& n, Obstacle& o) {

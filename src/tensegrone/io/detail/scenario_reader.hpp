@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/io/detail/yaml_reader.hpp"
 #include "tensegrone/io/enum_text.hpp"
-#include "tensegrone/io/yaml_reader.hpp"
 
 namespace tensegrone::io::detail {
 
@@ -63,14 +63,11 @@ class ScenarioReader {
   /// A file holding only `obstacles:` (docs/execute.md, Unknown obstacles), within `bounds`.
   void readObstacleFile(const YNode& root, const Aabb& bounds) {
     s_.world.bounds = bounds;
-    bounds_ok_ = true;
     Fields f(r_, root);
     if (!f.ok()) return;
     if (const YNode* o = f.require("obstacles")) readObstacles(*o);
     f.finish();
   }
-  // Rules between sections, checked once everything is read.
-  void crossCheck(const YNode& root);
   std::vector<Fault> library_faults_;  ///< of the primitive library file, listed after the file's
 
  private:
@@ -120,7 +117,6 @@ class ScenarioReader {
   void readGoal(const YNode& n);
   void readGoalPosition(const YNode& n);
   void readGoalFace(const YNode& n);
-  void checkInBounds(const YNode& n, const Vec3& p, int axes);
   template <class Settings>
   void readSettings(const YNode& n, const std::string& path, Settings& settings) {
     Fields f(r_, n);
@@ -132,10 +128,7 @@ class ScenarioReader {
   YamlReader& r_;
   Scenario& s_;
   std::string base_dir_;
-  bool bounds_ok_ = false;
-  std::vector<bool> obstacle_ok_;
   const YNode* takeoff_node_ = nullptr;
-  const YNode* goal_on_node_ = nullptr;
 };
 
 }  // namespace tensegrone::io::detail

@@ -6,7 +6,7 @@
 
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/core/math.hpp"
-#include "tensegrone/io/yaml_tree.hpp"
+#include "tensegrone/io/detail/yaml_tree.hpp"
 
 namespace tensegrone::io {
 

@@ -1,4 +1,4 @@
-#include "tensegrone/io/yaml_tree.hpp"
+#include "tensegrone/io/detail/yaml_tree.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>

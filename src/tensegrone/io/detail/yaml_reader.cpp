@@ -1,4 +1,4 @@
-#include "tensegrone/io/yaml_reader.hpp"
+#include "tensegrone/io/detail/yaml_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
