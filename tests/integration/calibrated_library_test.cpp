@@ -35,7 +35,7 @@ start: {position: [2, 4], on: ground, face: [0, 4, 8], yaw_deg: 0}
 goal: {position: [8, 4.5], on: ground, tolerance: 0.5}
 )";
 
-struct CalibratedLibrary : testing::Test {
+struct CalibratedLibrary : ::testing::Test {
   fs::path dir = fs::temp_directory_path() / ("tensegrone-cal-" + std::to_string(::getpid()));
   void SetUp() override {
     fs::create_directories(dir);

@@ -268,8 +268,9 @@ TEST_F(SimulateCli, CalibrateWritesTheMeansAndTheirSpread) {
     io::writeFileAtomically(out("calibrated.yaml"), named);
     const CliRun v = cli("plan " + out("calibrated.yaml") + " -o " + out("cplan.json"));
     EXPECT_NE(v.code, 2) << lib << ": " << v.output;
-    if (v.code == 0)
+    if (v.code == 0) {
       EXPECT_EQ(cli("verify " + out("calibrated.yaml") + " " + out("cplan.json")).code, 0);
+    }
   }
   EXPECT_EQ(cli("calibrate " + fixture().scenario + " --gait " + fixture().gait +
                 " --samples 0 -o " + lib2)
