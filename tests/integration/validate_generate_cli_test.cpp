@@ -33,7 +33,7 @@ int run(const std::string& args, std::string& err) {
 
 bool cliBuilt() { return fs::exists(TENSEGRONE_CLI); }
 
-TEST(Cli, ValidatePrintsEveryBadFilesExpectedLines) {
+TEST(ValidateGenerateCli, ValidatePrintsEveryBadFilesExpectedLines) {
   if (!cliBuilt()) GTEST_SKIP() << "CLI not built";
   int count = 0;
   for (const auto& e : fs::directory_iterator(fs::path(TENSEGRONE_SOURCE_DIR) / "tests/data/bad")) {
@@ -48,7 +48,7 @@ TEST(Cli, ValidatePrintsEveryBadFilesExpectedLines) {
   EXPECT_GE(count, 30);
 }
 
-TEST(Cli, ValidateAcceptsBundledScenariosAndInfoRuns) {
+TEST(ValidateGenerateCli, ValidateAcceptsBundledScenariosAndInfoRuns) {
   if (!cliBuilt()) GTEST_SKIP() << "CLI not built";
   std::string err;
   EXPECT_EQ(run("validate scenarios/*.yaml tests/data/good/*.yaml", err), 0) << err;
@@ -56,7 +56,7 @@ TEST(Cli, ValidateAcceptsBundledScenariosAndInfoRuns) {
   EXPECT_EQ(run("info tests/data/bad/bad_face.yaml", err), 2);
 }
 
-TEST(Cli, GenerateIsDeterministicAndValid) {
+TEST(ValidateGenerateCli, GenerateIsDeterministicAndValid) {
   if (!cliBuilt()) GTEST_SKIP() << "CLI not built";
   const fs::path dir = fs::temp_directory_path() / ("tensegrone_gen_" + std::to_string(getpid()));
   fs::create_directories(dir);
