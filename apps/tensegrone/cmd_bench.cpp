@@ -33,6 +33,7 @@ struct BenchArgs {
   int improve = PlannerSettings().improve_attempts;
   std::string shard;  ///< "I/N" (docs/campaigns.md); empty: the whole range
   int jobs = 1;
+  double region_margin = RoadmapSettings().region_margin_m;  ///< planner.roadmap.region_margin_m
 };
 
 struct Row {
@@ -85,12 +86,14 @@ double peakRssMiB() {
   return u.ru_maxrss / 1024.0;
 }
 
-Row runOne(const std::string& suite, int seed, double time_limit, int improve) {
+Row runOne(const std::string& suite, int seed, double time_limit, int improve,
+           double region_margin) {
   Row row;
   row.seed = seed;
   Scenario sc = generate::generateScenario(suite, static_cast<std::uint64_t>(seed)).scenario;
   sc.planner.time_limit_s = time_limit;
   sc.planner.improve_attempts = improve;
+  sc.planner.roadmap.region_margin_m = region_margin;
   row.lower_bound = energyLowerBound(sc);
   // The planner runs on this one thread: its CPU time is steadier than wall time on a busy machine.
   const Stopwatch watch;
@@ -236,7 +239,9 @@ int runBench(const BenchArgs& args) {
   std::vector<Row> rows(seeds.size());
   campaign::forEachParallel(
       seeds.size(), args.jobs,
-      [&](std::size_t i) { rows[i] = runOne(args.suite, seeds[i], args.time_limit, args.improve); },
+      [&](std::size_t i) {
+        rows[i] = runOne(args.suite, seeds[i], args.time_limit, args.improve, args.region_margin);
+      },
       [&](std::size_t done) { progress(static_cast<int>(done), static_cast<int>(seeds.size())); });
   std::filesystem::create_directories(args.out_dir);
   const std::string csv = csvOf(rows);
@@ -248,7 +253,8 @@ int runBench(const BenchArgs& args) {
     io::writeFileAtomically(args.out_dir + "/" + args.suite + ".md", md);
   } else {
     std::ostringstream settings;
-    settings << "time_limit=" << args.time_limit << ",improve=" << args.improve;
+    settings << "time_limit=" << args.time_limit << ",improve=" << args.improve
+             << ",region_margin=" << args.region_margin;
     const campaign::ShardHeader h{args.suite,
                                   std::to_string(first) + "-" + std::to_string(last),
                                   campaign::buildId(),
@@ -288,6 +294,9 @@ const bool registered = registerCommand(
        sub.add_option("-o,--out-dir", args->out_dir, "Folder for SUITE.csv and SUITE.md");
        sub.add_option("--improve", args->improve,
                       "Anytime: further guide paths tried after the first plan (default 3)")
+           ->check(CLI::NonNegativeNumber);
+       sub.add_option("--region-margin", args->region_margin,
+                      "The roadmap's query region: metres beyond the trip (0: the whole world)")
            ->check(CLI::NonNegativeNumber);
        sub.add_option("--shard", args->shard,
                       "Plan only shard I of N: the seeds with seed mod N = I-1");

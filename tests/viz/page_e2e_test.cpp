@@ -77,6 +77,7 @@ TEST_F(PageInChromium, LoadsWithoutErrorsHoldsTheExpectedCountsAndAnimates) {
   // has a roadmap_polyline, so no second guide is drawn.
   EXPECT_EQ(c["guide_points"], 7);
   EXPECT_EQ(c["guide_roadmap_points"], 0);
+  EXPECT_EQ(c["region_points"], 0);  // a roadmap file without a region: nothing drawn
   // The three mode graphs of Fig. 9d-f: the ground graph has no air node, the joint graph all
   // nodes.
   EXPECT_EQ(c["graph"]["joint"]["nodes"], f_.roadmap["nodes"].size());
@@ -113,6 +114,12 @@ TEST_F(PageInChromium, DrawsTheRoadmapGuideBesideTheShortenedOne) {
   Json climb = legs[1]["polyline"];
   climb.insert(climb.begin() + 1, Json::array({9.0, 7.0, 2.0}));
   legs[1]["roadmap_polyline"] = climb;
+  // The query region (docs/roadmap.md): an ellipse round start and goal, drawn as a closed line.
+  roadmap["region"] = {{"shape", "ellipse"},
+                       {"foci", {{6.5, 7.0}, {17.5, 7.0}}},
+                       {"semi_major", 8.0},
+                       {"semi_minor", 5.5},
+                       {"rounds", 2}};
   page_ = artifactDir() / "raw-guide-view.html";
   std::ofstream(page_) << viewerHtml(f_.scenario, f_.world, f_.robot, f_.plan_text, roadmap.dump());
   const Json s = load("#t=1", "raw-guide");
@@ -120,9 +127,11 @@ TEST_F(PageInChromium, DrawsTheRoadmapGuideBesideTheShortenedOne) {
   EXPECT_TRUE(s["errors"].empty()) << s["errors"].dump(1);
   EXPECT_EQ(s["counts"]["guide_points"], 7);
   EXPECT_EQ(s["counts"]["guide_roadmap_points"], 3 + 5 + 1);
+  EXPECT_EQ(s["counts"]["region_points"], 96);
   const std::string dom = slurp(artifactDir() / "raw-guide.stdout");
   EXPECT_NE(dom.find("data-layer=\"roadmap_guide\""), std::string::npos);
   EXPECT_NE(dom.find("roadmap guide, before shortening"), std::string::npos);
+  EXPECT_NE(dom.find("data-layer=\"region\""), std::string::npos);
 }
 
 // The trace layer: run 2 of the fixture trace drawn beside the plan, its path with every measured

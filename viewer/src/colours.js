@@ -27,6 +27,7 @@ export const COLOURS = {
   control: '#222222',
   guide: '#ffb000',
   roadmapGuide: '#7b5800',
+  region: '#00897b',
   rod: '#5a3b1c',
   cable: '#f0a030',
   obstacle: '#9aa0a6',

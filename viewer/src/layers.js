@@ -34,11 +34,11 @@ function roadmapEdges(roadmap) {
 
 /// Guards (spheres) and bridges (octahedra) coloured by label, edges coloured by the kind of link
 /// (Fig. 9a-c), and the guide paths.
-export function buildRoadmap(roadmap, radius) {
+export function buildRoadmap(roadmap, radius, groundZ = 0) {
   const group = new THREE.Group();
   if (!roadmap) {
-    return { group, rawGuide: new THREE.Group(), nodes: [], edges: [],
-      counts: { guards: 0, bridges: 0, edges: 0, guide_paths: 0, guide_points: 0, guide_roadmap_points: 0 } };
+    return { group, rawGuide: new THREE.Group(), region: new THREE.Group(), nodes: [], edges: [],
+      counts: { guards: 0, bridges: 0, edges: 0, guide_paths: 0, guide_points: 0, guide_roadmap_points: 0, region_points: 0 } };
   }
   const nodes = roadmapNodes(roadmap);
   const edges = roadmapEdges(roadmap);
@@ -111,8 +111,36 @@ export function buildRoadmap(roadmap, radius) {
     line.computeLineDistances();
     rawGroup.add(line);
   }
-  return { group, rawGuide: rawGroup, nodes, edges, counts: { guards, bridges, edges: edges.length,
-    guide_paths: paths.length, guide_points: guide.shortened.length, guide_roadmap_points: guide.roadmap.length } };
+  const region = regionOutline(roadmap.region, groundZ);
+  return { group, rawGuide: rawGroup, region: region.group, nodes, edges, counts: { guards, bridges, edges: edges.length,
+    guide_paths: paths.length, guide_points: guide.shortened.length, guide_roadmap_points: guide.roadmap.length,
+    region_points: region.points } };
+}
+
+/// The query region the roadmap sampled (docs/roadmap.md, Query region): an ellipse with foci at
+/// start and goal drawn on the ground as a closed line of 96 points; nothing for the whole world.
+const REGION_POINTS = 96;
+function regionOutline(region, z) {
+  const group = new THREE.Group();
+  if (!region || region.shape !== 'ellipse' || !Array.isArray(region.foci) || region.foci.length !== 2) {
+    return { group, points: 0 };
+  }
+  const [f1, f2] = region.foci;
+  const cx = (f1[0] + f2[0]) / 2;
+  const cy = (f1[1] + f2[1]) / 2;
+  const len = Math.hypot(f2[0] - f1[0], f2[1] - f1[1]);
+  const ux = len > 0 ? (f2[0] - f1[0]) / len : 1;
+  const uy = len > 0 ? (f2[1] - f1[1]) / len : 0;
+  const pts = [];
+  for (let i = 0; i < REGION_POINTS; ++i) {
+    const t = (2 * Math.PI * i) / REGION_POINTS;
+    const a = region.semi_major * Math.cos(t);
+    const b = region.semi_minor * Math.sin(t);
+    pts.push(new THREE.Vector3(cx + a * ux - b * uy, cy + a * uy + b * ux, z));
+  }
+  group.add(new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(pts),
+    new THREE.LineBasicMaterial({ color: COLOURS.region })));
+  return { group, points: pts.length };
 }
 
 /// The cheapest guide path's legs joined, twice: as pulled tight (`polyline`) and as the roadmap

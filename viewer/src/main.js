@@ -110,7 +110,7 @@ function run() {
   const b = scene.bounds;
   const markRadius = Math.max(0.08, Math.max(b.max[0] - b.min[0], b.max[1] - b.min[1]) / 250);
   const world = buildWorld(scene);
-  const map = buildRoadmap(roadmap, markRadius);
+  const map = buildRoadmap(roadmap, markRadius, b.min[2] + 0.02);
   const flights = buildFlights(plan, markRadius);
   const esdf = buildEsdf(scene.esdf);
   const feet = buildFootprints(plan, nodesBody, takeoff);
@@ -118,7 +118,7 @@ function run() {
   const traced = buildTraceLayer(trace, markRadius);
   const simBody = trace ? buildRobot({ ...robot, nodes_body: nodesBody }, rodLength,
     { rod: COLOURS.simRod, cable: COLOURS.measured, opacity: 0.55 }) : null;
-  [world.obstacles, world.surfaces, map.group, map.rawGuide, flights.curves, flights.controls, esdf.group, feet.group, body.group,
+  [world.obstacles, world.surfaces, map.group, map.rawGuide, map.region, flights.curves, flights.controls, esdf.group, feet.group, body.group,
     traced.group, simBody && simBody.group].filter(Boolean).forEach((g) => root.add(g));
 
   const counts = { ...world.counts, ...map.counts, ...flights.counts, ...feet.counts, ...body.counts, ...traced.counts };
@@ -148,6 +148,7 @@ function run() {
     surfaces: { label: 'rollable surfaces', objects: [world.surfaces] },
     roadmap: { label: 'roadmap', objects: [map.group] },
     roadmap_guide: { label: 'roadmap guide (before shortening)', objects: [map.rawGuide] },
+    region: { label: 'roadmap query region', objects: [map.region] },
     graph: { label: 'connectivity graph', objects: [graphHost] },
     flight: { label: 'flight B-spline', objects: [flights.curves] },
     control: { label: 'control points', objects: [flights.controls] },

@@ -146,6 +146,7 @@ export function buildLegend(scene, dMax, find, withTrace) {
   key(panel, 'dot', COLOURS.control, 'control point');
   key(panel, 'line', COLOURS.guide, 'guide path');
   key(panel, 'line', COLOURS.roadmapGuide, 'roadmap guide, before shortening (dashed)');
+  key(panel, 'line', COLOURS.region, 'roadmap query region');
   if (dMax > 0) {
     const row = div(null, 'tg-key', panel);
     const bar = document.createElement('span');

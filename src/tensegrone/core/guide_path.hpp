@@ -45,6 +45,19 @@ struct RoadmapEdge {
   Mode mode = Mode::kRoll;    ///< kFly for air-air, takeoff and landing links
   std::vector<Vec3> polyline;  ///< from a to b (a takeoff link climbs vertically first)
 };
+/// Where the roadmap sampled: the whole bounds, or the horizontal ellipse with foci `a` and `b`
+/// (start and goal) and these semi-axes (the bounds' full height), after `rounds` growths.
+struct RoadmapRegion {
+  bool whole_world = true;
+  Vec2 a = Vec2::Zero();
+  Vec2 b = Vec2::Zero();
+  double semi_major = 0.0;
+  double semi_minor = 0.0;
+  int rounds = 1;  ///< regions sampled, the last one included
+  bool contains(const Vec2& p) const {
+    return whole_world || (p - a).norm() + (p - b).norm() <= 2.0 * semi_major;
+  }
+};
 struct Roadmap {
   std::vector<RoadmapNode> nodes;  ///< node 0 is the start, node 1 the goal
   std::vector<RoadmapEdge> edges;
@@ -54,6 +67,7 @@ struct Roadmap {
   double search_ms = 0.0;  ///< guide-path search part of build_ms
   StopReason stopped_by =
       StopReason::kBudget;  ///< why sampling ended: budget, stall, deadline, stop
+  RoadmapRegion region;     ///< the last region sampled
 };
 
 }  // namespace tensegrone

@@ -30,6 +30,11 @@ struct RoadmapSettings {
   double uvd_delta_t = 0.1;         ///< UVD: step along the normalized paths
   double uvd_delta_c = 0.1;         ///< UVD: step along each check line
   int k_paths = 4;                  ///< guide paths kept per mode graph
+  /// > 0: sample only an ellipse around start and goal (foci), this far beyond the trip, its margin
+  /// grown by region_growth until start and goal are joined or it covers the bounds
+  /// (docs/roadmap.md, Query region); 0: the whole bounds.
+  double region_margin_m = 0.0;
+  double region_growth = 2.0;
   template <class F>
   void visit(F&& f) {
     f("max_samples", max_samples);
@@ -42,6 +47,8 @@ struct RoadmapSettings {
     f("uvd_delta_t", uvd_delta_t);
     f("uvd_delta_c", uvd_delta_c);
     f("k_paths", k_paths);
+    f("region_margin_m", region_margin_m);
+    f("region_growth", region_growth);
   }
 };
 

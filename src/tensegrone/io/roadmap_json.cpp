@@ -59,6 +59,16 @@ Json pathJson(const GuidePath& g) {
           {"legs", legs}};
 }
 
+/// Where sampling ran (docs/roadmap.md, Query region).
+Json regionJson(const RoadmapRegion& r) {
+  if (r.whole_world) return {{"shape", "world"}, {"rounds", r.rounds}};
+  return {{"shape", "ellipse"},
+          {"foci", Json::array({Json::array({r.a.x(), r.a.y()}), Json::array({r.b.x(), r.b.y()})})},
+          {"semi_major", r.semi_major},
+          {"semi_minor", r.semi_minor},
+          {"rounds", r.rounds}};
+}
+
 }  // namespace
 
 std::string writeRoadmapJson(const Roadmap& roadmap, const std::string& scenario_name,
@@ -74,6 +84,7 @@ std::string writeRoadmapJson(const Roadmap& roadmap, const std::string& scenario
                     {"seed", seed},
                     {"samples", roadmap.samples},
                     {"stopped_by", toText(roadmap.stopped_by)},
+                    {"region", regionJson(roadmap.region)},
                     {"timing_ms", {{"build", roadmap.build_ms}, {"search", roadmap.search_ms}}},
                     {"nodes", nodes},
                     {"edges", edges},

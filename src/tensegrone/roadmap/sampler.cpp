@@ -27,8 +27,7 @@ bool nearBox(const Aabb& box, const Vec2& xy, double margin) {
 LabeledSampler::LabeledSampler(const ModeVisibility& visibility, double theta_local)
     : visibility_(visibility), theta_local_(theta_local) {}
 
-// Alg. 1, lines 3-16.
-void LabeledSampler::draw(Rng& rng, std::vector<LabeledSample>& out) const {
+std::pair<double, double> LabeledSampler::heights() const {
   const world::World& world = visibility_.world();
   const Aabb& b = world.bounds();
   const RoadmapQuery& query = visibility_.query();
@@ -44,8 +43,43 @@ void LabeledSampler::draw(Rng& rng, std::vector<LabeledSample>& out) const {
     z_lo = std::max(z_lo, b.min.z());
     z_hi = std::min(z_hi + theta_local_, b.max.z());
   }
+  return {z_lo, z_hi};
+}
+
+// Alg. 1, lines 3-16.
+void LabeledSampler::draw(Rng& rng, std::vector<LabeledSample>& out) const {
+  const Aabb& b = visibility_.world().bounds();
+  const auto [z_lo, z_hi] = heights();
   const Vec3 p(rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
                rng.uniform(z_lo, z_hi));
+  label(rng, p, out);
+}
+
+void LabeledSampler::draw(Rng& rng, std::vector<LabeledSample>& out,
+                          const RoadmapRegion& region) const {
+  if (region.whole_world) return draw(rng, out);
+  const Aabb& b = visibility_.world().bounds();
+  // The ellipse's bounding box: half-widths from its axes (u along a -> b, v across).
+  const Vec2 c = 0.5 * (region.a + region.b);
+  const Vec2 d = region.b - region.a;
+  const Vec2 u = d.norm() > 0.0 ? Vec2(d / d.norm()) : Vec2(1.0, 0.0);
+  const double hx = std::hypot(region.semi_major * u.x(), region.semi_minor * u.y());
+  const double hy = std::hypot(region.semi_major * u.y(), region.semi_minor * u.x());
+  const double x0 = std::max(b.min.x(), c.x() - hx), x1 = std::min(b.max.x(), c.x() + hx);
+  const double y0 = std::max(b.min.y(), c.y() - hy), y1 = std::min(b.max.y(), c.y() + hy);
+  for (int i = 0; i < kRegionTries; ++i) {
+    const double x = rng.uniform(x0, x1);
+    const double y = rng.uniform(y0, y1);
+    if (!region.contains(Vec2(x, y))) continue;
+    const auto [z_lo, z_hi] = heights();
+    label(rng, Vec3(x, y, rng.uniform(z_lo, z_hi)), out);
+    return;
+  }
+}
+
+void LabeledSampler::label(Rng& rng, const Vec3& p, std::vector<LabeledSample>& out) const {
+  const world::World& world = visibility_.world();
+  const RoadmapQuery& query = visibility_.query();
   if (query.can_roll) {
     for (const world::Surface& s : world.surfaces()) {
       const double above = p.z() - s.height;

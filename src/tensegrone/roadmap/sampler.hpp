@@ -1,7 +1,9 @@
 #pragma once
 // Labeled uniform sampling (paper Alg. 1).
+#include <utility>
 #include <vector>
 
+#include "tensegrone/core/guide_path.hpp"
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/core/scenario.hpp"
@@ -30,8 +32,17 @@ class LabeledSampler {
   /// to theta_local above the highest (the same density per surface, no draw wasted on the air).
   /// Appends 0, 1 or more samples to `out`.
   void draw(Rng& rng, std::vector<LabeledSample>& out) const;
+  /// The same with the point's (x, y) drawn uniformly in `region` within the bounds (by rejection
+  /// from the part of the region's bounding box inside the bounds; after kRegionTries misses the
+  /// draw gives nothing). A region of the whole world is the draw above, draw for draw.
+  void draw(Rng& rng, std::vector<LabeledSample>& out, const RoadmapRegion& region) const;
+  static constexpr int kRegionTries = 64;
 
  private:
+  /// Alg. 1 from line 5 on, for the drawn point p.
+  void label(Rng& rng, const Vec3& p, std::vector<LabeledSample>& out) const;
+  /// The height range a draw covers.
+  std::pair<double, double> heights() const;
   const ModeVisibility& visibility_;
   double theta_local_;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nanoflann.hpp>
@@ -342,11 +343,39 @@ bool waitsForTerrestrialJoin(const world::World& world, const RoadmapQuery& quer
          world.surface(query.start_surface) == world.surface(query.goal_surface);
 }
 
-int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds) {
-  const double volume = (bounds.max - bounds.min).prod();
+namespace {
+int budgetOfVolume(const RoadmapSettings& settings, double volume) {
   const double scaled = std::ceil(std::max(0.0, settings.samples_per_m3) * volume);
   const double wanted = std::max(static_cast<double>(settings.min_samples), scaled);
   return static_cast<int>(std::min(wanted, static_cast<double>(settings.max_samples)));
+}
+}  // namespace
+
+int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds) {
+  return budgetOfVolume(settings, (bounds.max - bounds.min).prod());
+}
+
+int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds, const RoadmapRegion& region) {
+  if (region.whole_world) return sampleBudget(settings, bounds);
+  const Vec3 size = bounds.max - bounds.min;
+  const double ellipse = kPi * region.semi_major * region.semi_minor;
+  return budgetOfVolume(settings, std::min(ellipse, size.x() * size.y()) * size.z());
+}
+
+RoadmapRegion queryRegion(const Aabb& bounds, const RoadmapQuery& query, double margin) {
+  RoadmapRegion r;
+  if (!(margin > 0.0)) return r;
+  r.whole_world = false;
+  r.a = query.start.head<2>();
+  r.b = query.goal.head<2>();
+  const double half = 0.5 * (r.b - r.a).norm();
+  r.semi_major = half + margin;
+  r.semi_minor = std::sqrt(r.semi_major * r.semi_major - half * half);
+  // A convex region holds the rectangle when it holds its four corners.
+  for (const Vec2& c : {Vec2(bounds.min.x(), bounds.min.y()), Vec2(bounds.max.x(), bounds.min.y()),
+                        Vec2(bounds.min.x(), bounds.max.y()), Vec2(bounds.max.x(), bounds.max.y())})
+    if (!r.contains(c)) return r;
+  return RoadmapRegion{};
 }
 
 // Alg. 5 (probabilistic roadmap), sampling by Alg. 1.
@@ -358,32 +387,54 @@ Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSe
   builder.addGuard(query.goal, query.goal_surface);
   const Termination t_max = Termination::afterSeconds(settings.max_time_s);
   const LabeledSampler sampler(visibility, settings.theta_local);
-  const int budget = sampleBudget(settings, visibility.world().bounds());
+  const Aabb& bounds = visibility.world().bounds();
   const bool waits = waitsForTerrestrialJoin(visibility.world(), query);
+  double margin = settings.region_margin_m;
+  RoadmapRegion region = queryRegion(bounds, query, margin);
   std::vector<LabeledSample> samples;
-  int draws = 0;
-  int stalled = 0;  // consecutive draws without progress
+  int total = 0;
   StopReason stopped_by = StopReason::kBudget;
-  for (; draws < budget; ++draws) {
-    if (termination.expired() || t_max.expired()) {
-      stopped_by = stoppedBy(termination.expired() ? termination.reason() : t_max.reason());
-      break;
+  // One round per region, each with its own budget and stall count; the whole world's round is
+  // today's roadmap (its guarantees), so a region only ever adds draws before it.
+  for (;;) {
+    const int budget = sampleBudget(settings, bounds, region);
+    int draws = 0;
+    int stalled = 0;  // consecutive draws without progress
+    bool ended = false;
+    for (; draws < budget; ++draws) {
+      if (termination.expired() || t_max.expired()) {
+        stopped_by = stoppedBy(termination.expired() ? termination.reason() : t_max.reason());
+        ended = true;
+        break;
+      }
+      const bool covered = builder.terrestrialMeets(waits)
+                               ? stalls(settings, draws, stalled)
+                               : stalls(settings, draws, stalled / kTerrestrialWait);
+      if (covered && builder.startMeetsGoal()) {
+        stopped_by = StopReason::kStall;
+        break;
+      }
+      samples.clear();
+      sampler.draw(rng, samples, region);
+      for (const LabeledSample& q : samples) builder.process(q);
+      stalled = builder.progressed() ? 0 : stalled + 1;
     }
-    const bool covered = builder.terrestrialMeets(waits)
-                             ? stalls(settings, draws, stalled)
-                             : stalls(settings, draws, stalled / kTerrestrialWait);
-    if (covered && builder.startMeetsGoal()) {
-      stopped_by = StopReason::kStall;
-      break;
-    }
-    samples.clear();
-    sampler.draw(rng, samples);
-    for (const LabeledSample& q : samples) builder.process(q);
-    stalled = builder.progressed() ? 0 : stalled + 1;
+    total += draws;
+    // A region grows while the joint graph (or, where the rule waits for it, the terrestrial one)
+    // does not join start and goal: a path may lie outside it.
+    const bool found = builder.startMeetsGoal() && builder.terrestrialMeets(waits);
+    if (ended || region.whole_world || found) break;
+    const int rounds = region.rounds + 1;
+    const double grown = margin * settings.region_growth;
+    margin = grown > margin ? grown : std::numeric_limits<double>::infinity();
+    region = std::isfinite(margin) ? queryRegion(bounds, query, margin) : RoadmapRegion{};
+    region.rounds = rounds;
+    stopped_by = StopReason::kBudget;
   }
   Roadmap roadmap = builder.finish();
-  roadmap.samples = draws;
+  roadmap.samples = total;
   roadmap.stopped_by = stopped_by;
+  roadmap.region = region;
   return roadmap;
 }
 

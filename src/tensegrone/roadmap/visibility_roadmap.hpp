@@ -23,6 +23,13 @@ namespace tensegrone::roadmap {
 /// so this keeps the density of samples over every feasible space the same in any world), at least
 /// min_samples, at most max_samples (the explicit cap N_max).
 int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds);
+/// The same for a query region: its area within the bounds (at most the ellipse's, at most the
+/// bounds') times the bounds' height.
+int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds, const RoadmapRegion& region);
+
+/// The ellipse with foci at the start and goal (x, y) whose semi-major axis is half the trip plus
+/// `margin`; the whole world when the ellipse covers the bounds' rectangle or margin is not > 0.
+RoadmapRegion queryRegion(const Aabb& bounds, const RoadmapQuery& query, double margin);
 
 /// Whether the stopping rule waits 4 M fruitless draws instead of M while the terrestrial
 /// graph (roll links only) does not join start and goal: for a rolling robot whose start and goal
