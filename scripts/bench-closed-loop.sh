@@ -48,7 +48,7 @@ for c in cases:
         runs = t["runs"]
         ok = sum(r["verdict"] == "reached" for r in runs)
         reps = [len(r.get("replans", [])) for r in runs]
-        ms = [p["planning_ms"] for r in runs for p in r.get("replans", [])]
+        ms = [x for run in t["timing"].get("replan_ms", []) for x in run]  # measured: in timing
         err = [r["end_error_m"] for r in runs]
         made = statistics.mean(len(r["rolls"]) for r in runs)
         print(f"| {c} | {mode} | {ok}/{len(runs)} | {made:.1f} | {statistics.mean(reps):.1f} | "

@@ -62,7 +62,7 @@ int runSimulate(const SimulateArgs& args) {
   if (!args.unknown_obstacles.empty())
     es.unknown_obstacles = io::readObstacleFile(args.unknown_obstacles, in.scenario.world.bounds);
   es.sensing_range_m =
-      args.sensing_range > 0.0 ? args.sensing_range : execute::defaultSensingRange(in.scenario);
+      args.sensing_range > 0.0 ? args.sensing_range : execute::sensingRange(in.scenario);
   const int keep = args.run > 0 ? args.run : 1;  // the run whose executed plan is written
   Plan executed;
   const sim::RunPlanFn closed = [&](const Scenario& s, const Plan& p, const GaitTable& g,
@@ -124,8 +124,9 @@ const bool registered = registerCommand(
            "cable_break:C@roll:K, cable_stuck:C@t:T, gust:FX:FY:FZ@t:T:D, roll_fail@roll:K");
        sub.add_option("--unknown-obstacles", args->unknown_obstacles,
                       "YAML obstacles: list in the simulated world only; the robot senses them");
-       sub.add_option("--sensing-range", args->sensing_range,
-                      "Metres within which the robot sees an obstacle (default: docs/execute.md)")
+       sub.add_option(
+              "--sensing-range", args->sensing_range,
+              "Metres within which the robot sees an obstacle (default: robot.sensing.range_m)")
            ->check(CLI::PositiveNumber);
        sub.add_option("--max-steps", args->max_steps, "Cap on simulation steps per run")
            ->check(CLI::Range(1L, 2'000'000'000L));

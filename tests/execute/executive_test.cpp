@@ -86,8 +86,11 @@ TEST_F(OneRoll, ALostRollCommandIsNoticedAndRepaired) {
       << r.trace.replans[0].why;
   EXPECT_EQ(r.trace.verdict, Verdict::kReached) << r.trace.reason;
   EXPECT_LT(r.trace.end_error_m, sc.goal.tolerance);
-  // The robot waited for the planner: its time is in the mission's.
-  EXPECT_GT(r.planning_s, 0.0);
+  // The robot waited a fixed slot for the planner (deterministic), which is in the mission's time;
+  // the measured CPU time is kept apart.
+  EXPECT_DOUBLE_EQ(r.trace.replans[0].wait_s, es.leg_wait_s);
+  EXPECT_DOUBLE_EQ(r.planning_s, es.leg_wait_s);
+  EXPECT_GT(r.trace.replans[0].planning_ms, 0.0);
   EXPECT_GE(r.trace.sim_s, r.trace.rolls.back().measured.t + r.planning_s - 1e-9);
   // The executed plan holds the one roll the body really made, from the measured start.
   ASSERT_EQ(r.executed.segments.size(), 1u);
@@ -136,6 +139,55 @@ TEST_F(OneRoll, AnObstacleSeenWithinTheSensingRangeIsAddedAndTheLegRepaired) {
   EXPECT_EQ(near.trace.replans[0].why, "leg start: saw an obstacle it did not know");
   EXPECT_TRUE(near.trace.replans[0].ok);
   EXPECT_EQ(near.trace.verdict, Verdict::kReached) << near.trace.reason;
+}
+
+TEST_F(OneRoll, AContactWithAnObstacleItDidNotKnowIsLearntRepairedAndJudged) {
+  // A low slab under the node that comes down (node 8): the body lands on it, on its face. The
+  // sensing range is far below the rod's radius, so the robot learns of it by touch only.
+  const Pose p1 = body.roll(body.restingPose(kGround, 0.0, {0, 4, 10}, Vec2(0.5, 0.5), 0.3),
+                            body.faceIndex({0, 4, 8}));
+  const Vec3 n8 = body.worldNodes(p1)[8];
+  Obstacle slab;
+  slab.type = ShapeType::kBox;
+  slab.center = Vec3(n8.x(), n8.y(), 0.004);  // 8 mm: the face still counts as down
+  slab.size = Vec3(0.2, 0.2, 0.008);
+  ExecuteSettings es;
+  es.unknown_obstacles = {slab};
+  es.sensing_range_m = 1e-4;
+  const ClosedLoopRun r = runClosedLoop(sc, plan, gait, nominal(), es);
+  ASSERT_FALSE(r.trace.unexpected_contacts.empty());
+  EXPECT_EQ(r.trace.unexpected_contacts[0].obstacle, 0);  // the simulated world's first obstacle
+  ASSERT_FALSE(r.trace.replans.empty());
+  EXPECT_NE(r.trace.replans[0].why.find("touched obstacle 0"), std::string::npos)
+      << r.trace.replans[0].why;
+  EXPECT_EQ(r.trace.verdict, Verdict::kUnexpectedContact) << r.trace.reason;
+  EXPECT_EQ(r.trace.reason.rfind("touched obstacle 0", 0), 0u) << r.trace.reason;
+  // Learnt: the repair plans in a world with the slab, where the body resting on it has no valid
+  // start, so nothing reaches the goal and it stops at rest.
+  EXPECT_NE(r.trace.reason.find("then stopped at rest"), std::string::npos) << r.trace.reason;
+  // Without the slab: no contact, no replan, reached.
+  es.unknown_obstacles.clear();
+  const ClosedLoopRun clear = runClosedLoop(sc, plan, gait, nominal(), es);
+  EXPECT_TRUE(clear.trace.unexpected_contacts.empty());
+  EXPECT_TRUE(clear.trace.replans.empty());
+  EXPECT_EQ(clear.trace.verdict, Verdict::kReached) << clear.trace.reason;
+}
+
+TEST_F(OneRoll, AGustThatPushesTheBodyOffIsNoticedFromTheMeasuredPose) {
+  ExecuteSettings es;
+  es.faults = parseFaults("gust:40:0:0@t:0.1:0.5");  // while the body settles before the roll
+  const ClosedLoopRun r = runClosedLoop(sc, plan, gait, nominal(), es);
+  ASSERT_FALSE(r.trace.replans.empty());
+  EXPECT_EQ(r.trace.replans[0].why.rfind("leg start: ", 0), 0u) << r.trace.replans[0].why;
+  // The measured start is far from the planned one: the gust moved the body.
+  ASSERT_FALSE(r.executed.segments.empty());
+  const Vec3 planned = plan.segments[0].roll().steps[0].center;
+  EXPECT_GT((r.executed.segments[0].roll().steps[0].center - planned).head<2>().norm(),
+            es.tolerance.center_m);
+  // It reaches the goal, or it stops at rest with the reason.
+  if (r.trace.verdict != Verdict::kReached) {
+    EXPECT_FALSE(r.trace.reason.empty());
+  }
 }
 
 TEST(Faults, ParsesEveryKindAndNamesAFaultyItem) {

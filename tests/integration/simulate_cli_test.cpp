@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "tensegrone/core/error.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/gait_json.hpp"
 #include "tensegrone/io/physics_read.hpp"
@@ -227,6 +228,32 @@ TEST_F(SimulateCli, ClosedLoopRepairsALostRollAndWritesWhatTheBodyDid) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("unknown.yaml:2:"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(never));
+}
+
+// docs/execute.md: the robot waits a fixed slot per replan, so a closed-loop trace with replans is
+// the same bytes for the same seed; the measured planning times are only under timing.
+TEST_F(SimulateCli, ClosedLoopSameSeedSameBytesWithTheMeasuredTimesUnderTiming) {
+  const std::string a = out("cl_a.json"), b = out("cl_b.json");
+  const std::string args =
+      "--closed-loop --faults roll_fail@roll:1 --runs 2 --seed 3 --perturb default";
+  ASSERT_EQ(cli(simulate(args, a)).code, 0);
+  ASSERT_EQ(cli(simulate(args, b)).code, 0);
+  const std::string ta = io::readFile(a), tb = io::readFile(b);
+  EXPECT_EQ(withoutTiming(ta), withoutTiming(tb));
+  EXPECT_EQ(ta.find("planning_ms"), std::string::npos);
+  const Trace t = io::parseTraceJson(ta, a);
+  ASSERT_EQ(t.runs.size(), 2u);
+  for (const RunTrace& r : t.runs) {
+    ASSERT_FALSE(r.replans.empty());
+    EXPECT_DOUBLE_EQ(r.replans[0].wait_s, 0.05);
+    EXPECT_GT(r.replans[0].planning_ms, 0.0);  // read back from timing.replan_ms
+  }
+  EXPECT_LT(ta.find("\"timing\""), ta.find("\"replan_ms\""));
+  // A replan_ms list that does not match the runs' replans is refused.
+  std::string bad = ta;
+  const std::size_t at = bad.find('[', bad.find("\"replan_ms\""));
+  bad.insert(at + 1, "[], ");
+  EXPECT_THROW(io::parseTraceJson(bad, a), InputError);
 }
 
 TEST_F(SimulateCli, CalibrateWritesTheMeansAndTheirSpread) {

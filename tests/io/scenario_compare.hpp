@@ -37,6 +37,7 @@ inline std::string fieldDump(Scenario s) {
   const EnergyModel& e = s.robot.energy;
   o << "\nenergy " << e.roll_per_m << " " << e.fly_per_m << " " << e.climb_per_m << " " << e.takeoff
     << " " << e.landing << "\nmodes " << s.robot.can_roll << s.robot.can_fly;
+  o << "\nsensing " << s.robot.sensing.range_m;
   for (const auto& [key, values] : s.robot.physics) {
     o << "\nphysics " << key;
     for (double v : values) o << " " << v;

@@ -110,6 +110,24 @@ TEST(ScenarioYaml, RoundTripsEveryGoodFileAndBundledScenario) {
   }
 }
 
+// robot.sensing.range_m (docs/scenario.md): read strictly, 0 (the executive's default) when absent,
+// written back only when given.
+TEST(ScenarioYaml, SensingRange) {
+  EXPECT_EQ(parseScenario(kMinimal, "m.yaml").robot.sensing.range_m, 0.0);
+  const std::string given = std::string(kMinimal) + "robot:\n  sensing: {range_m: 2.5}\n";
+  const Scenario s = parseScenario(given, "m.yaml");
+  EXPECT_DOUBLE_EQ(s.robot.sensing.range_m, 2.5);
+  const std::string written = writeScenario(s);
+  EXPECT_NE(written.find("sensing: {range_m: 2.5}"), std::string::npos) << written;
+  EXPECT_DOUBLE_EQ(parseScenario(written, "w.yaml").robot.sensing.range_m, 2.5);
+  EXPECT_EQ(writeScenario(parseScenario(kMinimal, "m.yaml")).find("sensing"), std::string::npos);
+  const std::string negative = std::string(kMinimal) + "robot:\n  sensing: {range_m: -1}\n";
+  EXPECT_NE(faultsOf(negative).find("t.yaml:8:22: robot.sensing.range_m"), std::string::npos)
+      << faultsOf(negative);
+  const std::string unknown = std::string(kMinimal) + "robot:\n  sensing: {range: 2}\n";
+  EXPECT_NE(faultsOf(unknown).find("robot.sensing.range"), std::string::npos) << faultsOf(unknown);
+}
+
 TEST(ScenarioYaml, WriterKeepsAwkwardNumbersExactly) {
   Scenario s = parseScenario(kMinimal, "m.yaml");
   s.start.yaw_deg = 0.1 + 0.2;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "rolling_test_worlds.hpp"
@@ -204,6 +205,49 @@ TEST(RollingPlanner, LastResortThroughAGapWithoutGuide) {
   ASSERT_EQ(r2.steps.size(), r.steps.size());
   for (std::size_t i = 0; i < r.steps.size(); ++i)
     EXPECT_EQ(r2.steps[i].pose.center, r.steps[i].pose.center);
+}
+
+// The library of a damaged body (PrimitiveLibrary::withoutRolls): stage 1 plans with its controls,
+// and the exact searches of the fallbacks and of `planner: reference` step roll by roll: none may
+// use a removed roll. The removed rolls are ones the intact body's plan uses (so they matter).
+TEST(RollingPlanner, NoStageUsesARemovedRoll) {
+  const world::World w(testing::gapWorld());
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  RollRequest req;
+  req.start = t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(3, 4), 0.0);
+  req.goal = Vec2(9, 4);
+  req.final_faces = t.takeoffFaces(ts);
+  auto rollsOf = [&t](const RollResult& r) {
+    std::vector<std::pair<int, int>> out;
+    for (std::size_t i = 1; i < r.steps.size(); ++i)
+      out.emplace_back(t.faceIndex(r.steps[i - 1].pose.face), t.faceIndex(r.steps[i].pose.face));
+    return out;
+  };
+  RollingSettings last_resort, windows, reference;
+  last_resort.sst_iterations = windows.sst_iterations = 2;
+  last_resort.geodesic_guide = false;   // stage 1 fails: the last resort plans (1b)
+  windows.fallback_max_expansions = 0;  // the guide windows plan (1a)
+  reference.planner = RollingMethod::kReference;
+  const PrimitiveLibrary full = PrimitiveLibrary::geometric(t);
+  for (const RollingSettings& settings : {last_resort, windows, reference}) {
+    RollRequest q = req;
+    if (&settings == &windows) q.guide = {Vec3(5.0, 9.2, 0), Vec3(7.0, 9.2, 0)};
+    Rng rng(5);
+    const RollResult intact = RollingPlanner(w, t, ts, settings, full).plan(q, rng, Termination());
+    ASSERT_TRUE(intact.ok) << intact.reason;
+    std::vector<std::pair<int, int>> lost = rollsOf(intact);
+    lost.resize(std::min<std::size_t>(lost.size(), 3));
+    const RollingPlanner damaged(w, t, ts, settings, full.withoutRolls(lost));
+    Rng again(5);
+    const RollResult r = damaged.plan(q, again, Termination());
+    ASSERT_TRUE(r.ok) << r.reason;
+    if (&settings == &last_resort) EXPECT_TRUE(r.fallback_used);
+    expectValidSteps(w, t, r, ts.clearance);
+    for (const auto& roll : rollsOf(r))
+      EXPECT_EQ(std::count(lost.begin(), lost.end(), roll), 0)
+          << roll.first << "->" << roll.second << " was removed";
+  }
 }
 
 }  // namespace

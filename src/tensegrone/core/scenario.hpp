@@ -73,10 +73,18 @@ struct EnergyModel {
 /// drone_inertia_kgm2); a key not given takes physicsDefaults(rod_length) (io::applyPhysics).
 using PhysicsKeys = std::map<std::string, std::vector<double>>;
 
+/// What the robot senses while it executes a plan (docs/execute.md, Unknown obstacles).
+struct SensingSpec {
+  /// An obstacle within this range of a node is seen; 0 = the default, the flight's stopping
+  /// distance plus the aerial clearance plus the bounding radius (execute::defaultSensingRange).
+  double range_m = 0.0;
+};
+
 struct RobotSpec {
   TensegritySpec tensegrity;
   AerialLimits aerial;
   EnergyModel energy;
+  SensingSpec sensing;  ///< for execution only: planning never reads it
   PhysicsKeys physics;  ///< for simulation only: planning never reads it
   bool can_roll = true;
   bool can_fly = true;

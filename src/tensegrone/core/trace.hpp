@@ -60,7 +60,8 @@ struct ReplanRecord {
   int segment = 0;           ///< the executed plan's segment being repaired
   std::string why;           ///< e.g. "face (0, 4, 8) down, planned (0, 4, 10)"
   std::string scope;         ///< "leg", "mission" or "none" (nothing reaches the goal)
-  double planning_ms = 0.0;  ///< CPU time, added to the mission's simulated time
+  double wait_s = 0.0;       ///< the robot's wait at rest: a fixed slot per scope (simulated time)
+  double planning_ms = 0.0;  ///< measured CPU time (written under the trace's timing)
   std::string change;        ///< e.g. "3 planned rolls -> 4 rolls"
   bool ok = false;
 };

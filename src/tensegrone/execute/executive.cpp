@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <map>
 #include <memory>
 #include <optional>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/execute/detail/repair.hpp"
 #include "tensegrone/execute/robot.hpp"
 #include "tensegrone/sim/body.hpp"
@@ -24,8 +24,6 @@ using detail::faceText;
 using detail::poseOf;
 using detail::RollKey;
 using detail::sortedFace;
-
-double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 struct Stop {
   Verdict verdict;
@@ -79,7 +77,15 @@ class Executive {
     t.end_error_m = sc_.goal.on == kAir
                         ? (end.center - sc_.goal.position).norm()
                         : (end.center.head<2>() - sc_.goal.position.head<2>()).norm();
-    if (stop_) {
+    std::string why;
+    surprised(&why);  // contacts of the last roll or landing
+    if (!t.unexpected_contacts.empty()) {
+      // A plan's run must touch nothing it did not expect, whatever it did next.
+      const ContactRecord& c = t.unexpected_contacts.front();
+      t.verdict = Verdict::kUnexpectedContact;
+      t.reason = "touched obstacle " + std::to_string(c.obstacle) + " (" + c.part + ") at t " +
+                 std::to_string(c.t) + " s" + (stop_ ? "; then " + stop_->reason : "");
+    } else if (stop_) {
       t.verdict = stop_->verdict;
       t.reason = stop_->reason;
     } else if (t.end_error_m > sc_.goal.tolerance) {
@@ -107,6 +113,7 @@ class Executive {
   std::map<RollKey, int> failures_;
   std::vector<bool> seen_;
   bool newly_seen_ = false;
+  std::size_t contacts_ = 0;  // robot_.contacts() already handled
   long measures_ = 0;
   double flown_s_ = 0.0;
   std::optional<Stop> stop_;
@@ -137,6 +144,29 @@ class Executive {
         newly_seen_ = true;
       }
     }
+  }
+
+  // What the robot did not expect since the last check: an obstacle seen, or a contact felt (an
+  // obstacle it did not know is then learnt by touch). Either makes it repair (docs/execute.md).
+  bool surprised(std::string* why) {
+    const std::vector<ContactRecord>& felt = robot_.contacts();
+    const std::size_t known = sc_.world.obstacles.size();
+    bool touched = false;
+    for (; contacts_ < felt.size(); ++contacts_) {
+      const ContactRecord& c = felt[contacts_];
+      out_.trace.unexpected_contacts.push_back(c);
+      if (!touched) *why = "touched obstacle " + std::to_string(c.obstacle) + " (" + c.part + ")";
+      touched = true;
+      const std::size_t k = static_cast<std::size_t>(c.obstacle);
+      if (c.obstacle >= 0 && k >= known && !seen_[k - known]) {
+        seen_[k - known] = true;
+        repair_.addObstacle(es_.unknown_obstacles[k - known]);
+      }
+    }
+    if (newly_seen_ && !touched) *why = "saw an obstacle it did not know";
+    const bool any = touched || newly_seen_;
+    newly_seen_ = false;
+    return any;
   }
 
   void halt(Verdict v, const std::string& why) {
@@ -186,6 +216,14 @@ class Executive {
     return out_.trace.replans.back();
   }
 
+  // The robot waits a fixed slot at rest (the simulated time stays deterministic); the measured
+  // CPU time goes to the trace's timing only.
+  void wait(ReplanRecord& r, const Stopwatch& clock, double slot_s) {
+    r.planning_ms = clock.cpuMs();
+    r.wait_s = slot_s;
+    out_.planning_s += slot_s;
+  }
+
   // Repairs after a miss: the leg, else the mission, else stop at rest with the reason.
   // Returns false when the executive stops, or a mission replan replaced todo_ from si_ on.
   bool repair(RollSegment& planned, const Pose& start, const std::string& why, bool* mission) {
@@ -203,12 +241,11 @@ class Executive {
     q.goal = last ? Vec2(sc_.goal.position.head<2>()) : Vec2(planned.steps.back().center.head<2>());
     q.tolerance =
         last ? sc_.goal.tolerance : std::max(es_.tolerance.center_m, 0.5 * sc_.goal.tolerance);
-    double c0 = cpuSeconds();
     {
       ReplanRecord& r = record(why, "leg");
+      const Stopwatch clock;
       const detail::Repair leg = repair_.leg(q, robot_.time());
-      r.planning_ms = 1e3 * (cpuSeconds() - c0);
-      out_.planning_s += cpuSeconds() - c0;
+      wait(r, clock, es_.leg_wait_s);
       r.ok = leg.ok;
       r.change = leg.ok
                      ? std::to_string(planned.steps.size() - 1) + " planned rolls -> " + leg.change
@@ -218,11 +255,10 @@ class Executive {
         return true;
       }
     }
-    c0 = cpuSeconds();
     ReplanRecord& r = record(why, "mission");
+    const Stopwatch clock;
     const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
-    r.planning_ms = 1e3 * (cpuSeconds() - c0);
-    out_.planning_s += cpuSeconds() - c0;
+    wait(r, clock, missionWaitSeconds(sc_));
     r.ok = m.ok;
     r.change = m.change;
     if (m.ok) {
@@ -258,6 +294,7 @@ class Executive {
             .z();
     RollSegment done;
     done.on = planned.on;
+    robot_.expectSupport(planned.on);
     MeasuredPose m = measure();
     if (!m.face_known) {  // still moving (after a landing): give it time
       robot_.settle(2.0);
@@ -267,9 +304,8 @@ class Executive {
     done.steps.push_back(stepOf(snapped(m, planned.on, surface_z), m.t, "start"));
     std::string why;
     bool mission = false;
-    if (!onPlan(m, planned.steps.front(), planned.on, &why) || newly_seen_) {
-      if (newly_seen_) why = "saw an obstacle it did not know";
-      newly_seen_ = false;
+    const bool on_plan = onPlan(m, planned.steps.front(), planned.on, &why);
+    if (surprised(&why) || !on_plan) {
       if (!repair(planned, snapped(m, planned.on, surface_z), "leg start: " + why, &mission)) {
         appendExecuted(done);
         if (mission) --si_;  // the loop's ++ brings it back to the new plan's first segment
@@ -313,12 +349,11 @@ class Executive {
         if (sortedFace(m.face) != sortedFace(to) &&
             ++failures_[{from, to}] >= es_.max_failures_per_roll)
           repair_.loseRoll({from, to});
-        if (onPlan(m, planned.steps[k], planned.on, &why) && !newly_seen_) {
+        const bool on_plan = onPlan(m, planned.steps[k], planned.on, &why);
+        if (!surprised(&why) && on_plan) {
           ++k;
           continue;
         }
-        if (newly_seen_) why = "saw an obstacle it did not know";
-        newly_seen_ = false;
       }
       if (robot_.steps() > rs_.max_steps) {
         appendExecuted(done);
@@ -394,10 +429,16 @@ class Executive {
 
 }  // namespace
 
+double missionWaitSeconds(const Scenario& sc) { return detail::missionDeadline(sc); }
+
 double defaultSensingRange(const Scenario& sc) {
   const AerialLimits& a = sc.robot.aerial;
   return a.max_vel * a.max_vel / (2.0 * a.max_acc) + a.clearance +
          Tensegrity(sc.robot.tensegrity).boundingRadius();
+}
+
+double sensingRange(const Scenario& sc) {
+  return sc.robot.sensing.range_m > 0.0 ? sc.robot.sensing.range_m : defaultSensingRange(sc);
 }
 
 ClosedLoopRun runClosedLoop(const Scenario& scenario, const Plan& plan, const GaitTable& gait,

@@ -30,17 +30,25 @@ struct ExecuteSettings {
   int max_replans = 30;                     ///< then the executive stops, at rest
   int max_failures_per_roll = 2;            ///< a roll that failed this often is lost
   bool avoid_unverified = false;  ///< repairs plan without the gait table's unverified rolls
+  /// The robot's wait at rest for a leg repair, in simulated seconds: a fixed slot, not the
+  /// measured planning time, so a trace's bytes do not depend on the machine (docs/execute.md).
+  double leg_wait_s = 0.05;
 };
 
 struct ClosedLoopRun {
   RunTrace trace;           ///< closed_loop set; replans filled
   Plan executed;            ///< the steps and flights the body really made (measured, snapped)
-  double planning_s = 0.0;  ///< waited at rest for the planners (included in trace.sim_s)
+  double planning_s = 0.0;  ///< waited at rest for the planners, the fixed slots (in trace.sim_s)
 };
 
 /// The flight's stopping distance v^2 / (2 a) plus the aerial clearance plus the body's bounding
 /// radius: an obstacle seen at this range can still be avoided (docs/execute.md).
 double defaultSensingRange(const Scenario& scenario);
+/// robot.sensing.range_m when the scenario gives it, else defaultSensingRange.
+double sensingRange(const Scenario& scenario);
+
+/// The robot's wait at rest for a mission replan: the joint planner's deadline (docs/execute.md).
+double missionWaitSeconds(const Scenario& scenario);
 
 /// One closed-loop run. @throws InputError for a model MuJoCo refuses.
 ClosedLoopRun runClosedLoop(const Scenario& scenario, const Plan& plan, const GaitTable& gait,

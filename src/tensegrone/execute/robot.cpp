@@ -3,6 +3,7 @@
 #include "tensegrone/execute/robot.hpp"
 
 #include "tensegrone/sim/body.hpp"
+#include "tensegrone/sim/contact_watch.hpp"
 #include "tensegrone/sim/flight.hpp"
 #include "tensegrone/sim/observer.hpp"
 #include "tensegrone/sim/roll.hpp"
@@ -17,6 +18,8 @@ struct SimRobot::Impl : sim::Watch {
   PhysicsSpec physics;
   sim::SimBody sim;
   sim::BodyObserver obs;
+  sim::ContactWatch watch;
+  std::vector<ContactRecord> contacts;
   std::vector<InjectedFault> faults;
   std::vector<bool> applied;
   std::vector<bool> ended;  // gusts that blew out
@@ -31,6 +34,7 @@ struct SimRobot::Impl : sim::Watch {
         physics(rs.physics),
         sim(w, body, rs.physics, rs.ground_tilt_deg, rs.actuator_delay_s),
         obs(body, world, rs.physics.rod_radius_m, sim::kFaceEpsilon * body.rodLength()),
+        watch(sim, world, body),
         faults(std::move(f)),
         applied(faults.size(), false),
         ended(faults.size(), false) {}
@@ -66,6 +70,7 @@ struct SimRobot::Impl : sim::Watch {
         sim.setGust(Vec3::Zero());
       }
     }
+    watch.check(pose, nodes, contacts);
     if (listener && *listener) (*listener)(pose.t, nodes);
   }
 };
@@ -106,9 +111,14 @@ void SimRobot::roll(const GaitRoll& command) {
 }
 
 void SimRobot::fly(const FlySegment& flight) {
+  impl_->watch.flying = true;
   impl_->last_flight =
       sim::executeFlight(impl_->sim, impl_->obs, impl_->physics, flight, impl_.get());
+  impl_->watch.flying = false;
 }
+
+void SimRobot::expectSupport(SurfaceId surface) { impl_->watch.surface = surface; }
+const std::vector<ContactRecord>& SimRobot::contacts() const { return impl_->contacts; }
 
 void SimRobot::settle(double max_s) {
   sim::settle(impl_->sim, impl_->obs, impl_->physics, max_s, impl_.get());

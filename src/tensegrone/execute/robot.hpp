@@ -11,6 +11,7 @@
 #include "tensegrone/core/plan.hpp"
 #include "tensegrone/core/pose.hpp"
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/trace.hpp"
 #include "tensegrone/execute/faults.hpp"
 #include "tensegrone/sim/simulator.hpp"
 
@@ -31,6 +32,11 @@ class Robot {
   virtual void fly(const FlySegment& flight) = 0;
   /// Lets the body settle (at most `max_s`).
   virtual void settle(double max_s) = 0;
+  /// The surface the body rolls on from now on: touching its obstacle's top is expected.
+  virtual void expectSupport(SurfaceId surface) = 0;
+  /// Every unexpected contact felt so far, in time order (a real robot: its bump or cable-tension
+  /// sensing): any obstacle but the expected support's, anything in flight.
+  virtual const std::vector<ContactRecord>& contacts() const = 0;
   void setListener(Listener l) { listener_ = std::move(l); }
 
  protected:
@@ -50,6 +56,8 @@ class SimRobot : public Robot {
   void roll(const GaitRoll& command) override;
   void fly(const FlySegment& flight) override;
   void settle(double max_s) override;
+  void expectSupport(SurfaceId surface) override;
+  const std::vector<ContactRecord>& contacts() const override;
   long steps() const;
   /// What the last flight measured: tracking error against its curve.
   double lastFlightMaxError() const;

@@ -130,6 +130,7 @@ void writeRobot(std::ostream& o, const RobotSpec& r) {
   std::string modes = r.can_roll ? "roll" : "";
   if (r.can_fly) modes += modes.empty() ? "fly" : ", fly";
   o << "  modes: [" << modes << "]\n";
+  if (r.sensing.range_m > 0.0) o << "  sensing: {range_m: " << num(r.sensing.range_m) << "}\n";
   if (!r.physics.empty()) o << "  physics:\n" << writePhysicsBlock(r.physics, "    ");
 }
 

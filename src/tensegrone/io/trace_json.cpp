@@ -1,5 +1,7 @@
 #include "tensegrone/io/trace_json.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "tensegrone/io/files.hpp"
@@ -87,7 +89,7 @@ Json runJsonWithReplans(const RunTrace& r) {
                        {"segment", p.segment},
                        {"why", p.why},
                        {"scope", p.scope},
-                       {"planning_ms", p.planning_ms},
+                       {"wait_s", p.wait_s},
                        {"change", p.change},
                        {"ok", p.ok}});
   j["replans"] = replans;
@@ -227,10 +229,22 @@ class TraceReader {
         integer(g, "segment", 0, 1000000000, p.segment);
         text(g, "why", p.why);
         text(g, "scope", p.scope);
-        number(g, "planning_ms", 0.0, kBig, p.planning_ms);
+        number(g, "wait_s", 0.0, kBig, p.wait_s);
         text(g, "change", p.change);
         if (const JNode* v = g.require("ok")) r_.boolean(*v, p.ok);
       });
+    }
+  }
+
+  /// timing.replan_ms: per run, the measured planning time of each of its replans.
+  void replanTimes(const JNode& v, std::vector<RunTrace>& runs) {
+    if (!r_.array(v, runs.size(), runs.size())) return;  // one list per run
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const JNode& run = v.items[i];
+      const std::size_t n = runs[i].replans.size();
+      if (!r_.array(run, n, n)) continue;  // one time per replan
+      for (std::size_t k = 0; k < run.items.size(); ++k)
+        r_.number(run.items[k], 0.0, kBig, runs[i].replans[k].planning_ms);
     }
   }
 
@@ -264,6 +278,17 @@ std::string writeTraceJson(const Trace& t, bool with_timing) {
     j["timing"] = {{"wall_s", t.timing.wall_s},
                    {"real_time_factor", t.timing.real_time_factor},
                    {"steps_per_s", t.timing.steps_per_s}};
+    // The measured planning times: machine-dependent, so here, not in the runs' replans.
+    if (std::any_of(t.runs.begin(), t.runs.end(),
+                    [](const RunTrace& r) { return r.closed_loop; })) {
+      Json ms = Json::array();
+      for (const RunTrace& r : t.runs) {
+        Json run = Json::array();
+        for (const ReplanRecord& p : r.replans) run.push_back(p.planning_ms);
+        ms.push_back(run);
+      }
+      j["timing"]["replan_ms"] = ms;
+    }
   }
   return j.dump(1, ' ') + "\n";
 }
@@ -303,6 +328,7 @@ Trace parseTraceJson(const std::string& text, const std::string& file_label) {
       tr.number(g, "wall_s", 0.0, kBig, t.timing.wall_s);
       tr.number(g, "real_time_factor", 0.0, 1e300, t.timing.real_time_factor);
       tr.number(g, "steps_per_s", 0.0, 1e300, t.timing.steps_per_s);
+      if (const JNode* ms = g.get("replan_ms")) tr.replanTimes(*ms, t.runs);
       g.finish();
     }
   }

@@ -23,6 +23,10 @@ Pose RollSpace::pose(const PlanarState& s) const {
 
 bool RollSpace::step(const PlanarState& s, int to_face, PlanarState* out) const {
   const PlanarState next = lib_.apply(s, to_face);  // `out` may alias `s`
+  if (!lib_.hasRoll(s.face, to_face)) {             // lost on a damaged body: no search may use it
+    *out = next;
+    return false;
+  }
   const auto key = std::make_tuple(s.xy.x(), s.xy.y(), s.yaw, s.face, to_face);
   const auto it = memo_.find(key);
   bool ok = false;

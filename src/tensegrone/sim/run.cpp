@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/sim/contact_watch.hpp"
 #include "tensegrone/sim/flight.hpp"
 #include "tensegrone/sim/observer.hpp"
 #include "tensegrone/sim/roll.hpp"
@@ -16,55 +16,20 @@ namespace tensegrone::sim {
 namespace {
 
 // Records what the run measures: the viewer's path, and contacts with obstacles the plan did not
-// expect (a rod geom touching one, or the hull of the measured nodes reaching into one).
+// expect.
 struct RunWatch : Watch {
-  const SimBody& sim;
-  const world::World& world;
-  const Tensegrity& body;
+  ContactWatch contacts;
   RunTrace& trace;
   int max_samples;
-  SurfaceId surface = kGround;  // the surface the present leg rolls on (its tops are expected)
-  bool flying = false;
   long measures = 0;
-  std::set<std::pair<int, std::string>> touching;  // contacts already recorded, until they end
 
   RunWatch(const SimBody& s, const world::World& w, const Tensegrity& b, RunTrace& t, int cap)
-      : sim(s), world(w), body(b), trace(t), max_samples(cap) {}
-
-  bool expected(int obstacle) const {
-    return !flying && surface != kGround && world.surfaceOfObstacle(obstacle) == surface;
-  }
+      : contacts(s, w, b), trace(t), max_samples(cap) {}
 
   void onMeasure(const MeasuredPose& pose, const Nodes& nodes) override {
     if (measures++ % 10 == 0 && static_cast<int>(trace.path.size()) < max_samples)
       trace.path.push_back(pose);
-    std::set<std::pair<int, std::string>> now;
-    for (const RodContact& c : sim.obstacleContacts())
-      if (!expected(c.obstacle)) {
-        const auto key = std::make_pair(c.obstacle, "rod " + std::to_string(c.rod));
-        if (!touching.count(key))
-          trace.unexpected_contacts.push_back({pose.t, c.obstacle, key.second, c.where});
-        now.insert(key);
-      }
-    // The hull's edges (cables and virtual edges) against the world, near obstacles only.
-    const SurfaceId ignore = flying ? kAir : surface;
-    if (world.signedDistanceUpTo(pose.center, body.boundingRadius() * 1.1, ignore) <
-        body.boundingRadius() * 1.1) {
-      const auto check = [&](const Edge& e) {
-        if (world.segmentClear(nodes[e[0]], nodes[e[1]], 0.0, ignore)) return;
-        int k = -1;
-        world.signedDistance(0.5 * (nodes[e[0]] + nodes[e[1]]), ignore, &k);
-        if (k < 0 || expected(k)) return;
-        const auto key = std::make_pair(k, std::string("hull"));
-        if (!touching.count(key) && !now.count(key))
-          trace.unexpected_contacts.push_back(
-              {pose.t, k, "hull", 0.5 * (nodes[e[0]] + nodes[e[1]])});
-        now.insert(key);
-      };
-      for (const Edge& e : Tensegrity::cables()) check(e);
-      for (const Edge& e : Tensegrity::virtualEdges()) check(e);
-    }
-    touching = std::move(now);
+    contacts.check(pose, nodes, trace.unexpected_contacts);
   }
 };
 
@@ -128,8 +93,8 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
       Vec3 planned_end;
       FaceNodes planned_face{0, 0, 0};
       if (seg.mode() == Mode::kRoll) {
-        watch.surface = seg.roll().on;
-        watch.flying = false;
+        watch.contacts.surface = seg.roll().on;
+        watch.contacts.flying = false;
         const auto& steps = seg.roll().steps;
         planned_end = steps.back().center;
         planned_face = steps.back().face;
@@ -170,9 +135,9 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
           }
         }
       } else {
-        watch.flying = true;
+        watch.contacts.flying = true;
         const FlightResult f = executeFlight(sim, obs, physics, seg.fly(), &watch);
-        watch.flying = false;
+        watch.contacts.flying = false;
         last = f.landed;
         FlightRecord rec;
         rec.segment = segment;
@@ -186,7 +151,7 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
                            ? plan.segments[si + 1].roll().steps.front().face
                            : last.face;
         if (si + 1 < plan.segments.size() && plan.segments[si + 1].mode() == Mode::kRoll)
-          watch.surface = plan.segments[si + 1].roll().on;
+          watch.contacts.surface = plan.segments[si + 1].roll().on;
       }
       if (stopped) break;
       const double err = (last.center.head<2>() - planned_end.head<2>()).norm();

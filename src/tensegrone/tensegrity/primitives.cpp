@@ -232,6 +232,8 @@ PlanarState planarState(const Tensegrity& t, const Pose& p) {
 PrimitiveLibrary PrimitiveLibrary::withoutRolls(
     const std::vector<std::pair<int, int>>& lost) const {
   PrimitiveLibrary out = *this;
+  if (out.removed_.empty()) out.removed_.assign(outcomes_.size(), false);
+  for (const auto& [from, to] : lost) out.removed_[static_cast<std::size_t>(slot(from, to))] = true;
   for (std::size_t f = 0; f < out.controls_.size(); ++f) {
     auto& list = out.controls_[f];
     list.erase(std::remove_if(list.begin(), list.end(),

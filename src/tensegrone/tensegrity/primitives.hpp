@@ -77,8 +77,12 @@ class PrimitiveLibrary {
   /// The state after a whole control.
   PlanarState apply(const PlanarState& s, const Control& c) const;
   /// A copy without the controls that make any of the directed rolls `lost` (face indices
-  /// from, to): the library of a damaged body (docs/execute.md, Faults).
+  /// from, to), and whose hasRoll refuses them: the library of a damaged body (docs/execute.md,
+  /// Faults).
   PrimitiveLibrary withoutRolls(const std::vector<std::pair<int, int>>& lost) const;
+  /// False for a roll withoutRolls removed (every search that steps roll by roll asks). @pre the
+  /// faces are adjacent.
+  bool hasRoll(int from, int to) const { return removed_.empty() || !removed_[slot(from, to)]; }
   /// Largest centre travel of any single roll (for bounds and heuristics).
   double maxRollTravel() const;
 
@@ -93,6 +97,7 @@ class PrimitiveLibrary {
   std::vector<std::array<int, 3>> neighbour_faces_;
   std::vector<std::vector<Control>> controls_;
   std::vector<FaceNodes> faces_;
+  std::vector<bool> removed_;  ///< by slot; empty: none removed
 };
 
 /// A state's resting pose (the inverse of planarState).

@@ -30,6 +30,8 @@ Pose poseOf(const RollStep& s, SurfaceId on) {
   return p;
 }
 
+double missionDeadline(const Scenario& sc) { return std::max(1.0, sc.planner.time_limit_s); }
+
 Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed,
                    bool avoid_unverified)
     : sc_(sc),
@@ -38,8 +40,14 @@ Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed
       library_(PrimitiveLibrary::fromSpec(body_, sc.robot.tensegrity)),
       rng_(sc.planner.seed ^ (seed * 0x9E3779B97F4A7C15ULL), 7) {
   for (const GaitRoll& g : gait.rolls) {
-    commands_.insert({g.from, g.to});
-    if (avoid_unverified && !g.verified) lost_.insert({g.from, g.to});
+    const RollKey k{sortedFace(g.from), sortedFace(g.to)};
+    commands_.insert(k);
+    if (avoid_unverified && !g.verified) lost_.insert(k);
+  }
+  // A roll without a command cannot be made: the library plans without it from the start.
+  for (const Roll& r : body_.rolls()) {
+    const RollKey k{sortedFace(body_.faces()[r.from]), sortedFace(body_.faces()[r.to])};
+    if (!commands_.count(k)) lost_.insert(k);
   }
   takeoff_ = body_.takeoffFaces(sc.robot.tensegrity);
   rebuild();
@@ -64,7 +72,7 @@ void Repairer::addObstacle(const Obstacle& o) {
 
 bool Repairer::usesLostRoll(const std::vector<RollStep>& steps) const {
   for (std::size_t k = 1; k < steps.size(); ++k) {
-    const RollKey key{steps[k - 1].face, steps[k].face};
+    const RollKey key{sortedFace(steps[k - 1].face), sortedFace(steps[k].face)};
     if (lost_.count(key) || !commands_.count(key)) return true;
   }
   return false;
@@ -113,8 +121,7 @@ Repair Repairer::mission(const Pose& start, double flight_s_left) {
   if (flight_s_left <= 0.0) s.robot.can_fly = false;
   Repair r;
   const planner::JointPlanner jp(s);
-  const planner::PlanOutcome o =
-      jp.plan(Termination::afterSeconds(std::max(1.0, sc_.planner.time_limit_s)));
+  const planner::PlanOutcome o = jp.plan(Termination::afterSeconds(missionDeadline(sc_)));
   if (!o.solved()) {
     r.change = "no plan: " + o.reason;
     return r;

@@ -31,6 +31,9 @@ FaceNodes sortedFace(FaceNodes f);
 std::string faceText(const FaceNodes& f);
 Pose poseOf(const RollStep& s, SurfaceId on);
 
+/// The joint planner's deadline for a mission repair, s (also the robot's wait for it).
+double missionDeadline(const Scenario& scenario);
+
 struct LegRequest {
   SurfaceId on = kGround;
   Pose start;
@@ -56,9 +59,10 @@ class Repairer {
   /// The executive's world: the scenario's plus the obstacles seen so far.
   const world::World& world() const { return *known_; }
   void addObstacle(const Obstacle& o);  ///< takes effect at the next repair
-  void loseRoll(const RollKey& k) {
+  void loseRoll(const RollKey& roll) {
+    const RollKey k{sortedFace(roll.first), sortedFace(roll.second)};
     failed_.insert(k);
-    stale_ = stale_ || lost_.insert(k).second;  // the next repair plans without it
+    stale_ = lost_.insert(k).second || stale_;  // the next repair plans without it
   }
   /// The rolls lost because their commands kept missing (not the unverified ones).
   const std::set<RollKey>& failed() const { return failed_; }

@@ -13,6 +13,8 @@ void ScenarioReader::readRobot(const YNode& n) {
   if (const YNode* a = f.get("aerial")) readAerial(*a);
   if (const YNode* e = f.get("energy")) readEnergy(*e);
   if (const YNode* m = f.get("modes")) readModes(*m);
+  if (const YNode* v = f.get("sensing"))
+    readNumbers(*v, {{"range_m", &s_.robot.sensing.range_m, Rule::kPositive}});
   if (const YNode* p = f.get("physics")) readPhysicsBlock(r_, *p, s_.robot.physics);
   f.finish();
 }

@@ -1,0 +1,125 @@
+// Closed-loop leg repairs (docs/execute.md, docs/benchmarks.md "Closed loop"): on generated forest
+// and city scenarios (seeds 1-3), the joint planner's plan; then, from seeded "measured" poses
+// along each rolling leg (a planned step moved by N(0, 0.08 m) in x and y and N(0, 8 deg) in yaw,
+// on its face, snapped to the resting pose), the executive's repair of the rest of that leg with
+// the rolling planner, as the executive asks for it (the leg's end, a takeoff face when a flight
+// follows). One Repairer per scenario, made before the clock starts, as in a run. Counters: CPU
+// ms per repair (median, p95, max) and the fraction of repairs that found a path.
+//
+// Environment: TENSEGRONE_BENCH_POSES = measured poses per leg (default 8).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
+
+#include "tensegrone/core/random.hpp"
+#include "tensegrone/core/stopwatch.hpp"
+#include "tensegrone/core/termination.hpp"
+#include "tensegrone/execute/detail/repair.hpp"
+#include "tensegrone/generate/generate.hpp"
+#include "tensegrone/planner/joint_planner.hpp"
+#include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/world/world.hpp"
+
+namespace tensegrone {
+namespace {
+
+using execute::detail::LegRequest;
+using execute::detail::Repairer;
+using execute::detail::sortedFace;
+
+int posesPerLeg() {
+  const char* v = std::getenv("TENSEGRONE_BENCH_POSES");
+  return v != nullptr ? std::max(1, std::atoi(v)) : 8;
+}
+
+// A command for every directed roll: the repairs plan on the intact body.
+GaitTable everyRoll(const Tensegrity& body) {
+  GaitTable g;
+  for (const Roll& r : body.rolls()) {
+    GaitRoll c;
+    c.from = sortedFace(body.faces()[r.from]);
+    c.to = sortedFace(body.faces()[r.to]);
+    g.rolls.push_back(c);
+  }
+  return g;
+}
+
+double quantile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double r = (static_cast<double>(v.size()) - 1.0) * p;
+  const auto i = static_cast<std::size_t>(r);
+  const std::size_t j = std::min(i + 1, v.size() - 1);
+  return v[i] + (v[j] - v[i]) * (r - static_cast<double>(i));
+}
+
+// The repair requests of one scenario: seeded measured poses along every rolling leg.
+std::vector<LegRequest> requests(const Scenario& sc, const Plan& plan, std::uint64_t seed) {
+  const Tensegrity body(sc.robot.tensegrity);
+  const std::vector<FaceNodes> takeoff = body.takeoffFaces(sc.robot.tensegrity);
+  Rng rng(seed, 11);
+  std::vector<LegRequest> out;
+  const int per_leg = posesPerLeg();
+  for (std::size_t g = 0; g < plan.segments.size(); ++g) {
+    if (plan.segments[g].mode() != Mode::kRoll) continue;
+    const RollSegment& leg = plan.segments[g].roll();
+    if (leg.steps.size() < 2) continue;
+    const bool last = g + 1 == plan.segments.size();
+    for (int k = 0; k < per_leg; ++k) {
+      const RollStep& s = leg.steps[rng.uniformInt(leg.steps.size() - 1)];
+      Pose p;
+      p.surface = leg.on;
+      p.face = s.face;
+      p.center = s.center;
+      p.rotation = s.rotation;
+      const double surface_z = body.worldNodes(p)[s.face[0]].z();
+      const Vec2 xy = s.center.head<2>() + 0.08 * Vec2(rng.normal(), rng.normal());
+      const double yaw = body.yawOf(p) + deg2rad(8.0 * rng.normal());
+      LegRequest q;
+      q.on = leg.on;
+      q.start = body.restingPose(leg.on, surface_z, sortedFace(s.face), xy, yaw);
+      q.takeoff = !last && plan.segments[g + 1].mode() == Mode::kFly;
+      q.goal = last ? Vec2(sc.goal.position.head<2>()) : Vec2(leg.steps.back().center.head<2>());
+      q.tolerance = last ? sc.goal.tolerance : std::max(0.15, 0.5 * sc.goal.tolerance);
+      out.push_back(q);
+    }
+  }
+  return out;
+}
+
+void legRepair(benchmark::State& state, const char* family) {
+  std::vector<double> ms;
+  int ok = 0;
+  for (auto _ : state) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      state.PauseTiming();
+      const Scenario sc = generate::generateScenario(family, seed).scenario;
+      const planner::PlanOutcome o =
+          planner::JointPlanner(sc).plan(Termination::afterSeconds(30.0));
+      const std::vector<LegRequest> qs =
+          o.solved() ? requests(sc, o.plan, seed) : std::vector<LegRequest>{};
+      const Tensegrity body(sc.robot.tensegrity);
+      Repairer repair(sc, everyRoll(body), seed, false);
+      state.ResumeTiming();
+      for (const LegRequest& q : qs) {
+        const Stopwatch clock;
+        ok += repair.leg(q, 0.0).ok ? 1 : 0;
+        ms.push_back(clock.cpuMs());
+      }
+    }
+  }
+  state.counters["repairs"] = static_cast<double>(ms.size());
+  state.counters["ok"] =
+      ms.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(ms.size());
+  state.counters["cpu_ms_median"] = quantile(ms, 0.5);
+  state.counters["cpu_ms_p95"] = quantile(ms, 0.95);
+  state.counters["cpu_ms_max"] = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
+}
+
+BENCHMARK_CAPTURE(legRepair, forest, "forest")->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(legRepair, city, "city")->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace tensegrone
