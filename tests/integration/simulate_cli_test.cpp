@@ -256,6 +256,30 @@ TEST_F(SimulateCli, ClosedLoopSameSeedSameBytesWithTheMeasuredTimesUnderTiming) 
   EXPECT_THROW(io::parseTraceJson(bad, a), InputError);
 }
 
+// robot.sensing.range_m (docs/scenario.md) sets the range within which an unknown obstacle is seen;
+// --sensing-range overrides it.
+TEST_F(SimulateCli, TheScenariosSensingRangeAndTheFlagThatOverridesIt) {
+  std::string text = io::readFile(fixture().scenario);
+  const std::string modes = "  modes: [roll]\n";
+  text.replace(text.find(modes), modes.size(), modes + "  sensing: {range_m: 10}\n");
+  const std::string sc = out("sensing.yaml"), plan = out("sensing_plan.json");
+  io::writeFileAtomically(sc, text);
+  Plan p = io::readPlanFile(fixture().plan);
+  p.scenario_sha256 = io::readScenarioFile(sc).sha256;
+  io::writeFileAtomically(plan, io::writePlanJson(p));
+  io::writeFileAtomically(out("far.yaml"),
+                          "obstacles:\n  - {type: sphere, center: [3.5, 3.5, 0.3], radius: 0.3}\n");
+  const std::string base = "simulate " + sc + " " + plan + " --gait " + fixture().gait +
+                           " --closed-loop --unknown-obstacles " + out("far.yaml") + " -o ";
+  const std::string seen = out("seen.json"), unseen = out("unseen.json");
+  ASSERT_EQ(cli(base + seen).code, 0);
+  const Trace a = io::readTraceFile(seen);
+  ASSERT_FALSE(a.runs[0].replans.empty());
+  EXPECT_NE(a.runs[0].replans[0].why.find("saw an obstacle"), std::string::npos);
+  ASSERT_EQ(cli(base + unseen + " --sensing-range 0.5").code, 0);
+  EXPECT_TRUE(io::readTraceFile(unseen).runs[0].replans.empty());
+}
+
 TEST_F(SimulateCli, CalibrateWritesTheMeansAndTheirSpread) {
   const std::string lib2 = out("lib2.json"), lib1 = out("lib1.json");
   const std::string base = "calibrate " + fixture().scenario + " --gait " + fixture().gait +

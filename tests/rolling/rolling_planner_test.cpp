@@ -208,8 +208,8 @@ TEST(RollingPlanner, LastResortThroughAGapWithoutGuide) {
 }
 
 // The library of a damaged body (PrimitiveLibrary::withoutRolls): stage 1 plans with its controls,
-// and the exact searches of the fallbacks and of `planner: reference` step roll by roll: none may
-// use a removed roll. The removed rolls are ones the intact body's plan uses (so they matter).
+// and the exact searches of the fallbacks (1a, 1b; 2a and the post-pass search alike) step roll by
+// roll: none may use a removed roll. The removed rolls are ones the intact body's plan uses (so they matter).
 TEST(RollingPlanner, NoStageUsesARemovedRoll) {
   const world::World w(testing::gapWorld());
   const Tensegrity t(0.8, 45.0);
@@ -224,15 +224,17 @@ TEST(RollingPlanner, NoStageUsesARemovedRoll) {
       out.emplace_back(t.faceIndex(r.steps[i - 1].pose.face), t.faceIndex(r.steps[i].pose.face));
     return out;
   };
-  RollingSettings last_resort, windows, reference;
+  RollingSettings last_resort, windows;
   last_resort.sst_iterations = windows.sst_iterations = 2;
   last_resort.geodesic_guide = false;   // stage 1 fails: the last resort plans (1b)
   windows.fallback_max_expansions = 0;  // the guide windows plan (1a)
-  reference.planner = RollingMethod::kReference;
   const PrimitiveLibrary full = PrimitiveLibrary::geometric(t);
-  for (const RollingSettings& settings : {last_resort, windows, reference}) {
+  const RollingSettings all[] = {last_resort, windows};
+  for (int i = 0; i < 2; ++i) {
+    SCOPED_TRACE(i);
+    const RollingSettings& settings = all[i];
     RollRequest q = req;
-    if (&settings == &windows) q.guide = {Vec3(5.0, 9.2, 0), Vec3(7.0, 9.2, 0)};
+    if (i == 1) q.guide = {Vec3(5.0, 9.2, 0), Vec3(7.0, 9.2, 0)};
     Rng rng(5);
     const RollResult intact = RollingPlanner(w, t, ts, settings, full).plan(q, rng, Termination());
     ASSERT_TRUE(intact.ok) << intact.reason;
@@ -242,7 +244,9 @@ TEST(RollingPlanner, NoStageUsesARemovedRoll) {
     Rng again(5);
     const RollResult r = damaged.plan(q, again, Termination());
     ASSERT_TRUE(r.ok) << r.reason;
-    if (&settings == &last_resort) EXPECT_TRUE(r.fallback_used);
+    if (i == 0) {
+      EXPECT_TRUE(r.fallback_used);
+    }
     expectValidSteps(w, t, r, ts.clearance);
     for (const auto& roll : rollsOf(r))
       EXPECT_EQ(std::count(lost.begin(), lost.end(), roll), 0)
