@@ -383,19 +383,7 @@ class Executive {
     const Vec3 offset = m.center - f.control_points.front();
     const std::size_t n = f.control_points.size();
     if (offset.norm() > 1e-3 && n > 1) {
-      // The start's cluster of equal points (the curve starts at rest) moves whole, the landing's
-      // stays; between them the offset fades linearly.
-      const double a = f.degree, b = static_cast<double>(n) - 1.0 - f.degree;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double x = static_cast<double>(i);
-        const double w = b > a ? std::clamp((b - x) / (b - a), 0.0, 1.0) : (x <= a ? 1.0 : 0.0);
-        f.control_points[i] += w * offset;
-      }
-      for (FlySample& s : f.samples) {
-        s.p = sim::flightCurve(f, s.t, 0);
-        s.v = sim::flightCurve(f, s.t, 1);
-        s.a = sim::flightCurve(f, s.t, 2);
-      }
+      detail::moveFlightStart(f, offset);
       bool clear = true;
       for (std::size_t i = 1; i < n; ++i)
         clear = clear && repair_.world().segmentClear(f.control_points[i - 1], f.control_points[i],

@@ -6,6 +6,7 @@
 #include "tensegrone/core/termination.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
 #include "tensegrone/rolling/rolling_planner.hpp"
+#include "tensegrone/sim/bspline.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::execute::detail {
@@ -28,6 +29,23 @@ Pose poseOf(const RollStep& s, SurfaceId on) {
   p.center = s.center;
   p.rotation = s.rotation;
   return p;
+}
+
+void moveFlightStart(FlySegment& f, const Vec3& offset) {
+  // The start's cluster of equal points (the curve starts at rest) moves whole, the landing's
+  // stays; between them the offset fades linearly.
+  const std::size_t n = f.control_points.size();
+  const double a = f.degree, b = static_cast<double>(n) - 1.0 - f.degree;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = static_cast<double>(i);
+    const double w = b > a ? std::clamp((b - x) / (b - a), 0.0, 1.0) : (x <= a ? 1.0 : 0.0);
+    f.control_points[i] += w * offset;
+  }
+  for (FlySample& s : f.samples) {
+    s.p = sim::flightCurve(f, s.t, 0);
+    s.v = sim::flightCurve(f, s.t, 1);
+    s.a = sim::flightCurve(f, s.t, 2);
+  }
 }
 
 double missionDeadline(const Scenario& sc) { return std::max(1.0, sc.planner.time_limit_s); }

@@ -31,6 +31,10 @@ FaceNodes sortedFace(FaceNodes f);
 std::string faceText(const FaceNodes& f);
 Pose poseOf(const RollStep& s, SurfaceId on);
 
+/// Moves a flight's start onto the measured takeoff centre (by `offset`), the offset fading out
+/// along the control points (the landing stays), and resamples the curve (docs/execute.md).
+void moveFlightStart(FlySegment& f, const Vec3& offset);
+
 /// The joint planner's deadline for a mission repair, s (also the robot's wait for it).
 double missionDeadline(const Scenario& scenario);
 
