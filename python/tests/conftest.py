@@ -3,6 +3,7 @@ import hashlib
 import os
 import pathlib
 import subprocess
+import sys
 
 import pytest
 import yaml
@@ -10,6 +11,8 @@ import yaml
 import tensegrone
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+from simulate_and_plot import SHORT_ROLL  # noqa: E402  (the example's scenario)
 CLI = os.environ.get("TENSEGRONE_CLI", str(ROOT / "build" / "bin" / "tensegrone"))
 
 
@@ -69,3 +72,32 @@ def one_box_dict(**box):
         "start": {"position": [1.5, 1.5], "on": "ground", "face": [0, 9, 10]},
         "goal": {"position": [8.5, 8.5], "on": "ground"},
     }
+
+
+class ShortRoll:
+    """The simulation example's two-roll ground plan, its scenario and a gait table of its two
+    rolls, in files too."""
+
+    def __init__(self, folder):
+        self.scenario_path = folder / "short_roll.yaml"
+        tensegrone.scenario_from_dict(SHORT_ROLL).write(str(self.scenario_path))
+        self.scenario = tensegrone.read_scenario(str(self.scenario_path))
+        self.plan = tensegrone.plan(self.scenario, seed=1)
+        self.plan_path = folder / "plan.json"
+        self.plan.write(str(self.plan_path))
+        # Only the plan's rolls: a few seconds of CPU, the whole table some 10 s (docs/sim.md).
+        self.gait = tensegrone.gait(self.scenario, rolls=self.plan)
+        self.gait_path = folder / "gait.json"
+        self.gait.write(str(self.gait_path))
+
+
+@pytest.fixture(scope="session")
+def short_roll(tmp_path_factory):
+    return ShortRoll(tmp_path_factory.mktemp("short_roll"))
+
+
+@pytest.fixture(scope="session")
+def short_roll_trace(short_roll):
+    """Two runs of the short plan in perturbed worlds."""
+    return tensegrone.simulate(short_roll.scenario, short_roll.plan, runs=2, seed=5, perturb="default",
+                               gait=short_roll.gait)

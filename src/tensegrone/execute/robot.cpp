@@ -24,6 +24,7 @@ struct SimRobot::Impl : sim::Watch {
   std::vector<bool> applied;
   std::vector<bool> ended;  // gusts that blew out
   Robot::Listener* listener = nullptr;
+  const std::atomic<bool>* stop;  // the caller's stop flag (sim::RunSettings::stop)
   int rolls = 0;
   sim::FlightResult last_flight;
 
@@ -37,7 +38,8 @@ struct SimRobot::Impl : sim::Watch {
         watch(sim, world, body),
         faults(std::move(f)),
         applied(faults.size(), false),
-        ended(faults.size(), false) {}
+        ended(faults.size(), false),
+        stop(rs.stop) {}
 
   void apply(const InjectedFault& f) {
     switch (f.kind) {
@@ -57,6 +59,7 @@ struct SimRobot::Impl : sim::Watch {
 
   // Timed faults, checked at every measurement.
   void onMeasure(const MeasuredPose& pose, const sim::Nodes& nodes) override {
+    sim::checkStop(stop);
     for (std::size_t i = 0; i < faults.size(); ++i) {
       const InjectedFault& f = faults[i];
       if (f.at_t < 0.0) continue;

@@ -21,12 +21,14 @@ struct RunWatch : Watch {
   ContactWatch contacts;
   RunTrace& trace;
   int max_samples;
+  const std::atomic<bool>* stop = nullptr;
   long measures = 0;
 
   RunWatch(const SimBody& s, const world::World& w, const Tensegrity& b, RunTrace& t, int cap)
       : contacts(s, w, b), trace(t), max_samples(cap) {}
 
   void onMeasure(const MeasuredPose& pose, const Nodes& nodes) override {
+    checkStop(stop);
     if (measures++ % 10 == 0 && static_cast<int>(trace.path.size()) < max_samples)
       trace.path.push_back(pose);
     contacts.check(pose, nodes, trace.unexpected_contacts);
@@ -62,6 +64,7 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
   trace.seed = settings.seed;
   trace.parameters = settings.parameters;
   RunWatch watch(sim, world, body, trace, settings.max_path_samples);
+  watch.stop = settings.stop;
   std::map<std::pair<FaceNodes, FaceNodes>, const GaitRoll*> commands;
   for (const GaitRoll& g : gait.rolls) commands[{g.from, g.to}] = &g;
   const double tol = scenario.goal.tolerance;
