@@ -178,7 +178,8 @@ void bindRunTrace(py::module_& m) {
                                  d["segment"] = k.segment;
                                  d["why"] = k.why;
                                  d["scope"] = k.scope;
-                                 d["planning_ms"] = k.planning_ms;
+                                 d["wait_s"] = k.wait_s;
+                                 d["planning_ms"] = k.planning_ms;  // from timing.replan_ms
                                  d["change"] = k.change;
                                  d["ok"] = k.ok;
                                  out.append(d);

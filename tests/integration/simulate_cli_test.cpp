@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "tensegrone/core/error.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/gait_json.hpp"
 #include "tensegrone/io/physics_read.hpp"
@@ -244,6 +245,56 @@ TEST_F(SimulateCli, ClosedLoopRepairsALostRollAndWritesWhatTheBodyDid) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("unknown.yaml:2:"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(never));
+}
+
+// docs/execute.md: the robot waits a fixed slot per replan, so a closed-loop trace with replans is
+// the same bytes for the same seed; the measured planning times are only under timing.
+TEST_F(SimulateCli, ClosedLoopSameSeedSameBytesWithTheMeasuredTimesUnderTiming) {
+  const std::string a = out("cl_a.json"), b = out("cl_b.json");
+  const std::string args =
+      "--closed-loop --faults roll_fail@roll:1 --runs 2 --seed 3 --perturb default";
+  ASSERT_EQ(cli(simulate(args, a)).code, 0);
+  ASSERT_EQ(cli(simulate(args, b)).code, 0);
+  const std::string ta = io::readFile(a), tb = io::readFile(b);
+  EXPECT_EQ(withoutTiming(ta), withoutTiming(tb));
+  EXPECT_EQ(ta.find("planning_ms"), std::string::npos);
+  const Trace t = io::parseTraceJson(ta, a);
+  ASSERT_EQ(t.runs.size(), 2u);
+  for (const RunTrace& r : t.runs) {
+    ASSERT_FALSE(r.replans.empty());
+    EXPECT_DOUBLE_EQ(r.replans[0].wait_s, 0.05);
+    EXPECT_GT(r.replans[0].planning_ms, 0.0);  // read back from timing.replan_ms
+  }
+  EXPECT_LT(ta.find("\"timing\""), ta.find("\"replan_ms\""));
+  // A replan_ms list that does not match the runs' replans is refused.
+  std::string bad = ta;
+  const std::size_t at = bad.find('[', bad.find("\"replan_ms\""));
+  bad.insert(at + 1, "[], ");
+  EXPECT_THROW(io::parseTraceJson(bad, a), InputError);
+}
+
+// robot.sensing.range_m (docs/scenario.md) sets the range within which an unknown obstacle is seen;
+// --sensing-range overrides it.
+TEST_F(SimulateCli, TheScenariosSensingRangeAndTheFlagThatOverridesIt) {
+  std::string text = io::readFile(fixture().scenario);
+  const std::string modes = "  modes: [roll]\n";
+  text.replace(text.find(modes), modes.size(), modes + "  sensing: {range_m: 10}\n");
+  const std::string sc = out("sensing.yaml"), plan = out("sensing_plan.json");
+  io::writeFileAtomically(sc, text);
+  Plan p = io::readPlanFile(fixture().plan);
+  p.scenario_sha256 = io::readScenarioFile(sc).sha256;
+  io::writeFileAtomically(plan, io::writePlanJson(p));
+  io::writeFileAtomically(out("far.yaml"),
+                          "obstacles:\n  - {type: sphere, center: [3.5, 3.5, 0.3], radius: 0.3}\n");
+  const std::string base = "simulate " + sc + " " + plan + " --gait " + fixture().gait +
+                           " --closed-loop --unknown-obstacles " + out("far.yaml") + " -o ";
+  const std::string seen = out("seen.json"), unseen = out("unseen.json");
+  ASSERT_EQ(cli(base + seen).code, 0);
+  const Trace a = io::readTraceFile(seen);
+  ASSERT_FALSE(a.runs[0].replans.empty());
+  EXPECT_NE(a.runs[0].replans[0].why.find("saw an obstacle"), std::string::npos);
+  ASSERT_EQ(cli(base + unseen + " --sensing-range 0.5").code, 0);
+  EXPECT_TRUE(io::readTraceFile(unseen).runs[0].replans.empty());
 }
 
 TEST_F(SimulateCli, CalibrateWritesTheMeansAndTheirSpread) {

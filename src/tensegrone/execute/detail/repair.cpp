@@ -6,6 +6,7 @@
 #include "tensegrone/core/termination.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
 #include "tensegrone/rolling/rolling_planner.hpp"
+#include "tensegrone/sim/bspline.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::execute::detail {
@@ -30,6 +31,25 @@ Pose poseOf(const RollStep& s, SurfaceId on) {
   return p;
 }
 
+void moveFlightStart(FlySegment& f, const Vec3& offset) {
+  // The start's cluster of equal points (the curve starts at rest) moves whole, the landing's
+  // stays; between them the offset fades linearly.
+  const std::size_t n = f.control_points.size();
+  const double a = f.degree, b = static_cast<double>(n) - 1.0 - f.degree;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = static_cast<double>(i);
+    const double w = b > a ? std::clamp((b - x) / (b - a), 0.0, 1.0) : (x <= a ? 1.0 : 0.0);
+    f.control_points[i] += w * offset;
+  }
+  for (FlySample& s : f.samples) {
+    s.p = sim::flightCurve(f, s.t, 0);
+    s.v = sim::flightCurve(f, s.t, 1);
+    s.a = sim::flightCurve(f, s.t, 2);
+  }
+}
+
+double missionDeadline(const Scenario& sc) { return std::max(1.0, sc.planner.time_limit_s); }
+
 Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed,
                    bool avoid_unverified)
     : sc_(sc),
@@ -38,8 +58,14 @@ Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed
       library_(PrimitiveLibrary::fromSpec(body_, sc.robot.tensegrity)),
       rng_(sc.planner.seed ^ (seed * 0x9E3779B97F4A7C15ULL), 7) {
   for (const GaitRoll& g : gait.rolls) {
-    commands_.insert({g.from, g.to});
-    if (avoid_unverified && !g.verified) lost_.insert({g.from, g.to});
+    const RollKey k{sortedFace(g.from), sortedFace(g.to)};
+    commands_.insert(k);
+    if (avoid_unverified && !g.verified) lost_.insert(k);
+  }
+  // A roll without a command cannot be made: the library plans without it from the start.
+  for (const Roll& r : body_.rolls()) {
+    const RollKey k{sortedFace(body_.faces()[r.from]), sortedFace(body_.faces()[r.to])};
+    if (!commands_.count(k)) lost_.insert(k);
   }
   takeoff_ = body_.takeoffFaces(sc.robot.tensegrity);
   rebuild();
@@ -64,7 +90,7 @@ void Repairer::addObstacle(const Obstacle& o) {
 
 bool Repairer::usesLostRoll(const std::vector<RollStep>& steps) const {
   for (std::size_t k = 1; k < steps.size(); ++k) {
-    const RollKey key{steps[k - 1].face, steps[k].face};
+    const RollKey key{sortedFace(steps[k - 1].face), sortedFace(steps[k].face)};
     if (lost_.count(key) || !commands_.count(key)) return true;
   }
   return false;
@@ -113,8 +139,7 @@ Repair Repairer::mission(const Pose& start, double flight_s_left) {
   if (flight_s_left <= 0.0) s.robot.can_fly = false;
   Repair r;
   const planner::JointPlanner jp(s);
-  const planner::PlanOutcome o =
-      jp.plan(Termination::afterSeconds(std::max(1.0, sc_.planner.time_limit_s)));
+  const planner::PlanOutcome o = jp.plan(Termination::afterSeconds(missionDeadline(sc_)));
   if (!o.solved()) {
     r.change = "no plan: " + o.reason;
     return r;
