@@ -1,16 +1,14 @@
 #!/usr/bin/env bash
 # Bounded libFuzzer run of the scenario, primitive library, plan, gait and trace readers (ASan + UBSan + libFuzzer, clang).
-#   scripts/fuzz.sh [SECONDS]   total budget, split between the targets (default 60)
+#   [BUILD_DIR=build-asan] scripts/fuzz.sh [SECONDS]   total budget, split between the targets (default 60)
 # Seeds come from tests/data and scenarios/; a crash, leak or sanitizer report fails the run and leaves
 # the reproducer in fuzz-out/ (add it to tests/data/fuzz/ as a regression file).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 budget=${1:-60}
-build=build-fuzz
-CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTENSEGRONE_FUZZ=ON \
-  -DTENSEGRONE_SANITIZE=ON -DTENSEGRONE_TESTS=OFF -DTENSEGRONE_BENCH=OFF \
-  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
-cmake --build "$build" -j2 --target fuzz_scenario_reader fuzz_primitives_reader fuzz_plan_reader fuzz_sim_readers
+build=${BUILD_DIR:-build-asan}
+# The sanitizer build of CI (scripts/build-sanitized.sh) holds the fuzz targets: built there if missing.
+BUILD_DIR=$build scripts/build-sanitized.sh fuzz_scenario_reader fuzz_primitives_reader fuzz_plan_reader fuzz_sim_readers
 mkdir -p fuzz-out
 run() {
   local target=$1 seconds=$2; shift 2

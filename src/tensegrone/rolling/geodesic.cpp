@@ -116,7 +116,9 @@ void GeodesicField::flood() const {
       open.push({0.0, c});
     }
   while (!open.empty()) {
-    const auto [d, c] = open.top();
+    // Named copies, not structured bindings: lambdas may capture those only from C++20 on.
+    const double d = open.top().first;
+    const int c = open.top().second;
     open.pop();
     if (d > dist_[c]) continue;
     neighbours(c, [&](int n, double step) {
@@ -195,7 +197,8 @@ std::vector<Vec2> GeodesicField::searchPath(const Vec2& p) const {
   g[start] = 0.0;
   open.push({h(start), start});
   while (!open.empty()) {
-    const auto [f, c] = open.top();
+    const double f = open.top().first;
+    const int c = open.top().second;
     open.pop();
     if (f > g[c] + h(c) + 1e-12) continue;
     if (source(c)) {
