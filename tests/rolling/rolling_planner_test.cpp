@@ -241,7 +241,8 @@ TEST(RollingPlanner, LastResortThroughAGapWithoutGuide) {
 
 // The library of a damaged body (PrimitiveLibrary::withoutRolls): stage 1 plans with its controls,
 // and the exact searches of the fallbacks (1a, 1b; 2a and the post-pass search alike) step roll by
-// roll: none may use a removed roll. The removed rolls are ones the intact body's plan uses (so they matter).
+// roll: none may use a removed roll. The removed rolls are ones the intact body's plan uses (so
+// they matter).
 TEST(RollingPlanner, NoStageUsesARemovedRoll) {
   const world::World w(testing::gapWorld());
   const Tensegrity t(0.8, 45.0);

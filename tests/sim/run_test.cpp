@@ -82,11 +82,11 @@ TEST(RunPlan, ARollLandsWhereTheRigidModelSays) {
   ASSERT_EQ(t.legs.size(), 1u);
   EXPECT_EQ(t.legs[0].verdict, Verdict::kReached) << t.legs[0].reason;
   EXPECT_NEAR(t.rolled_m,
-              body.rolls()[0].travel > 0
-                  ? (plan.segments[0].roll().steps[1].center - plan.segments[0].roll().steps[0].center)
-                        .head<2>()
-                        .norm()
-                  : 0.0,
+              body.rolls()[0].travel > 0 ? (plan.segments[0].roll().steps[1].center -
+                                            plan.segments[0].roll().steps[0].center)
+                                               .head<2>()
+                                               .norm()
+                                         : 0.0,
               1e-12);
   EXPECT_GT(t.steps, 0);
   EXPECT_TRUE(t.unexpected_contacts.empty());
@@ -125,8 +125,7 @@ TEST(RunPlan, AFlightTracksItsCurveAndLandsOnItsTakeoffFace) {
   FlySegment fly;
   fly.knot_interval_s = 0.5;
   const Vec3 a = p0.center, up(0, 0, 0.6), dx(0.8, 0, 0);
-  fly.control_points = {a,           a,      a,      a + up, a + up + 0.5 * dx,
-                            a + up + dx, a + dx, a + dx, a + dx};
+  fly.control_points = {a, a, a, a + up, a + up + 0.5 * dx, a + up + dx, a + dx, a + dx, a + dx};
   Pose p1 = p0;
   p1.center = a + dx;
   RollSegment land;

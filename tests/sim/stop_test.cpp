@@ -1,5 +1,6 @@
 // The caller's stop flag (sim::RunSettings::stop, GaitSearchSettings::stop): a raised flag ends a
-// run and a gait search (tests/execute/stop_test.cpp: a closed-loop run) with StopRequested, before any simulated second.
+// run and a gait search (tests/execute/stop_test.cpp: a closed-loop run) with StopRequested, before
+// any simulated second.
 #include <gtest/gtest.h>
 
 #include "tensegrone/sim/gait.hpp"

@@ -74,7 +74,8 @@ TEST_F(BigWorld, Scale1000WithItsPlanIsInteractiveWithinSeconds) {
   const fs::path yaml = dir_ / "scale-1000.yaml", plan = dir_ / "scale-1000.plan.json",
                  page = dir_ / "scale-1000.html", log = dir_ / "log";
   ASSERT_EQ(cli("generate scale-1000 --seed 1 -o '" + yaml.string() + "'", log), 0) << slurp(log);
-  ASSERT_EQ(cli("plan '" + yaml.string() + "' -o '" + plan.string() + "' --time-limit 120", log), 0) << slurp(log);
+  ASSERT_EQ(cli("plan '" + yaml.string() + "' -o '" + plan.string() + "' --time-limit 120", log), 0)
+      << slurp(log);
   auto t0 = Clock::now();
   ASSERT_EQ(
       cli("view '" + yaml.string() + "' '" + plan.string() + "' -o '" + page.string() + "'", log),

@@ -91,7 +91,8 @@ TEST(MapSurfaces, RandomRollableBoxesAreFoundWithTheirHeights) {
         Vec3 c(2.5 + 5.5 * i, 2.5 + 5.5 * j, 0.0);
         double h = rng.uniform(0.3, 3.0), size = rng.uniform(1.6, 3.0);
         if ((i + j + trial) % 2 != 0) continue;  // a view over each box only
-        s.obstacles.push_back(testing::makeBox(Vec3(c.x(), c.y(), h / 2), Vec3(size, size * 0.8, h), 0.0, true));
+        s.obstacles.push_back(
+            testing::makeBox(Vec3(c.x(), c.y(), h / 2), Vec3(size, size * 0.8, h), 0.0, true));
         views.push_back(Vec3(c.x() + 2.5, c.y() + 2.5, 5.5));
       }
     World w(s);

@@ -1,9 +1,9 @@
 #pragma once
 // The scenario suites of docs/suites.md (tensegrone generate FAMILY --seed N): forest, city,
-// wall, plateau, maze and scale-N. Deterministic (one seeded Rng), valid (checked with verify's scenario
-// rules before they are returned) and solvable by construction: each carries a witness, a clear
-// rolling corridor on a rollable surface or a clear flight, kept free of obstacles while they are
-// placed.
+// wall, plateau, maze and scale-N. Deterministic (one seeded Rng), valid (checked with verify's
+// scenario rules before they are returned) and solvable by construction: each carries a witness, a
+// clear rolling corridor on a rollable surface or a clear flight, kept free of obstacles while they
+// are placed.
 #include <cstdint>
 #include <string>
 #include <vector>

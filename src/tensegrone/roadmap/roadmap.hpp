@@ -37,10 +37,10 @@ struct RoadmapQuery {
 };
 
 /// Builds the roadmap (Alg. 5) and searches each of the robot's mode graphs for up to
-/// settings.k_paths topologically distinct guide paths, each pulled tight (guide_shortening.hpp) and
-/// ranked on its shortened cost. Roadmap.guide_paths holds every graph's
-/// paths, cheapest first; node 0 is the start, node 1 the goal.
-/// Deterministic for a given rng state as long as `termination` does not expire.
+/// settings.k_paths topologically distinct guide paths, each pulled tight (guide_shortening.hpp)
+/// and ranked on its shortened cost. Roadmap.guide_paths holds every graph's paths, cheapest first;
+/// node 0 is the start, node 1 the goal. Deterministic for a given rng state as long as
+/// `termination` does not expire.
 /// @throws std::invalid_argument when query.body_radius is not set (> 0).
 /// @pre the start and goal are body-centre positions on (or, for a hover goal, in) their spaces.
 Roadmap buildRoadmap(const world::World& world, const RoadmapQuery& query,
