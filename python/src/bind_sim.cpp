@@ -73,9 +73,7 @@ GaitObject searchGait(const Scenario& sc, std::uint64_t seed,
     }
     sim::GaitSearch search(body, physics, seed, settings);
     std::ostringstream text;
-    text << "max_candidates_per_roll=" << settings.max_candidates_per_roll
-         << " max_roll_s=" << settings.max_roll_s << " rolls=" << only.size() << " of "
-         << body.rolls().size();
+    text << sim::describe(settings) << " rolls=" << only.size() << " of " << body.rolls().size();
     g.search_settings = text.str();
     for (int r : only) g.rolls.push_back(search.search(r, g.rolls));
   });

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "tensegrone/sim/calibrate.hpp"
 #include "tensegrone/sim/gait.hpp"
 #include "tensegrone/sim/observer.hpp"
 #include "tensegrone/sim/roll.hpp"
@@ -40,6 +41,46 @@ TEST(GaitRolls, ClosedToOpenRollAtTheOctocopterRodLetsTwoCablesOut) {
   GaitSearch search(body, physicsDefaults(0.8), 7, {});
   EXPECT_FALSE(search.verify(command({0, 9, 10}, {0, 4, 10}, {8, 0}, {-0.45, 0.2}, body)));
   EXPECT_TRUE(search.verify(command({0, 9, 10}, {0, 4, 10}, {8, 0, 18}, {-0.45, 0.2, 0.2}, body)));
+}
+
+// (7, 9, 11) -> (3, 9, 11) lands nominally with cable 3 (1-5) contracted by 45 % or by 55 % and
+// cable 15 (5-11) let out; in the search's perturbed worlds (docs/sim.md, Gait search) the 55 %
+// command lands more often, so the search keeps it. The counts match calibrate's own execution of
+// the same worlds (sampleRoll: a fresh model settled on the face, no early stop).
+TEST(GaitRolls, PerturbedWorldsPreferTheCommandWithAMargin) {
+  const Tensegrity body(0.8, 45.0);
+  const PhysicsSpec p = physicsDefaults(0.8);
+  GaitSearchSettings settings;
+  settings.perturbed_samples = 4;  // as the search
+  GaitSearch search(body, p, 1, settings);
+  int roll = -1;
+  for (std::size_t i = 0; i < body.rolls().size(); ++i)
+    if (body.faces()[body.rolls()[i].from] == FaceNodes{7, 9, 11} &&
+        body.faces()[body.rolls()[i].to] == FaceNodes{3, 9, 11})
+      roll = static_cast<int>(i);
+  ASSERT_GE(roll, 0);
+  const Scenario sc;  // L = 0.8 m, 45°
+  const PerturbSpec perturb = parsePerturb("default");
+  const auto oracle = [&](const GaitRoll& g) {
+    int landed = 0;
+    for (int j = 0; j < settings.perturbed_samples; ++j)
+      landed += sampleRoll(sc, g, gaitSearchWorld(p, perturb, 1, roll, j)).landed;
+    return landed;
+  };
+  GaitRoll tight = command({7, 9, 11}, {3, 9, 11}, {3, 15}, {-0.45, 0.2}, body);
+  GaitRoll margin = command({7, 9, 11}, {3, 9, 11}, {3, 15}, {-0.55, 0.2}, body);
+  tight.speed_m_per_s = margin.speed_m_per_s = p.motor_speed_m_per_s;
+  ASSERT_TRUE(search.verify(tight));
+  ASSERT_TRUE(search.verify(margin));
+  const int t = search.perturbedLandings(roll, tight), m = search.perturbedLandings(roll, margin);
+  EXPECT_LT(t, m);
+  EXPECT_EQ(t, oracle(tight));
+  EXPECT_EQ(m, oracle(margin));
+  // Counting stops once the command cannot beat the best: one world failed, all are needed.
+  if (t < settings.perturbed_samples) {
+    EXPECT_LT(search.perturbedLandings(roll, tight, settings.perturbed_samples - 1),
+              settings.perturbed_samples);
+  }
 }
 
 // Restoring a saved state continues exactly as the run it was saved from.

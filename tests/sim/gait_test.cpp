@@ -87,6 +87,7 @@ TEST(GaitSearch, SymmetricImagesOfAVerifiedCommand) {
   known.verified = true;
   GaitSearchSettings one;
   one.max_candidates_per_roll = 1;  // only the symmetric image
+  one.perturbed_samples = 0;        // nominal only: this is about the images
   GaitSearch search(body, p, 7, one);
   int mapped = 0, landed = 0;
   for (const Symmetry& s : bodySymmetries(body)) {

@@ -11,6 +11,7 @@
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/sim/gait.hpp"
 #include "tensegrone/sim/observer.hpp"
+#include "tensegrone/sim/perturb.hpp"
 #include "tensegrone/sim/roll.hpp"
 #include "tensegrone/sim/symmetry.hpp"
 
@@ -127,6 +128,13 @@ std::vector<Candidate> candidates(const Roll& roll, const Tensegrity& body, Rng&
 
 }  // namespace
 
+RunSettings gaitSearchWorld(const PhysicsSpec& nominal, const PerturbSpec& perturb,
+                            std::uint64_t seed, int roll, int sample) {
+  const std::uint64_t roll_seed =
+      Rng(seed, 0x9a17'0000ULL + static_cast<std::uint64_t>(roll)).next() >> 11;
+  return drawRun(nominal, perturb, roll_seed, sample + 1);
+}
+
 struct GaitSearch::Impl {
   const Tensegrity& body;
   PhysicsSpec physics;
@@ -139,6 +147,19 @@ struct GaitSearch::Impl {
   Rng rng;
   // The body settled on each face once (null: it did not settle); every candidate starts there.
   std::map<FaceNodes, std::shared_ptr<const SimBody::State>> settled;
+  PerturbSpec perturb;
+  std::uint64_t seed;
+  // The perturbed worlds of one roll, each with the body settled on the roll's face (built when
+  // the roll's first command lands nominally).
+  struct World {
+    RunSettings run;
+    std::unique_ptr<SimBody> sim;
+    std::unique_ptr<BodyObserver> obs;
+    std::shared_ptr<const SimBody::State> settled;  // null: it did not settle
+  };
+  int worlds_roll = -1;
+  int last_landed = -1;  // of the command the last search returned
+  std::vector<World> worlds;
 
   Impl(const Tensegrity& b, const PhysicsSpec& p, std::uint64_t seed, const GaitSearchSettings& s)
       : body(b),
@@ -149,7 +170,30 @@ struct GaitSearch::Impl {
         sim(flat, b, p),
         obs(b, world, p.rod_radius_m, kFaceEpsilon * b.rodLength()),
         symmetries(bodySymmetries(b)),
-        rng(seed, 0x6a17) {}
+        rng(seed, 0x6a17),
+        perturb(parsePerturb(s.perturb)),
+        seed(seed) {}
+
+  void buildWorlds(int roll) {
+    if (worlds_roll == roll) return;
+    worlds.clear();
+    worlds_roll = roll;
+    const FaceNodes from = body.faces()[body.rolls()[roll].from];
+    for (int j = 0; j < settings.perturbed_samples; ++j) {
+      World w;
+      w.run = gaitSearchWorld(physics, perturb, seed, roll, j);
+      w.sim = std::make_unique<SimBody>(flat, body, w.run.physics, w.run.ground_tilt_deg,
+                                        w.run.actuator_delay_s);
+      w.obs = std::make_unique<BodyObserver>(body, world, w.run.physics.rod_radius_m,
+                                             kFaceEpsilon * body.rodLength());
+      w.sim->place(body.restingPose(kGround, 0.0, from, Vec2::Zero(), 0.0));
+      try {
+        if (settle(*w.sim, *w.obs, w.run.physics, 3.0)) w.settled = w.sim->save();
+      } catch (const Unstable&) {
+      }
+      worlds.push_back(std::move(w));
+    }
+  }
 
   static WorldSpec flatWorld() {
     WorldSpec w;
@@ -180,27 +224,53 @@ struct EarlyStop : Watch {
 
 }  // namespace
 
-bool GaitSearch::verify(const GaitRoll& cmd) {
-  Impl& s = *impl_;
-  checkStop(s.settings.stop);
+namespace {
+
+// Runs `cmd` from the saved state; true when it ends settled on `cmd.to`.
+bool landsFrom(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics,
+               const SimBody::State& start, const GaitRoll& cmd) {
   try {
-    auto [at, fresh] = s.settled.try_emplace(canonicalFace(cmd.from));
-    if (fresh) {
-      s.sim.place(s.body.restingPose(kGround, 0.0, cmd.from, Vec2::Zero(), 0.0));
-      if (settle(s.sim, s.obs, s.physics, 3.0)) at->second = s.sim.save();
-    }
-    if (!at->second) return false;
-    s.sim.restore(*at->second);
+    sim.restore(start);
     EarlyStop stop;
     stop.from = canonicalFace(cmd.from);
     stop.to = canonicalFace(cmd.to);
-    const RollResult r = executeRoll(s.sim, s.obs, s.physics, cmd, &stop);
+    const RollResult r = executeRoll(sim, obs, physics, cmd, &stop);
     return r.landed && r.settled && r.end.face_known && r.end.face == stop.to;
   } catch (const Unstable&) {
     return false;
   } catch (const WrongWay&) {
     return false;
   }
+}
+
+}  // namespace
+
+bool GaitSearch::verify(const GaitRoll& cmd) {
+  Impl& s = *impl_;
+  checkStop(s.settings.stop);
+  auto [at, fresh] = s.settled.try_emplace(canonicalFace(cmd.from));
+  if (fresh) {
+    s.sim.place(s.body.restingPose(kGround, 0.0, cmd.from, Vec2::Zero(), 0.0));
+    try {
+      if (settle(s.sim, s.obs, s.physics, 3.0)) at->second = s.sim.save();
+    } catch (const Unstable&) {
+    }
+  }
+  return at->second && landsFrom(s.sim, s.obs, s.physics, *at->second, cmd);
+}
+
+int GaitSearch::perturbedLandings(int roll, const GaitRoll& cmd, int to_beat) {
+  Impl& s = *impl_;
+  s.buildWorlds(roll);
+  const int n = static_cast<int>(s.worlds.size());
+  int landed = 0;
+  for (int j = 0; j < n; ++j) {
+    checkStop(s.settings.stop);
+    Impl::World& w = s.worlds[j];
+    if (w.settled && landsFrom(*w.sim, *w.obs, w.run.physics, *w.settled, cmd)) ++landed;
+    if (landed + (n - j - 1) <= to_beat) break;  // it cannot beat the best any more
+  }
+  return landed;
 }
 
 GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
@@ -211,20 +281,29 @@ GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
   g.to = s.body.faces()[roll.to];
   g.speed_m_per_s = s.physics.motor_speed_m_per_s;
   g.timeout_s = s.settings.max_roll_s;
-  int tried = 0;
+  const GaitRoll base = g;
+  s.last_landed = -1;
+  int tried = 0, best = -1;
+  const int all = std::max(0, s.settings.perturbed_samples);
+  // Keeps the command landing in the most perturbed worlds (the first of equals); true (stop
+  // searching) when it lands in all of them.
   const auto attempt = [&](GaitRoll c) {
     if (tried >= s.settings.max_candidates_per_roll) return false;
     ++tried;
     if (!verify(c)) return false;
-    g = c;
-    g.verified = true;
-    return true;
+    const int landed = all == 0 ? 0 : perturbedLandings(index, c, best);
+    if (landed > best) {
+      best = s.last_landed = landed;
+      g = c;
+      g.verified = true;
+    }
+    return landed == all;
   };
   for (const GaitRoll& k : known) {
     if (!k.verified) continue;
     for (const Symmetry& sym : s.symmetries) {
       if (sym.face(k.from) != g.from || sym.face(k.to) != g.to) continue;
-      GaitRoll c = g;
+      GaitRoll c = base;
       for (int cable : k.cables) c.cables.push_back(sym.cable(cable));
       c.rest_change_m = k.rest_change_m;
       if (attempt(c)) return g;
@@ -232,12 +311,13 @@ GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
     }
   }
   for (const Candidate& cand : candidates(roll, s.body, s.rng)) {
-    GaitRoll c = g;
+    GaitRoll c = base;
     c.cables = cand.cables;
     c.rest_change_m.clear();
     for (double f : cand.fractions) c.rest_change_m.push_back(f * s.body.cableLength());
     if (attempt(c)) return g;
   }
+  if (best >= 0) return g;
   const int q = third(g.to, roll.edge);
   const int c = cableIndex(roll.edge[0], q);
   g.cables = {c >= 0 ? c : cableIndex(roll.edge[1], q)};
@@ -245,16 +325,23 @@ GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
   return g;
 }
 
+std::string describe(const GaitSearchSettings& s) {
+  std::ostringstream out;
+  out << "max_candidates_per_roll=" << s.max_candidates_per_roll << " max_roll_s=" << s.max_roll_s
+      << " perturbed_samples=" << s.perturbed_samples;
+  if (s.perturbed_samples > 0) out << " perturb=" << s.perturb;
+  return out.str();
+}
+
+int GaitSearch::lastPerturbedLandings() const { return impl_->last_landed; }
+
 GaitTable findGait(const Scenario& scenario, const PhysicsSpec& physics, std::uint64_t seed,
                    const GaitSearchSettings& settings) {
   const Tensegrity body(scenario.robot.tensegrity);
   GaitSearch search(body, physics, seed, settings);
   GaitTable table;
   table.seed = seed;
-  std::ostringstream set;
-  set << "max_candidates_per_roll=" << settings.max_candidates_per_roll
-      << " max_roll_s=" << settings.max_roll_s;
-  table.search_settings = set.str();
+  table.search_settings = describe(settings);
   for (int r = 0; r < static_cast<int>(body.rolls().size()); ++r)
     table.rolls.push_back(search.search(r, table.rolls));
   return table;

@@ -5,10 +5,17 @@
 
 #include "tensegrone/core/physics.hpp"
 #include "tensegrone/core/random.hpp"
+#include "tensegrone/sim/perturb.hpp"
 #include "tensegrone/sim/simulator.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 
 namespace tensegrone::sim {
+
+/// Perturbed world `sample` (from 0) of body.rolls()[roll] in a search with `seed`: run sample + 1
+/// of a seed mixed from the search's seed and the roll, apart from the seeds calibrate and
+/// simulate draw from (sim::runSeed).
+RunSettings gaitSearchWorld(const PhysicsSpec& nominal, const PerturbSpec& perturb,
+                            std::uint64_t seed, int roll, int sample);
 
 class GaitSearch {
  public:
@@ -22,6 +29,11 @@ class GaitSearch {
   GaitRoll search(int roll, const std::vector<GaitRoll>& known);
   /// Runs one command from rest on `cmd.from`; true when it ends settled on `cmd.to`.
   bool verify(const GaitRoll& cmd);
+  /// In how many of body.rolls()[roll]'s perturbed worlds (GaitSearchSettings::perturbed_samples)
+  /// `cmd` lands as verify() asks; it stops counting once it cannot exceed `to_beat`.
+  int perturbedLandings(int roll, const GaitRoll& cmd, int to_beat = -1);
+  /// perturbedLandings of the command the last search() returned (-1: none landed nominally).
+  int lastPerturbedLandings() const;
 
  private:
   struct Impl;

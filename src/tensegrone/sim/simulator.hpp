@@ -48,9 +48,18 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
 struct GaitSearchSettings {
   int max_candidates_per_roll = 64;
   double max_roll_s = 6.0;
+  /// A command that lands nominally is also run in this many perturbed worlds (`perturb`, drawn
+  /// from the search's seed and the roll); the one landing in the most of them is kept, and the
+  /// first landing in all of them ends the roll's search (docs/sim.md, Gait search). 0: nominal
+  /// only.
+  int perturbed_samples = 4;
+  std::string perturb = "default";  ///< a --perturb SPEC (docs/sim.md, Perturbations)
   /// The caller's stop flag: raised, the search throws StopRequested before its next candidate.
   const std::atomic<bool>* stop = nullptr;
 };
+
+/// The settings as the gait file's provenance states them ("max_candidates_per_roll=64 ...").
+std::string describe(const GaitSearchSettings& settings);
 
 /// Finds, on flat ground, a cable command for every directed roll (tensegrone gait).
 GaitTable findGait(const Scenario& scenario, const PhysicsSpec& physics, std::uint64_t seed,
