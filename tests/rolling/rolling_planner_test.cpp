@@ -270,13 +270,13 @@ TEST(RollingPlanner, NoStageUsesARemovedRoll) {
     if (i == 1) q.guide = {Vec3(5.0, 9.2, 0), Vec3(7.0, 9.2, 0)};
     Rng rng(5);
     const RollResult intact = RollingPlanner(w, t, ts, settings, full).plan(q, rng, Termination());
-    ASSERT_TRUE(intact.ok) << intact.reason;
+    ASSERT_TRUE(intact.ok()) << intact.reason;
     std::vector<std::pair<int, int>> lost = rollsOf(intact);
     lost.resize(std::min<std::size_t>(lost.size(), 3));
     const RollingPlanner damaged(w, t, ts, settings, full.withoutRolls(lost));
     Rng again(5);
     const RollResult r = damaged.plan(q, again, Termination());
-    ASSERT_TRUE(r.ok) << r.reason;
+    ASSERT_TRUE(r.ok()) << r.reason;
     if (i == 0) {
       EXPECT_TRUE(r.fallback_used);
     }
