@@ -10,8 +10,7 @@ foreach(name scenario_reader primitives_reader plan_reader sim_readers map_reade
   target_link_libraries(fuzz_${name} PRIVATE tensegrone_io)
 endforeach()
 target_link_libraries(fuzz_primitives_reader PRIVATE tensegrone_tensegrity)
-# Coverage for libFuzzer where the readers are (the rest of the sanitizer build stays uninstrumented, so
-# the tests built in the same tree run at sanitizer speed).
+# Coverage for libFuzzer where the readers are.
 foreach(lib tensegrone_core tensegrone_io tensegrone_tensegrity)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
