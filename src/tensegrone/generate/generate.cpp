@@ -61,8 +61,9 @@ class FamilyBuilder {
   double cruiseOver(double top) const { return top + flight_radius_; }
   Vec2 randomPoint(double margin) {
     const Aabb& b = s_.world.bounds;
-    return Vec2(rng_.uniform(b.min.x() + margin, b.max.x() - margin),
-                rng_.uniform(b.min.y() + margin, b.max.y() - margin));
+    const double y = rng_.uniform(b.min.y() + margin, b.max.y() - margin);  // y first: gcc's order
+    const double x = rng_.uniform(b.min.x() + margin, b.max.x() - margin);  // on every compiler
+    return Vec2(x, y);
   }
   Layout& layout() { return layout_; }
   Rng& rng() { return rng_; }

@@ -64,14 +64,20 @@ void Layout::scatter(int count, const std::function<Obstacle()>& draw) {
 
 Vec2 Layout::randomCentre(double margin) {
   const Aabb& b = s_.world.bounds;
-  return Vec2(rng_.uniform(b.min.x() + margin, b.max.x() - margin),
-              rng_.uniform(b.min.y() + margin, b.max.y() - margin));
+  // Draws in named locals, last coordinate first: argument order is unspecified in C++ and the
+  // same seed must give the same plan from every compiler (gcc's order kept, goldens unchanged).
+  const double y = rng_.uniform(b.min.y() + margin, b.max.y() - margin);
+  const double x = rng_.uniform(b.min.x() + margin, b.max.x() - margin);
+  return Vec2(x, y);
 }
 
 Obstacle Layout::box(double wmin, double wmax, double hmin, double hmax) {
   Obstacle o;
   o.type = ShapeType::kBox;
-  o.size = Vec3(rng_.uniform(wmin, wmax), rng_.uniform(wmin, wmax), rng_.uniform(hmin, hmax));
+  const double h = rng_.uniform(hmin, hmax);  // last first: see randomCentre
+  const double wy = rng_.uniform(wmin, wmax);
+  const double wx = rng_.uniform(wmin, wmax);
+  o.size = Vec3(wx, wy, h);
   o.yaw_deg = std::floor(rng_.uniform(0.0, 90.0));
   const Vec2 c = randomCentre(0.5 * o.size.head<2>().norm());
   o.center = Vec3(c.x(), c.y(), s_.world.bounds.min.z() + 0.5 * o.size.z());
@@ -122,7 +128,9 @@ Obstacle Layout::building(double wmin, double wmax, double hmin, double hmax) {
 Vec2 Layout::pointOnTop(const Obstacle& b, double margin) {
   const double hx = std::max(0.0, 0.5 * b.size.x() - margin);
   const double hy = std::max(0.0, 0.5 * b.size.y() - margin);
-  const Vec2 local(rng_.uniform(-hx, hx), rng_.uniform(-hy, hy));
+  const double ly = rng_.uniform(-hy, hy);  // last first: see randomCentre
+  const double lx = rng_.uniform(-hx, hx);
+  const Vec2 local(lx, ly);
   const double yaw = deg2rad(b.yaw_deg);
   return b.center.head<2>() + Eigen::Rotation2Dd(yaw) * local;
 }

@@ -12,7 +12,9 @@ namespace {
 // stream of draws is the same on every build).
 Vec2 uniformInDisk(Rng& rng, double r) {
   for (;;) {
-    const Vec2 d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    const double dy = rng.uniform(-1.0, 1.0);  // y first: gcc's order, on every compiler
+    const double dx = rng.uniform(-1.0, 1.0);
+    const Vec2 d(dx, dy);
     if (d.squaredNorm() <= 1.0) return r * d;
   }
 }
@@ -50,8 +52,12 @@ std::pair<double, double> LabeledSampler::heights() const {
 void LabeledSampler::draw(Rng& rng, std::vector<LabeledSample>& out) const {
   const Aabb& b = visibility_.world().bounds();
   const auto [z_lo, z_hi] = heights();
-  const Vec3 p(rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
-               rng.uniform(z_lo, z_hi));
+  // Draws in named locals, last coordinate first: argument order is unspecified in C++ and the
+  // same seed must give the same plan from every compiler (gcc's order kept, goldens unchanged).
+  const double z = rng.uniform(z_lo, z_hi);
+  const double y = rng.uniform(b.min.y(), b.max.y());
+  const double x = rng.uniform(b.min.x(), b.max.x());
+  const Vec3 p(x, y, z);
   label(rng, p, out);
 }
 

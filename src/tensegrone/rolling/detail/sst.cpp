@@ -129,7 +129,10 @@ class SstTree {
       const double r = rng_.uniform01() * s_.guide_radius;
       return curr_p + r * Vec2(std::cos(theta), std::sin(theta));
     }
-    return Vec2(rng_.uniform(box_.min.x(), box_.max.x()), rng_.uniform(box_.min.y(), box_.max.y()));
+    // y first: argument order is unspecified; gcc's order kept so every compiler plans the same.
+    const double y = rng_.uniform(box_.min.y(), box_.max.y());
+    const double x = rng_.uniform(box_.min.x(), box_.max.x());
+    return Vec2(x, y);
   }
 
   /// Best-near selection: the cheapest active node within delta_BN, else the nearest active node.
