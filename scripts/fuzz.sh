@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
 # Bounded libFuzzer run of the scenario, primitive library, plan, gait, trace and map readers (ASan + UBSan + libFuzzer, clang).
-#   [BUILD_DIR=build-fuzz] scripts/fuzz.sh [SECONDS]   total budget, split between the targets (default 60)
+#   [BUILD_DIR=DIR] scripts/fuzz.sh [SECONDS]   total budget, split between the targets (default 60)
 # Seeds come from tests/data and scenarios/; a crash, leak or sanitizer report fails the run and leaves
 # the reproducer in fuzz-out/ (add it to tests/data/fuzz/ as a regression file).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 budget=${1:-60}
-build=${BUILD_DIR:-build-fuzz}
-# clang with libFuzzer; only the readers' libraries are built (and instrumented for coverage: fuzz/CMakeLists.txt).
-CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DTENSEGRONE_FUZZ=ON -DTENSEGRONE_SANITIZE=ON \
-  -DTENSEGRONE_TESTS=OFF -DTENSEGRONE_BENCH=OFF -DTENSEGRONE_PYTHON=OFF >"$build.configure.log" 2>&1 \
-  || { cat "$build.configure.log"; exit 1; }
+# The sanitizer build (scripts/build-sanitized.sh) holds the targets when it was made; otherwise a clang build of
+# the readers' libraries only (instrumented for coverage: fuzz/CMakeLists.txt) goes into build-fuzz.
+build=${BUILD_DIR:-}
+if [ -z "$build" ]; then
+  if grep -qs 'TENSEGRONE_FUZZ:BOOL=ON' build-asan/CMakeCache.txt; then build=build-asan; else build=build-fuzz; fi
+fi
+if ! grep -qs 'TENSEGRONE_FUZZ:BOOL=ON' "$build/CMakeCache.txt"; then
+  CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DTENSEGRONE_FUZZ=ON -DTENSEGRONE_SANITIZE=ON \
+    -DTENSEGRONE_TESTS=OFF -DTENSEGRONE_BENCH=OFF -DTENSEGRONE_PYTHON=OFF >"$build.configure.log" 2>&1 \
+    || { cat "$build.configure.log"; exit 1; }
+fi
 cmake --build "$build" -j"${JOBS:-2}" --target fuzz_scenario_reader fuzz_primitives_reader fuzz_plan_reader \
   fuzz_sim_readers fuzz_map_readers
 mkdir -p fuzz-out

@@ -37,10 +37,14 @@ world::World testWorld() {
   return world::World(spec);
 }
 
-/// Smallest obstacle distance over a dense sample of the hull's surface (about 8 mm spacing).
+/// Smallest obstacle distance over a dense sample of the hull's surface (about 8 mm spacing) and a
+/// coarser one of its inside (shells toward the centre): an obstacle inside the body is a
+/// collision.
 double bruteForceClearance(const world::World& w, const Tensegrity& t, const Pose& p,
                            SurfaceId ignore, int m = 60) {
   const auto n = t.worldNodes(p);
+  Vec3 c = Vec3::Zero();
+  for (const Vec3& q : n) c += q / double(n.size());
   double best = 1e9;
   for (const FaceNodes& f : t.faces()) {
     for (int i = 0; i <= m; ++i)
@@ -48,6 +52,9 @@ double bruteForceClearance(const world::World& w, const Tensegrity& t, const Pos
         const Vec3 q =
             n[f[0]] + (n[f[1]] - n[f[0]]) * (double(i) / m) + (n[f[2]] - n[f[0]]) * (double(j) / m);
         best = std::min(best, w.signedDistance(q, ignore));
+        if (i % 3 == 0 && j % 3 == 0)
+          for (double s : {0.2, 0.4, 0.6, 0.8})
+            best = std::min(best, std::max(0.0, w.signedDistance(c + s * (q - c), ignore)));
       }
   }
   return best;
@@ -60,9 +67,10 @@ TEST(Collision, RestingPosesAgreeWithBruteForce) {
   Rng rng(11);
   int clear = 0, blocked = 0;
   for (int i = 0; i < 60; ++i) {
-    const Vec2 xy(rng.uniform(1.5, 7.5), rng.uniform(3.5, 8.5));
-    const Pose p =
-        t.restingPose(kGround, 0.0, t.faces()[rng.uniformInt(20)], xy, rng.uniform(-kPi, kPi));
+    // Named draws: argument order is unspecified (these are gcc's, on every compiler).
+    const double y = rng.uniform(3.5, 8.5), x = rng.uniform(1.5, 7.5);
+    const double yaw = rng.uniform(-kPi, kPi);
+    const Pose p = t.restingPose(kGround, 0.0, t.faces()[rng.uniformInt(20)], Vec2(x, y), yaw);
     const double truth = bruteForceClearance(w, t, p, kGround);
     const bool ok = c.bodyClear(p);
     if (ok) {
@@ -139,9 +147,9 @@ TEST(Collision, SweptRollsAgreeWithBruteForce) {
   Rng rng(5);
   int ok_count = 0, end_clear_but_swept_blocked = 0;
   for (int i = 0; i < 40; ++i) {
-    const Vec2 xy(rng.uniform(4.6, 7.4), rng.uniform(3.6, 6.4));
-    const Pose p =
-        t.restingPose(kGround, 0.0, t.faces()[rng.uniformInt(20)], xy, rng.uniform(-kPi, kPi));
+    const double y = rng.uniform(3.6, 6.4), x = rng.uniform(4.6, 7.4);  // gcc's order, named
+    const double yaw = rng.uniform(-kPi, kPi);
+    const Pose p = t.restingPose(kGround, 0.0, t.faces()[rng.uniformInt(20)], Vec2(x, y), yaw);
     if (!c.poseValid(p)) continue;
     const int to = t.neighbours(t.faceIndex(p.face))[rng.uniformInt(3)].face;
     double truth = 1e9;
