@@ -2,21 +2,25 @@
 // and city scenarios (seeds 1-3), the joint planner's plan; then, from seeded "measured" poses
 // along each rolling leg (a planned step moved by N(0, 0.08 m) in x and y and N(0, 8 deg) in yaw,
 // on its face, snapped to the resting pose), the executive's repair of the rest of that leg with
-// the rolling planner, as the executive asks for it (the leg's end, a takeoff face when a flight
-// follows). One Repairer per scenario, made before the clock starts, as in a run. Counters: CPU
-// ms per repair (median, p95, max) and the fraction of repairs that found a path.
+// the rolling planner, as the executive asks for it (a local rejoin of the rest of the leg a few
+// rolls ahead, else the leg's end, a takeoff face when a flight follows, with the execution
+// margin). One Repairer per scenario, made before the clock starts, as in a run. Counters: CPU
+// ms per repair (median, p95, max), the fraction of repairs that found a path and the fraction
+// that rejoined locally.
 //
 // Environment: TENSEGRONE_BENCH_POSES = measured poses per leg (default 8).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/core/termination.hpp"
 #include "tensegrone/execute/detail/repair.hpp"
+#include "tensegrone/execute/executive.hpp"
 #include "tensegrone/generate/generate.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
@@ -68,7 +72,8 @@ std::vector<LegRequest> requests(const Scenario& sc, const Plan& plan, std::uint
     if (leg.steps.size() < 2) continue;
     const bool last = g + 1 == plan.segments.size();
     for (int k = 0; k < per_leg; ++k) {
-      const RollStep& s = leg.steps[rng.uniformInt(leg.steps.size() - 1)];
+      const std::size_t i = rng.uniformInt(leg.steps.size() - 1);
+      const RollStep& s = leg.steps[i];
       Pose p;
       p.surface = leg.on;
       p.face = s.face;
@@ -82,7 +87,9 @@ std::vector<LegRequest> requests(const Scenario& sc, const Plan& plan, std::uint
       q.start = body.restingPose(leg.on, surface_z, sortedFace(s.face), xy, yaw);
       q.takeoff = !last && plan.segments[g + 1].mode() == Mode::kFly;
       q.goal = last ? Vec2(sc.goal.position.head<2>()) : Vec2(leg.steps.back().center.head<2>());
-      q.tolerance = last ? sc.goal.tolerance : std::max(0.15, 0.5 * sc.goal.tolerance);
+      q.tolerance = last ? 0.6 * sc.goal.tolerance : std::max(0.15, 0.5 * sc.goal.tolerance);
+      q.margin = execute::ExecuteSettings{}.execution_margin;
+      q.ahead.assign(leg.steps.begin() + static_cast<long>(i) + 1, leg.steps.end());
       out.push_back(q);
     }
   }
@@ -91,7 +98,7 @@ std::vector<LegRequest> requests(const Scenario& sc, const Plan& plan, std::uint
 
 void legRepair(benchmark::State& state, const char* family) {
   std::vector<double> ms;
-  int ok = 0;
+  int ok = 0, local = 0;
   for (auto _ : state) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       state.PauseTiming();
@@ -105,14 +112,18 @@ void legRepair(benchmark::State& state, const char* family) {
       state.ResumeTiming();
       for (const LegRequest& q : qs) {
         const Stopwatch clock;
-        ok += repair.leg(q, 0.0).ok ? 1 : 0;
+        const execute::detail::Repair r = repair.leg(q, 0.0);
         ms.push_back(clock.cpuMs());
+        ok += r.ok ? 1 : 0;
+        local += r.ok && r.change.find("rejoining") != std::string::npos ? 1 : 0;
       }
     }
   }
   state.counters["repairs"] = static_cast<double>(ms.size());
   state.counters["ok"] =
       ms.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(ms.size());
+  state.counters["local"] =
+      ms.empty() ? 0.0 : static_cast<double>(local) / static_cast<double>(ms.size());
   state.counters["cpu_ms_median"] = quantile(ms, 0.5);
   state.counters["cpu_ms_p95"] = quantile(ms, 0.95);
   state.counters["cpu_ms_max"] = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());

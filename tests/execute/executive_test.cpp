@@ -173,6 +173,31 @@ TEST_F(OneRoll, AContactWithAnObstacleItDidNotKnowIsLearntRepairedAndJudged) {
   EXPECT_EQ(clear.trace.verdict, Verdict::kReached) << clear.trace.reason;
 }
 
+TEST_F(OneRoll, AnEndOutsideTheGoalIsApproachedAgainABoundedNumberOfTimes) {
+  // The plan's roll ends 0.3 m short of the goal (tolerance 0.15): every roll passes its check,
+  // but the body is not at the goal after the last one.
+  const Vec2 beyond =
+      end + 0.3 * (end - plan.segments[0].roll().steps[0].center.head<2>()).normalized();
+  sc.goal.position = Vec3(beyond.x(), beyond.y(), 0.0);
+  ExecuteSettings es;
+  es.max_final_approaches = 0;
+  const ClosedLoopRun none = runClosedLoop(sc, plan, gait, nominal(), es);
+  EXPECT_TRUE(none.trace.replans.empty());
+  EXPECT_EQ(none.trace.verdict, Verdict::kOffTolerance) << none.trace.reason;
+  es.max_final_approaches = 2;
+  const ClosedLoopRun again = runClosedLoop(sc, plan, gait, nominal(), es);
+  ASSERT_FALSE(again.trace.replans.empty());
+  EXPECT_EQ(again.trace.replans[0].why.rfind("final approach: ended ", 0), 0u)
+      << again.trace.replans[0].why;
+  int approaches = 0;
+  for (const ReplanRecord& p : again.trace.replans)
+    approaches += p.why.rfind("final approach", 0) == 0 && p.scope == "leg" ? 1 : 0;
+  EXPECT_GE(approaches, 1);
+  EXPECT_LE(approaches, es.max_final_approaches);
+  EXPECT_NE(again.trace.verdict, Verdict::kReached);  // one command only: no roll gets there
+  EXPECT_FALSE(again.trace.reason.empty());
+}
+
 TEST_F(OneRoll, AGustThatPushesTheBodyOffIsNoticedFromTheMeasuredPose) {
   ExecuteSettings es;
   es.faults = parseFaults("gust:40:0:0@t:0.1:0.5");  // while the body settles before the roll

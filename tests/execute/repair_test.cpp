@@ -1,12 +1,14 @@
-// The executive's leg repair on a damaged body: the rolls it lost are out of every search of the
+// The executive's leg repair: on a damaged body the rolls it lost are out of every search of the
 // rolling planner (stage 1's controls and the fallbacks' roll-by-roll searches), so a repair is
-// found around them and never commands one.
+// found around them and never commands one; a local repair rejoins the old plan a few rolls ahead
+// with real rolls; repairs keep the execution margin; the check of a roll from the measured pose.
 #include "tensegrone/execute/detail/repair.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
+#include "tensegrone/rolling/collision.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::execute::detail {
@@ -56,6 +58,96 @@ TEST(Repairer, ALegRepairNeverCommandsALostRoll) {
     EXPECT_EQ(std::count(lost.begin(), lost.end(), roll), 0)
         << faceText(roll.first) << "->" << faceText(roll.second) << " was lost";
   }
+}
+
+Scenario openFloor() {
+  Scenario sc;
+  sc.world.bounds = Aabb{Vec3(-1, -1, 0), Vec3(9, 9, 5)};
+  sc.robot.tensegrity.rod_length = 0.8;
+  return sc;
+}
+
+// A leg on the ground from `from` on face (0, 4, 10) to `goal` within 0.3 m.
+LegRequest legTo(const Tensegrity& body, const Vec2& from, double yaw, const Vec2& goal) {
+  LegRequest q;
+  q.start = body.restingPose(kGround, 0.0, {0, 4, 10}, from, yaw);
+  q.goal = goal;
+  q.tolerance = 0.3;
+  return q;
+}
+
+TEST(Repairer, ALocalRepairRejoinsTheOldPlanAFewRollsAheadWithRealRolls) {
+  const Scenario sc = openFloor();
+  const Tensegrity body(sc.robot.tensegrity);
+  Repairer repair(sc, everyRoll(body), 1, false);
+  LegRequest q = legTo(body, Vec2(1, 1), 0.3, Vec2(6, 5));
+  const Repair plan = repair.leg(q, 0.0);  // nothing ahead: the whole leg
+  ASSERT_TRUE(plan.ok) << plan.change;
+  ASSERT_GE(plan.steps.size(), 10u);
+  EXPECT_EQ(plan.change.find("rejoining"), std::string::npos) << plan.change;
+  // "Measured" at planned step 3: 5 cm and 4 cm off, 3 degrees turned.
+  const RollStep& at = plan.steps[3];
+  const Pose planned = poseOf(at, kGround);
+  q.start = body.restingPose(kGround, 0.0, at.face, at.center.head<2>() + Vec2(0.05, -0.04),
+                             body.yawOf(planned) + 3.0 * M_PI / 180.0);
+  q.ahead.assign(plan.steps.begin() + 4, plan.steps.end());
+  const Repair r = repair.leg(q, 0.0);
+  ASSERT_TRUE(r.ok) << r.change;
+  EXPECT_NE(r.change.find("rejoining"), std::string::npos) << r.change;
+  // The tail is the old plan's, unchanged, from at most 7 rolls ahead on; the part before it
+  // starts at the measured pose, is made of the body's exact rolls and ends near the planned step
+  // just before the tail, on its face.
+  std::size_t tail = 0;
+  while (tail < r.steps.size() && tail < plan.steps.size() &&
+         r.steps[r.steps.size() - 1 - tail].center ==
+             plan.steps[plan.steps.size() - 1 - tail].center)
+    ++tail;
+  ASSERT_GE(tail + 4 + 7, plan.steps.size());
+  ASSERT_LT(tail, r.steps.size());
+  const std::size_t join = r.steps.size() - tail;  // the tail's first step in r
+  const RollStep& rejoined = plan.steps[plan.steps.size() - tail - 1];
+  EXPECT_EQ(sortedFace(r.steps[join - 1].face), sortedFace(rejoined.face));
+  EXPECT_LE((r.steps[join - 1].center - rejoined.center).head<2>().norm(), q.rejoin_m + 1e-9);
+  EXPECT_LT((r.steps[0].center - q.start.center).norm(), 1e-9);
+  ASSERT_GE(join, 2u);
+  for (std::size_t k = 1; k < join; ++k) {
+    const Pose p = body.roll(poseOf(r.steps[k - 1], kGround), body.faceIndex(r.steps[k].face));
+    EXPECT_LT((p.center - r.steps[k].center).norm(), 1e-6) << k;
+  }
+}
+
+TEST(Repairer, RepairsKeepTheExecutionMarginAndTheRollCheckSeesTheMeasuredPose) {
+  Scenario sc = openFloor();
+  Obstacle wall;  // a wall the straight path from (1, 1) to (7, 1) passes beside
+  wall.type = ShapeType::kBox;
+  wall.center = Vec3(4.0, 1.9, 0.5);
+  wall.size = Vec3(2.0, 0.6, 1.0);
+  sc.world.obstacles = {wall};
+  const Tensegrity body(sc.robot.tensegrity);
+  Repairer repair(sc, everyRoll(body), 2, false);
+  LegRequest q = legTo(body, Vec2(1, 1.1), 0.0, Vec2(7, 1));
+  q.margin = 0.12;
+  const Repair r = repair.leg(q, 0.0);
+  ASSERT_TRUE(r.ok) << r.change;
+  const world::World w(sc.world);
+  const rolling::RollingCollision wide(w, body, kGround, sc.robot.tensegrity.clearance + q.margin);
+  for (std::size_t k = 1; k < r.steps.size(); ++k)
+    EXPECT_TRUE(wide.rollValid(poseOf(r.steps[k - 1], kGround), body.faceIndex(r.steps[k].face)))
+        << "roll " << k << " is closer than clearance + margin";
+  // The roll check: a roll that ends inside a small sphere is not clear; the same roll (same face,
+  // same heading) 3 m away is.
+  Scenario open = openFloor();
+  const Pose from = body.restingPose(kGround, 0.0, {0, 4, 10}, Vec2(2, 2), 0.3);
+  const int to = body.faceIndex({0, 4, 8});
+  Obstacle ball;
+  ball.type = ShapeType::kSphere;
+  ball.center = body.roll(from, to).center;
+  ball.radius = 0.05;
+  open.world.obstacles = {ball};
+  Repairer check(open, everyRoll(body), 1, false);
+  EXPECT_FALSE(check.rollClear(from, {0, 4, 8}));
+  const Pose away = body.restingPose(kGround, 0.0, {0, 4, 10}, Vec2(5, 5), 0.3);
+  EXPECT_TRUE(check.rollClear(away, {0, 4, 8}));
 }
 
 }  // namespace

@@ -91,6 +91,9 @@ class Executive {
     } else if (t.end_error_m > sc_.goal.tolerance) {
       t.verdict = Verdict::kOffTolerance;
       t.reason = "ended farther than the goal's tolerance from the goal";
+    } else if (!goalFace(end)) {
+      t.verdict = Verdict::kWrongFace;
+      t.reason = "ended on " + faceText(end.face) + ", not on the goal's face";
     }
     t.sim_s = robot_.time() + out_.planning_s;
     t.steps = robot_.steps();
@@ -116,7 +119,39 @@ class Executive {
   std::size_t contacts_ = 0;  // robot_.contacts() already handled
   long measures_ = 0;
   double flown_s_ = 0.0;
+  int approaches_ = 0;  // final approaches made
   std::optional<Stop> stop_;
+
+  // The faces the goal asks for (empty: any).
+  std::vector<FaceNodes> goalFaces() const {
+    if (sc_.goal.face_requirement == FaceRequirement::kTakeoff)
+      return body_.takeoffFaces(sc_.robot.tensegrity);
+    if (sc_.goal.face_requirement == FaceRequirement::kFace) return {sortedFace(sc_.goal.face)};
+    return {};
+  }
+
+  bool goalFace(const MeasuredPose& m) const {
+    const std::vector<FaceNodes> faces = goalFaces();
+    if (faces.empty()) return true;
+    if (!m.face_known) return false;
+    for (const FaceNodes& f : faces)
+      if (sortedFace(f) == sortedFace(m.face)) return true;
+    return false;
+  }
+
+  // In the goal's tolerance on the goal's face (a ground goal: the last leg's end).
+  bool atGoal(const MeasuredPose& m, std::string* why) const {
+    const double e = (m.center.head<2>() - sc_.goal.position.head<2>()).norm();
+    if (e > sc_.goal.tolerance) {
+      *why = "ended " + std::to_string(e) + " m from the goal";
+      return false;
+    }
+    if (!goalFace(m)) {
+      *why = "ended on " + faceText(m.face) + ", not on the goal's face";
+      return false;
+    }
+    return true;
+  }
 
   // Measures on the executive's own world (rebuilt when it learnt an obstacle).
   const sim::BodyObserver& observer() const {
@@ -226,7 +261,9 @@ class Executive {
 
   // Repairs after a miss: the leg, else the mission, else stop at rest with the reason.
   // Returns false when the executive stops, or a mission replan replaced todo_ from si_ on.
-  bool repair(RollSegment& planned, const Pose& start, const std::string& why, bool* mission) {
+  // `next`: the index in planned.steps of the next planned step (a local repair rejoins from it).
+  bool repair(RollSegment& planned, const Pose& start, const std::string& why, bool* mission,
+              std::size_t next) {
     *mission = false;
     if (static_cast<int>(out_.trace.replans.size()) >= es_.max_replans) {
       halt(Verdict::kTimeout,
@@ -239,8 +276,13 @@ class Executive {
     q.start = start;
     q.takeoff = si_ + 1 < todo_.size() && todo_[si_ + 1].mode() == Mode::kFly;
     q.goal = last ? Vec2(sc_.goal.position.head<2>()) : Vec2(planned.steps.back().center.head<2>());
-    q.tolerance =
-        last ? sc_.goal.tolerance : std::max(es_.tolerance.center_m, 0.5 * sc_.goal.tolerance);
+    // The last leg's repairs aim well inside the goal's disc: the next rolls scatter by a few cm.
+    q.tolerance = last ? 0.6 * sc_.goal.tolerance
+                       : std::max(es_.tolerance.center_m, 0.5 * sc_.goal.tolerance);
+    if (last && !q.takeoff) q.faces = goalFaces();
+    q.margin = es_.execution_margin;
+    if (es_.local_repair && next < planned.steps.size())
+      q.ahead.assign(planned.steps.begin() + static_cast<long>(next), planned.steps.end());
     {
       ReplanRecord& r = record(why, "leg");
       const Stopwatch clock;
@@ -306,62 +348,84 @@ class Executive {
     bool mission = false;
     const bool on_plan = onPlan(m, planned.steps.front(), planned.on, &why);
     if (surprised(&why) || !on_plan) {
-      if (!repair(planned, snapped(m, planned.on, surface_z), "leg start: " + why, &mission)) {
+      if (!repair(planned, snapped(m, planned.on, surface_z), "leg start: " + why, &mission, 1)) {
         appendExecuted(done);
         if (mission) --si_;  // the loop's ++ brings it back to the new plan's first segment
         return;
       }
     }
     std::size_t k = 1;
-    while (k < planned.steps.size()) {
-      const FaceNodes from = planned.steps[k - 1].face, to = planned.steps[k].face;
-      const auto it = commands_.find({from, to});
-      if (it == commands_.end()) {
-        repair_.loseRoll({from, to});
-        why = "the gait table has no command for " + faceText(from) + "->" + faceText(to);
-      } else {
-        robot_.roll(*it->second);
-        m = measure();
-        RollRecord rec;
-        rec.segment = static_cast<int>(out_.executed.segments.size());
-        rec.step = static_cast<int>(done.steps.size());
-        rec.planned_center = planned.steps[k].center;
-        rec.planned_yaw_deg = body_.yawOf(poseOf(planned.steps[k], planned.on)) * 180.0 / M_PI;
-        rec.planned_face = to;
-        rec.measured = m;
-        out_.trace.rolls.push_back(rec);
-        if (!m.face_known) {
-          robot_.settle(2.0);
-          m = measure();
-        }
-        if (!m.face_known) {
-          appendExecuted(done);
-          return halt(Verdict::kWrongFace, "stopped: no face down after a roll");
-        }
-        const bool moved = sortedFace(m.face) != sortedFace(from);
-        if (moved) {
-          const Pose p = snapped(m, planned.on, surface_z);
-          out_.trace.rolled_m += (p.center - done.steps.back().center).head<2>().norm();
-          done.steps.push_back(stepOf(p, m.t, planned.steps[k].primitive));
-        }
-        // A command that keeps missing its face: a cable that no longer pulls or moves (a
-        // fault), or a roll this body cannot make here.
-        if (sortedFace(m.face) != sortedFace(to) &&
-            ++failures_[{from, to}] >= es_.max_failures_per_roll)
+    const bool last_leg = si_ + 1 == todo_.size() && sc_.goal.on != kAir;
+    for (;;) {
+      while (k < planned.steps.size()) {
+        const FaceNodes from = planned.steps[k - 1].face, to = planned.steps[k].face;
+        const auto it = commands_.find({from, to});
+        if (it != commands_.end() && !repair_.rollClear(snapped(m, planned.on, surface_z), to)) {
+          // Where the body really is, the next roll would pass closer than the clearance.
+          why = "the roll onto " + faceText(to) + " from the measured pose is not clear";
+        } else if (it == commands_.end()) {
           repair_.loseRoll({from, to});
-        const bool on_plan = onPlan(m, planned.steps[k], planned.on, &why);
-        if (!surprised(&why) && on_plan) {
-          ++k;
-          continue;
+          why = "the gait table has no command for " + faceText(from) + "->" + faceText(to);
+        } else {
+          robot_.roll(*it->second);
+          m = measure();
+          RollRecord rec;
+          rec.segment = static_cast<int>(out_.executed.segments.size());
+          rec.step = static_cast<int>(done.steps.size());
+          rec.planned_center = planned.steps[k].center;
+          rec.planned_yaw_deg = body_.yawOf(poseOf(planned.steps[k], planned.on)) * 180.0 / M_PI;
+          rec.planned_face = to;
+          rec.measured = m;
+          out_.trace.rolls.push_back(rec);
+          if (!m.face_known) {
+            robot_.settle(2.0);
+            m = measure();
+          }
+          if (!m.face_known) {
+            appendExecuted(done);
+            return halt(Verdict::kWrongFace, "stopped: no face down after a roll");
+          }
+          const bool moved = sortedFace(m.face) != sortedFace(from);
+          if (moved) {
+            const Pose p = snapped(m, planned.on, surface_z);
+            out_.trace.rolled_m += (p.center - done.steps.back().center).head<2>().norm();
+            done.steps.push_back(stepOf(p, m.t, planned.steps[k].primitive));
+          }
+          // A command that keeps missing its face: a cable that no longer pulls or moves (a
+          // fault), or a roll this body cannot make here.
+          if (sortedFace(m.face) != sortedFace(to) &&
+              ++failures_[{from, to}] >= es_.max_failures_per_roll)
+            repair_.loseRoll({from, to});
+          const bool on_plan = onPlan(m, planned.steps[k], planned.on, &why);
+          if (!surprised(&why) && on_plan) {
+            ++k;
+            continue;
+          }
         }
+        if (robot_.steps() > rs_.max_steps) {
+          appendExecuted(done);
+          return halt(Verdict::kTimeout, "the run's step cap");
+        }
+        const Pose start = snapped(m, planned.on, surface_z);
+        // The body is at planned step k when it rolled as planned but is off (or about to roll
+        // into an obstacle), else still at k - 1: either way step k + 1 is the next to rejoin.
+        const bool rolled = sortedFace(m.face) == sortedFace(to);
+        if (!repair(planned, start,
+                    "after roll " + std::to_string(out_.trace.rolls.size()) + ": " + why, &mission,
+                    rolled ? k + 1 : k)) {
+          appendExecuted(done);
+          if (mission) --si_;
+          return;
+        }
+        k = 1;
       }
-      if (robot_.steps() > rs_.max_steps) {
-        appendExecuted(done);
-        return halt(Verdict::kTimeout, "the run's step cap");
-      }
-      const Pose start = snapped(m, planned.on, surface_z);
-      if (!repair(planned, start,
-                  "after roll " + std::to_string(out_.trace.rolls.size()) + ": " + why, &mission)) {
+      // The final approach: the last roll's scatter after the last check can leave the body
+      // outside the goal's disc or on another face; repair to the goal again, a bounded number of
+      // times (docs/execute.md).
+      if (!last_leg || atGoal(m, &why) || approaches_ >= es_.max_final_approaches) break;
+      ++approaches_;
+      if (!repair(planned, snapped(m, planned.on, surface_z), "final approach: " + why, &mission,
+                  planned.steps.size())) {
         appendExecuted(done);
         if (mission) --si_;
         return;

@@ -27,12 +27,17 @@ struct ExecuteSettings {
   std::vector<InjectedFault> faults;
   std::vector<Obstacle> unknown_obstacles;  ///< in the simulated world only
   double sensing_range_m = 1.0;             ///< an unknown obstacle is seen within this range
-  int max_replans = 30;                     ///< then the executive stops, at rest
+  int max_replans = 100;                    ///< then the executive stops, at rest
   int max_failures_per_roll = 2;            ///< a roll that failed this often is lost
   bool avoid_unverified = false;  ///< repairs plan without the gait table's unverified rolls
   /// The robot's wait at rest for a leg repair, in simulated seconds: a fixed slot, not the
   /// measured planning time, so a trace's bytes do not depend on the machine (docs/execute.md).
   double leg_wait_s = 0.05;
+  /// Added to the rolling clearance of every leg repair: the measured body deviates 1-2 cm per
+  /// roll from the model, and up to the centre tolerance from the plan (docs/execute.md).
+  double execution_margin = 0.05;
+  bool local_repair = true;      ///< rejoin the plan a few rolls ahead before replanning the leg
+  int max_final_approaches = 4;  ///< repairs to the goal after the last roll ended outside it
 };
 
 struct ClosedLoopRun {

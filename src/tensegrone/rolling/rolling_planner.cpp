@@ -78,11 +78,11 @@ bool record(const StageOutcome& o, const RollSpace& space, SurfaceId surface, Ro
 
 /// The last resort (1b / 2b of stages.hpp), then the post-pass.
 bool tryLastResort(const StageContext& c, const StageOptions& o, const PlanarState& start,
-                   LegFields* fields, SurfaceId surface, RollResult* r) {
+                   LegFields* fields, SurfaceId surface, bool post_pass, RollResult* r) {
   StageOutcome last = lastResort(c, start, fields, o.last_resort);
   r->fallback_used = last.ran;
   r->enclosed_proven = last.enclosed;
-  if (last.ok) shortenPath(c, o.shortcut, o.improve, &last);
+  if (last.ok && post_pass) shortenPath(c, o.shortcut, o.improve, &last);
   return record(last, c.space, surface, r);
 }
 
@@ -92,7 +92,8 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
                                 const Termination& termination) const {
   const Impl& m = *impl_;
   const StageOptions& o = m.stages;
-  const RollingCollision collision(m.world, m.t, req.surface, m.spec.clearance);
+  const double clearance = m.spec.clearance + std::max(0.0, req.extra_clearance);
+  const RollingCollision collision(m.world, m.t, req.surface, clearance);
   const RollSpace space(m.t, m.library, collision);
   PlanarState start = planarState(m.t, req.start);
   if (start.face < 0 || !collision.poseValid(space.pose(start)))
@@ -108,8 +109,8 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     return fail("no takeoff face reachable in the region", StopReason::kBudget);
 
   RollResult r;
-  LegFields fields(m.world, m.t, m.spec.clearance, req.surface, o.geodesic_cell, goal);
   const StageContext c{space, m.bound, goal, termination};
+  LegFields fields(m.world, m.t, clearance, req.surface, o.geodesic_cell, goal);
   if (m.settings.planner == RollingMethod::kReference) {
     const StageOutcome s = referenceStage(c, start, &fields, o.reference);
     if (!record(s, space, req.surface, &r))
@@ -131,7 +132,7 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     // 1a, 1b: only when stage 1 spent its budget (not its time).
     if (s1.stopped_by == StopReason::kBudget &&
         (record(guideWindows(c, start, guide, o.guide_windows), space, req.surface, &r) ||
-         tryLastResort(c, o, start, &fields, req.surface, &r)))
+         tryLastResort(c, o, start, &fields, req.surface, req.post_pass, &r)))
       return r;
     return failAfter("goal enclosed", s1.stopped_by, termination, r);
   }
@@ -139,7 +140,7 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   StageOutcome s2 = takeoffStage(c, s1.paths, o.stage2, rng);
   r.stage2_iterations = s2.iterations;
   if (s2.ok) {
-    shortenPath(c, o.shortcut, o.improve, &s2);
+    if (req.post_pass) shortenPath(c, o.shortcut, o.improve, &s2);
     record(s2, space, req.surface, &r);
     r.stopped_by = s1.stopped_by == StopReason::kNone ? StopReason::kBudget : s1.stopped_by;
     return r;
@@ -147,11 +148,12 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   StopReason stopped = s2.stopped_by;
   if (stopped == StopReason::kBudget) {  // 2a: coarse best-first from the cheapest stage-1 end
     StageOutcome fb = takeoffFallback(c, s1.paths[0], o.takeoff_fallback);
-    if (fb.ok) shortenPath(c, o.shortcut, o.improve, &fb);
+    if (fb.ok && req.post_pass) shortenPath(c, o.shortcut, o.improve, &fb);
     if (record(fb, space, req.surface, &r)) return r;
     stopped = fb.stopped_by;
   }
-  if (stopped == StopReason::kBudget && tryLastResort(c, o, start, &fields, req.surface, &r))
+  if (stopped == StopReason::kBudget &&
+      tryLastResort(c, o, start, &fields, req.surface, req.post_pass, &r))
     return r;  // 2b
   return failAfter("no takeoff face reachable in the region", stopped, termination, r);
 }

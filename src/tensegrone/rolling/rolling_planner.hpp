@@ -30,6 +30,9 @@ struct RollRequest {
   double tolerance = 0.5;
   std::vector<FaceNodes> final_faces;  ///< empty = any face
   std::vector<Vec3> guide;             ///< optional guide polyline (from the roadmap)
+  /// Added to the tensegrity's clearance for this request (an executive's execution margin).
+  double extra_clearance = 0.0;
+  bool post_pass = true;  ///< false: stages 2, 2a and the last resort skip the post-pass
 };
 
 struct RolledStep {

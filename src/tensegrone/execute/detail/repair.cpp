@@ -5,8 +5,10 @@
 
 #include "tensegrone/core/termination.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
+#include "tensegrone/rolling/collision.hpp"
 #include "tensegrone/rolling/rolling_planner.hpp"
 #include "tensegrone/sim/bspline.hpp"
+#include "tensegrone/sim/observer.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::execute::detail {
@@ -74,6 +76,8 @@ Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed
 Repairer::~Repairer() = default;
 
 void Repairer::rebuild() {
+  collision_.clear();
+  wide_.clear();
   known_ = std::make_unique<world::World>(spec_);
   std::vector<std::pair<int, int>> lost;
   for (const RollKey& k : lost_)
@@ -96,26 +100,145 @@ bool Repairer::usesLostRoll(const std::vector<RollStep>& steps) const {
   return false;
 }
 
+bool Repairer::rollClear(const Pose& from, const FaceNodes& to) {
+  if (stale_) rebuild();
+  auto& c = collision_[from.surface];
+  if (c == nullptr)
+    c = std::make_unique<rolling::RollingCollision>(*known_, body_, from.surface,
+                                                    sc_.robot.tensegrity.clearance);
+  const int f = body_.faceIndex(to);
+  return f >= 0 && c->rollValid(from, f);
+}
+
+namespace {
+
+std::vector<RollStep> stepsOf(const rolling::RollResult& res, double t) {
+  std::vector<RollStep> steps;
+  for (const rolling::RolledStep& s : res.steps)
+    steps.push_back(
+        RollStep{t, s.primitive, sortedFace(s.pose.face), s.pose.center, s.pose.rotation});
+  return steps;
+}
+
+}  // namespace
+
+Repair Repairer::rejoin(const LegRequest& q, double t) {
+  Repair r;
+  // Every sequence of up to kDepth exact rolls from the measured pose (3 per face: at most 3^7
+  // poses, cheap without collision checks), matched against the next kWindow planned steps (not
+  // the leg's last: the whole-leg repair keeps the leg's end constraints). The candidates, fewest
+  // rolls to the leg's end first, are checked roll by roll with the clearance plus the margin
+  // until one is clear.
+  constexpr int kDepth = 7;
+  constexpr std::size_t kWindow = 12;
+  const std::size_t window = std::min(kWindow, q.ahead.size() > 0 ? q.ahead.size() - 1 : 0);
+  if (window == 0) return r;
+  struct Node {
+    Pose pose;
+    int parent;
+    int depth;
+  };
+  std::vector<Node> nodes{{q.start, -1, 0}};
+  nodes.front().pose.face = sortedFace(q.start.face);
+  std::vector<int> faces(window);
+  std::vector<double> yaws(window);
+  for (std::size_t j = 0; j < window; ++j) {
+    faces[j] = body_.faceIndex(q.ahead[j].face);
+    yaws[j] = body_.yawOf(poseOf(q.ahead[j], q.on)) * 180.0 / M_PI;
+  }
+  struct Candidate {
+    std::size_t rolls;  // to the leg's end
+    double error;       // m from the planned step
+    int node;
+    std::size_t j;
+    bool operator<(const Candidate& o) const {
+      return rolls != o.rolls ? rolls < o.rolls : error < o.error;
+    }
+  };
+  std::vector<Candidate> found;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (nodes[i].depth >= kDepth) continue;
+    const int from = body_.faceIndex(nodes[i].pose.face);
+    for (const Neighbour& nb : body_.neighbours(from)) {
+      const RollKey key{sortedFace(body_.faces()[from]), sortedFace(body_.faces()[nb.face])};
+      if (lost_.count(key) || !commands_.count(key)) continue;
+      Pose p = body_.roll(nodes[i].pose, nb.face);
+      p.face = sortedFace(p.face);
+      nodes.push_back({p, static_cast<int>(i), nodes[i].depth + 1});
+      const int n = static_cast<int>(nodes.size()) - 1;
+      for (std::size_t j = 0; j < window; ++j) {
+        if (faces[j] != nb.face) continue;
+        const double e = (p.center - q.ahead[j].center).head<2>().norm();
+        if (e > q.rejoin_m) continue;
+        if (sim::angleDiffDeg(body_.yawOf(p) * 180.0 / M_PI, yaws[j]) > q.rejoin_yaw_deg) continue;
+        found.push_back(
+            {nodes[static_cast<std::size_t>(n)].depth + (q.ahead.size() - 1 - j), e, n, j});
+      }
+    }
+  }
+  std::sort(found.begin(), found.end());
+  auto& wide = wide_[{q.on, q.margin}];
+  if (wide == nullptr)
+    wide = std::make_unique<rolling::RollingCollision>(
+        *known_, body_, q.on, sc_.robot.tensegrity.clearance + std::max(0.0, q.margin));
+  for (const Candidate& c : found) {
+    std::vector<int> chain;
+    for (int n = c.node; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent) chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    bool clear = true;
+    for (std::size_t k = 1; k < chain.size() && clear; ++k)
+      clear = wide->rollValid(nodes[static_cast<std::size_t>(chain[k - 1])].pose,
+                              body_.faceIndex(nodes[static_cast<std::size_t>(chain[k])].pose.face));
+    if (!clear) continue;
+    std::vector<RollStep> steps;
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      const Pose& p = nodes[static_cast<std::size_t>(chain[k])].pose;
+      const Roll* roll =
+          k == 0 ? nullptr
+                 : body_.findRoll(
+                       body_.faceIndex(nodes[static_cast<std::size_t>(chain[k - 1])].pose.face),
+                       body_.faceIndex(p.face));
+      steps.push_back(RollStep{t, roll != nullptr ? toString(roll->kind) : "start", p.face,
+                               p.center, p.rotation});
+    }
+    const std::size_t rolls = steps.size() - 1;
+    steps.insert(steps.end(), q.ahead.begin() + static_cast<long>(c.j) + 1, q.ahead.end());
+    r.ok = true;
+    r.change = std::to_string(rolls) + " rolls rejoining the plan " + std::to_string(c.j + 1) +
+               " rolls ahead, " + std::to_string(steps.size() - 1) + " in all";
+    r.steps = std::move(steps);
+    return r;
+  }
+  return r;
+}
+
 Repair Repairer::leg(const LegRequest& q, double t) {
   if (stale_) rebuild();
+  if (!q.ahead.empty()) {
+    Repair local = rejoin(q, t);
+    if (local.ok) return local;
+  }
   rolling::RollRequest req;
   req.surface = q.on;
   req.start = q.start;
   req.goal = q.goal;
   req.tolerance = q.tolerance;
-  if (q.takeoff) req.final_faces = takeoff_;
+  req.post_pass = false;
+  if (q.takeoff)
+    req.final_faces = takeoff_;
+  else
+    req.final_faces = q.faces;
   Repair r;
-  // A few random streams, for a path that uses no lost roll (docs/execute.md).
+  // A few random streams, for a path that uses no lost roll (docs/execute.md); the execution
+  // margin first, then without it (a measured start closer than the margin to an obstacle).
   for (int attempt = 0; attempt < 4 && !r.ok; ++attempt) {
+    req.extra_clearance = attempt < 3 ? q.margin : 0.0;
     const rolling::RollResult res = rolling_->plan(req, rng_, Termination());
     if (!res.ok()) {
       r.change = "rolling planner: " + res.reason;
       continue;
     }
-    std::vector<RollStep> steps;
-    for (const rolling::RolledStep& s : res.steps)
-      steps.push_back(
-          RollStep{t, s.primitive, sortedFace(s.pose.face), s.pose.center, s.pose.rotation});
+    std::vector<RollStep> steps = stepsOf(res, t);
     if (usesLostRoll(steps)) {
       r.change = "every repair found uses a lost roll";
       continue;

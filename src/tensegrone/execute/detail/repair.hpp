@@ -21,7 +21,8 @@ class World;
 }
 namespace tensegrone::rolling {
 class RollingPlanner;
-}
+class RollingCollision;
+}  // namespace tensegrone::rolling
 
 namespace tensegrone::execute::detail {
 
@@ -43,7 +44,14 @@ struct LegRequest {
   Pose start;
   Vec2 goal = Vec2::Zero();
   double tolerance = 0.5;
-  bool takeoff = false;  ///< end on a takeoff face
+  bool takeoff = false;          ///< end on a takeoff face
+  std::vector<FaceNodes> faces;  ///< else, when not empty: end on one of these (the goal's face)
+  /// The rest of the plan being repaired, the next planned step first: a local repair rejoins it
+  /// a few rolls ahead before the whole leg is replanned (docs/execute.md, When it replans).
+  std::vector<RollStep> ahead;
+  double margin = 0.0;           ///< execution margin added to the rolling clearance
+  double rejoin_m = 0.06;        ///< a rejoin ends this close to the planned step's centre
+  double rejoin_yaw_deg = 12.0;  ///< and this close to its yaw
 };
 
 struct Repair {
@@ -72,12 +80,17 @@ class Repairer {
   const std::set<RollKey>& failed() const { return failed_; }
   /// A roll it has no command for, or one it lost.
   bool usesLostRoll(const std::vector<RollStep>& steps) const;
+  /// The exact roll from `from` onto `to` keeps the rolling clearance in the known world (the
+  /// body is where it was measured, not where it was planned).
+  bool rollClear(const Pose& from, const FaceNodes& to);
 
+  /// A local rejoin of `request.ahead` (the exact search a few rolls ahead), else the whole leg.
   Repair leg(const LegRequest& request, double t);
   Repair mission(const Pose& start, double flight_s_left);
 
  private:
   void rebuild();
+  Repair rejoin(const LegRequest& q, double t);
   const Scenario& sc_;
   Tensegrity body_;
   WorldSpec spec_;
@@ -85,6 +98,9 @@ class Repairer {
   std::unique_ptr<world::World> known_;
   PrimitiveLibrary library_;
   std::unique_ptr<rolling::RollingPlanner> rolling_;
+  std::map<SurfaceId, std::unique_ptr<rolling::RollingCollision>> collision_;  // the clearance
+  std::map<std::pair<SurfaceId, double>, std::unique_ptr<rolling::RollingCollision>>
+      wide_;  // plus a margin
   std::set<RollKey> commands_, lost_, failed_;
   std::vector<FaceNodes> takeoff_;
   Rng rng_;
