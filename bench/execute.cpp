@@ -5,8 +5,8 @@
 // the rolling planner, as the executive asks for it (a local rejoin of the rest of the leg a few
 // rolls ahead, else the leg's end, a takeoff face when a flight follows, with the execution
 // margin). One Repairer per scenario, made before the clock starts, as in a run. Counters: CPU
-// ms per repair (median, p95, max), the fraction of repairs that found a path and the fraction
-// that rejoined locally.
+// ms per repair (median, p95, max), the fraction of repairs that found a path, the fraction that
+// rejoined locally, and the mean rolls of a repaired leg (to the leg's end).
 //
 // Environment: TENSEGRONE_BENCH_POSES = measured poses per leg (default 8).
 #include <benchmark/benchmark.h>
@@ -99,6 +99,7 @@ std::vector<LegRequest> requests(const Scenario& sc, const Plan& plan, std::uint
 void legRepair(benchmark::State& state, const char* family) {
   std::vector<double> ms;
   int ok = 0, local = 0;
+  double rolls = 0.0;
   for (auto _ : state) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       state.PauseTiming();
@@ -115,6 +116,7 @@ void legRepair(benchmark::State& state, const char* family) {
         const execute::detail::Repair r = repair.leg(q, 0.0);
         ms.push_back(clock.cpuMs());
         ok += r.ok ? 1 : 0;
+        rolls += r.ok ? static_cast<double>(r.steps.size() - 1) : 0.0;
         local += r.ok && r.change.find("rejoining") != std::string::npos ? 1 : 0;
       }
     }
@@ -122,6 +124,7 @@ void legRepair(benchmark::State& state, const char* family) {
   state.counters["repairs"] = static_cast<double>(ms.size());
   state.counters["ok"] =
       ms.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(ms.size());
+  state.counters["rolls_mean"] = ok > 0 ? rolls / ok : 0.0;
   state.counters["local"] =
       ms.empty() ? 0.0 : static_cast<double>(local) / static_cast<double>(ms.size());
   state.counters["cpu_ms_median"] = quantile(ms, 0.5);
