@@ -145,9 +145,9 @@ TEST(Repairer, RepairsKeepTheExecutionMarginAndTheRollCheckSeesTheMeasuredPose) 
   ball.radius = 0.05;
   open.world.obstacles = {ball};
   Repairer check(open, everyRoll(body), 1, false);
-  EXPECT_FALSE(check.rollClear(from, {0, 4, 8}));
+  EXPECT_FALSE(check.rollClear(from, {0, 4, 8}, 0.0));
   const Pose away = body.restingPose(kGround, 0.0, {0, 4, 10}, Vec2(5, 5), 0.3);
-  EXPECT_TRUE(check.rollClear(away, {0, 4, 8}));
+  EXPECT_TRUE(check.rollClear(away, {0, 4, 8}, 0.0));
 }
 
 }  // namespace

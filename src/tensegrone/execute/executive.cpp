@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/core/stopwatch.hpp"
@@ -119,7 +120,9 @@ class Executive {
   std::size_t contacts_ = 0;  // robot_.contacts() already handled
   long measures_ = 0;
   double flown_s_ = 0.0;
-  int approaches_ = 0;  // final approaches made
+  int approaches_ = 0;    // final approaches made
+  bool relaxed_ = false;  // the last leg repair was planned without the execution margin
+  std::set<std::size_t> touchdowns_;  // robot_.contacts() that were a landing on its top
   std::optional<Stop> stop_;
 
   // The faces the goal asks for (empty: any).
@@ -188,6 +191,7 @@ class Executive {
     const std::size_t known = sc_.world.obstacles.size();
     bool touched = false;
     for (; contacts_ < felt.size(); ++contacts_) {
+      if (touchdowns_.count(contacts_)) continue;
       const ContactRecord& c = felt[contacts_];
       out_.trace.unexpected_contacts.push_back(c);
       if (!touched) *why = "touched obstacle " + std::to_string(c.obstacle) + " (" + c.part + ")";
@@ -294,6 +298,7 @@ class Executive {
                      : leg.change;
       if (leg.ok) {
         planned.steps = leg.steps;
+        relaxed_ = !leg.with_margin;
         return true;
       }
     }
@@ -360,8 +365,10 @@ class Executive {
       while (k < planned.steps.size()) {
         const FaceNodes from = planned.steps[k - 1].face, to = planned.steps[k].face;
         const auto it = commands_.find({from, to});
-        if (it != commands_.end() && !repair_.rollClear(snapped(m, planned.on, surface_z), to)) {
-          // Where the body really is, the next roll would pass closer than the clearance.
+        if (it != commands_.end() && !repair_.rollClear(snapped(m, planned.on, surface_z), to,
+                                                        relaxed_ ? 0.0 : es_.execution_margin)) {
+          // Where the body really is, the next roll would pass closer than the clearance plus
+          // the margin (the real roll sweeps wider than the rigid one).
           why = "the roll onto " + faceText(to) + " from the measured pose is not clear";
         } else if (it == commands_.end()) {
           repair_.loseRoll({from, to});
@@ -439,6 +446,24 @@ class Executive {
          err > sc_.goal.tolerance ? Verdict::kOffTolerance : Verdict::kReached, err, ""});
   }
 
+  // A flight ends touching down on the top the next leg rolls on: a rod on that top, at its
+  // height, is the landing the plan expects, not a contact (the watch counts anything in flight).
+  void expectTouchdown(std::size_t before) {
+    if (si_ + 1 >= todo_.size() || todo_[si_ + 1].mode() != Mode::kRoll) return;
+    const SurfaceId on = todo_[si_ + 1].roll().on;
+    const world::Surface* top = repair_.world().surface(on);
+    if (on == kGround || top == nullptr) return;
+    const std::size_t known = sc_.world.obstacles.size();
+    const double near = 0.05 + rs_.physics.rod_radius_m;
+    for (std::size_t i = before; i < robot_.contacts().size(); ++i) {
+      const ContactRecord& c = robot_.contacts()[i];
+      if (c.obstacle >= 0 && static_cast<std::size_t>(c.obstacle) < known &&
+          repair_.world().surfaceOfObstacle(c.obstacle) == on &&
+          std::abs(c.where.z() - top->height) <= near)
+        touchdowns_.insert(i);
+    }
+  }
+
   // A flight from the actual takeoff pose: its curve's start moved onto the measured centre, the
   // offset fading out along the control points (the landing stays where it was planned).
   void flyLeg() {
@@ -461,7 +486,9 @@ class Executive {
       }
     }
     f.t0 = m.t;
+    const std::size_t before = robot_.contacts().size();
     robot_.fly(f);
+    expectTouchdown(before);
     flown_s_ += sim::flightDuration(f);
     const MeasuredPose landed = measure();
     FlightRecord rec;

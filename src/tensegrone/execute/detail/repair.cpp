@@ -77,7 +77,6 @@ Repairer::~Repairer() = default;
 
 void Repairer::rebuild() {
   collision_.clear();
-  wide_.clear();
   known_ = std::make_unique<world::World>(spec_);
   std::vector<std::pair<int, int>> lost;
   for (const RollKey& k : lost_)
@@ -100,14 +99,18 @@ bool Repairer::usesLostRoll(const std::vector<RollStep>& steps) const {
   return false;
 }
 
-bool Repairer::rollClear(const Pose& from, const FaceNodes& to) {
-  if (stale_) rebuild();
-  auto& c = collision_[from.surface];
+const rolling::RollingCollision& Repairer::collision(SurfaceId on, double margin) {
+  auto& c = collision_[{on, margin}];
   if (c == nullptr)
-    c = std::make_unique<rolling::RollingCollision>(*known_, body_, from.surface,
-                                                    sc_.robot.tensegrity.clearance);
+    c = std::make_unique<rolling::RollingCollision>(
+        *known_, body_, on, sc_.robot.tensegrity.clearance + std::max(0.0, margin));
+  return *c;
+}
+
+bool Repairer::rollClear(const Pose& from, const FaceNodes& to, double margin) {
+  if (stale_) rebuild();
   const int f = body_.faceIndex(to);
-  return f >= 0 && c->rollValid(from, f);
+  return f >= 0 && collision(from.surface, margin).rollValid(from, f);
 }
 
 namespace {
@@ -177,18 +180,15 @@ Repair Repairer::rejoin(const LegRequest& q, double t) {
     }
   }
   std::sort(found.begin(), found.end());
-  auto& wide = wide_[{q.on, q.margin}];
-  if (wide == nullptr)
-    wide = std::make_unique<rolling::RollingCollision>(
-        *known_, body_, q.on, sc_.robot.tensegrity.clearance + std::max(0.0, q.margin));
+  const rolling::RollingCollision& wide = collision(q.on, q.margin);
   for (const Candidate& c : found) {
     std::vector<int> chain;
     for (int n = c.node; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent) chain.push_back(n);
     std::reverse(chain.begin(), chain.end());
     bool clear = true;
     for (std::size_t k = 1; k < chain.size() && clear; ++k)
-      clear = wide->rollValid(nodes[static_cast<std::size_t>(chain[k - 1])].pose,
-                              body_.faceIndex(nodes[static_cast<std::size_t>(chain[k])].pose.face));
+      clear = wide.rollValid(nodes[static_cast<std::size_t>(chain[k - 1])].pose,
+                             body_.faceIndex(nodes[static_cast<std::size_t>(chain[k])].pose.face));
     if (!clear) continue;
     std::vector<RollStep> steps;
     for (std::size_t k = 0; k < chain.size(); ++k) {
@@ -244,7 +244,8 @@ Repair Repairer::leg(const LegRequest& q, double t) {
       continue;
     }
     r.ok = true;
-    r.change = std::to_string(steps.size() - 1) + " rolls";
+    r.with_margin = req.extra_clearance > 0.0 || q.margin <= 0.0;
+    r.change = std::to_string(steps.size() - 1) + " rolls" + (r.with_margin ? "" : " (no margin)");
     r.steps = std::move(steps);
   }
   return r;

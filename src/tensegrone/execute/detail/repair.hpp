@@ -59,6 +59,7 @@ struct Repair {
   std::string change;             ///< what changed, or why there is no repair
   std::vector<RollStep> steps;    ///< a leg repair: the new steps, step 0 = start
   std::vector<Segment> segments;  ///< a mission repair: the new rest of the mission
+  bool with_margin = true;        ///< a leg repair planned with the execution margin
 };
 
 class Repairer {
@@ -80,9 +81,9 @@ class Repairer {
   const std::set<RollKey>& failed() const { return failed_; }
   /// A roll it has no command for, or one it lost.
   bool usesLostRoll(const std::vector<RollStep>& steps) const;
-  /// The exact roll from `from` onto `to` keeps the rolling clearance in the known world (the
-  /// body is where it was measured, not where it was planned).
-  bool rollClear(const Pose& from, const FaceNodes& to);
+  /// The exact roll from `from` onto `to` keeps the rolling clearance plus `margin` in the known
+  /// world (the body is where it was measured, not where it was planned).
+  bool rollClear(const Pose& from, const FaceNodes& to, double margin);
 
   /// A local rejoin of `request.ahead` (the exact search a few rolls ahead), else the whole leg.
   Repair leg(const LegRequest& request, double t);
@@ -98,9 +99,9 @@ class Repairer {
   std::unique_ptr<world::World> known_;
   PrimitiveLibrary library_;
   std::unique_ptr<rolling::RollingPlanner> rolling_;
-  std::map<SurfaceId, std::unique_ptr<rolling::RollingCollision>> collision_;  // the clearance
-  std::map<std::pair<SurfaceId, double>, std::unique_ptr<rolling::RollingCollision>>
-      wide_;  // plus a margin
+  /// The known world's roll checks with the rolling clearance plus a margin.
+  const rolling::RollingCollision& collision(SurfaceId on, double margin);
+  std::map<std::pair<SurfaceId, double>, std::unique_ptr<rolling::RollingCollision>> collision_;
   std::set<RollKey> commands_, lost_, failed_;
   std::vector<FaceNodes> takeoff_;
   Rng rng_;
