@@ -25,6 +25,7 @@ struct SimulateArgs {
   bool closed_loop = false;                         // docs/execute.md
   std::string executed, faults, unknown_obstacles;  // closed loop only
   double sensing_range = 0.0;
+  double margin = -1.0;  // closed loop: the execution margin (docs/execute.md); < 0 = default
   int runs = 1;
   int run = 0;
   std::uint64_t seed = 1;
@@ -40,9 +41,10 @@ std::string fixed(double v, int digits) {
 int runSimulate(const SimulateArgs& args) {
   refuseToOverwriteInputs({args.output, args.executed},
                           {args.scenario, args.plan, args.gait, args.unknown_obstacles});
-  if (!args.closed_loop &&
-      (!args.executed.empty() || !args.faults.empty() || !args.unknown_obstacles.empty()))
-    throw InputError("--executed, --faults and --unknown-obstacles need --closed-loop");
+  if (!args.closed_loop && (!args.executed.empty() || !args.faults.empty() ||
+                            !args.unknown_obstacles.empty() || args.margin >= 0.0))
+    throw InputError(
+        "--executed, --faults, --unknown-obstacles and --execution-margin need --closed-loop");
   execute::ExecuteSettings es;
   es.faults = execute::parseFaults(args.faults);
   sim::CampaignSettings cs;
@@ -61,6 +63,7 @@ int runSimulate(const SimulateArgs& args) {
   }
   if (!args.unknown_obstacles.empty())
     es.unknown_obstacles = io::readObstacleFile(args.unknown_obstacles, in.scenario.world.bounds);
+  if (args.margin >= 0.0) es.execution_margin = args.margin;
   es.sensing_range_m =
       args.sensing_range > 0.0 ? args.sensing_range : execute::sensingRange(in.scenario);
   const int keep = args.run > 0 ? args.run : 1;  // the run whose executed plan is written
@@ -128,6 +131,10 @@ const bool registered = registerCommand(
               "--sensing-range", args->sensing_range,
               "Metres within which the robot sees an obstacle (default: robot.sensing.range_m)")
            ->check(CLI::PositiveNumber);
+       sub.add_option("--execution-margin", args->margin,
+                      "Metres added to the rolling clearance of the closed loop's roll checks and "
+                      "repairs (default 0.05)")
+           ->check(CLI::NonNegativeNumber);
        sub.add_option("--max-steps", args->max_steps, "Cap on simulation steps per run")
            ->check(CLI::Range(1L, 2'000'000'000L));
        return [args]() { return runSimulate(*args); };

@@ -33,9 +33,9 @@ struct ExecuteSettings {
   /// The robot's wait at rest for a leg repair, in simulated seconds: a fixed slot, not the
   /// measured planning time, so a trace's bytes do not depend on the machine (docs/execute.md).
   double leg_wait_s = 0.05;
-  /// Added to the rolling clearance of every leg repair: the measured body deviates 1-2 cm per
-  /// roll from the model, and up to the centre tolerance from the plan (docs/execute.md).
-  double execution_margin = 0.05;
+  /// Added to the rolling clearance of the roll checks and the leg repairs: the simulated roll
+  /// sweeps wider than the rigid one (docs/execute.md says how much was needed).
+  double execution_margin = 0.15;
   bool local_repair = true;      ///< rejoin the plan a few rolls ahead before replanning the leg
   int max_final_approaches = 4;  ///< repairs to the goal after the last roll ended outside it
 };
