@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/execute/detail/repair.hpp"
 #include "tensegrone/execute/executive.hpp"
 #include "tensegrone/sim/simulator.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
@@ -196,6 +197,40 @@ TEST_F(OneRoll, AnEndOutsideTheGoalIsApproachedAgainABoundedNumberOfTimes) {
   EXPECT_LE(approaches, es.max_final_approaches);
   EXPECT_NE(again.trace.verdict, Verdict::kReached);  // one command only: no roll gets there
   EXPECT_FALSE(again.trace.reason.empty());
+}
+
+TEST_F(OneRoll, ARollThatWouldPassCloserThanTheMarginIsRepairedFirst) {
+  // A known ball 0.12 m beyond the node the roll swings farthest: clear at the rolling clearance
+  // (0.05 m), not at the clearance plus the default execution margin (0.15 m).
+  const Pose p0 = detail::poseOf(plan.segments[0].roll().steps[0], kGround);
+  const Pose p1 = detail::poseOf(plan.segments[0].roll().steps[1], kGround);
+  const Vec3 dir =
+      Vec3(p1.center.x() - p0.center.x(), p1.center.y() - p0.center.y(), 0).normalized();
+  Vec3 far = body.worldNodes(p1)[0];
+  for (const Vec3& n : body.worldNodes(p1))
+    if (n.dot(dir) > far.dot(dir)) far = n;
+  Obstacle ball;
+  ball.type = ShapeType::kSphere;
+  ball.radius = 0.05;
+  ball.center = far + (0.12 + ball.radius) * dir;
+  sc.world.obstacles = {ball};
+  ExecuteSettings es;
+  es.execution_margin = 0.0;
+  const ClosedLoopRun plain = runClosedLoop(sc, plan, gait, nominal(), es);
+  EXPECT_TRUE(plain.trace.replans.empty());
+  EXPECT_EQ(plain.trace.verdict, Verdict::kReached) << plain.trace.reason;
+  es.execution_margin = ExecuteSettings{}.execution_margin;
+  const ClosedLoopRun wide = runClosedLoop(sc, plan, gait, nominal(), es);
+  ASSERT_FALSE(wide.trace.replans.empty());
+  EXPECT_NE(wide.trace.replans[0].why.find("from the measured pose is not clear"),
+            std::string::npos)
+      << wide.trace.replans[0].why;
+  // The one roll with a command is the only way: the repair falls back to the clearance alone
+  // (the margin is kept where a path keeps it), and the check then lets that roll go.
+  EXPECT_NE(wide.trace.replans[0].change.find("(no margin)"), std::string::npos)
+      << wide.trace.replans[0].change;
+  ASSERT_EQ(wide.trace.rolls.size(), 1u);
+  EXPECT_EQ(wide.trace.verdict, Verdict::kReached) << wide.trace.reason;
 }
 
 TEST_F(OneRoll, AGustThatPushesTheBodyOffIsNoticedFromTheMeasuredPose) {
