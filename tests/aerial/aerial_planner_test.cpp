@@ -66,9 +66,9 @@ bool columnClear(const world::World& w, const Vec3& rest, SurfaceId support) {
 /// A resting centre on the ground or on a wide enough top, with its support height.
 bool randomRest(Rng& rng, const world::World& w, Vec3& rest, double& support_z) {
   for (int tries = 0; tries < 200; ++tries) {
-    const int k = static_cast<int>(rng.uniformInt(w.obstacles().size() + 3)) - 3;
+    const int k = static_cast<int>(rng.uniformInt(w.shapes().size() + 3)) - 3;
     if (k >= 0) {
-      const Obstacle& o = w.obstacles()[k];
+      const Obstacle& o = w.shapes()[k];
       if (o.type != ShapeType::kBox || std::min(o.size.x(), o.size.y()) < 2.5) continue;
       support_z = o.center.z() + o.size.z() / 2;
       rest = Vec3(o.center.x(), o.center.y(), support_z + kRestHeight);

@@ -22,9 +22,9 @@ TEST(JointPlannerWorld, APreparedWorldGivesTheSamePlan) {
         io::readScenarioFile(std::string(TENSEGRONE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
     const PlanOutcome own = JointPlanner(sc).plan(Termination());
     world::World world(sc.world);
-    const std::size_t obstacles = world.obstacles().size();
+    const std::size_t obstacles = world.shapes().size();
     const JointPlanner jp(sc, std::move(world), 12.5);
-    EXPECT_EQ(jp.world().obstacles().size(), obstacles) << name;
+    EXPECT_EQ(jp.world().shapes().size(), obstacles) << name;
     const PlanOutcome handed = jp.plan(Termination());
     ASSERT_TRUE(own.solved() && handed.solved()) << name << ": " << own.reason << handed.reason;
     EXPECT_EQ(withoutTimings(handed.plan), withoutTimings(own.plan)) << name;

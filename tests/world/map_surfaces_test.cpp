@@ -63,7 +63,7 @@ void expectTopsMatch(const World& w, const std::vector<MapSurface>& found, doubl
     if (s.id == kGround) continue;
     Vec2 c = 0.5 * (s.box.min + s.box.max).head<2>();
     bool real = false;
-    for (const Obstacle& o : w.obstacles())
+    for (const Obstacle& o : w.shapes())
       real =
           real || (std::abs(topHeight(o) - s.height) < 0.01 && footprintSignedDistance(o, c) < 0.0);
     EXPECT_TRUE(real) << "a surface at height " << s.height << " that no obstacle has";

@@ -27,9 +27,8 @@ Aabb legBox(const world::World& world, const LegFrame& f, const std::vector<Vec3
   box.max = (box.max.array() + margin).matrix().cwiseMin(f.bounds.max);
   const Aabb column{Vec3(box.min.x(), box.min.y(), f.bounds.min.z()),
                     Vec3(box.max.x(), box.max.y(), f.bounds.max.z())};
-  for (int k : world.obstaclesInBox(column))
-    box.max.z() =
-        std::max(box.max.z(), world::boundingBox(world.obstacles()[k]).max.z() + f.R + margin);
+  // -inf when nothing stands in the column: box.max.z() is kept.
+  box.max.z() = std::max(box.max.z(), world.topIn(column) + f.R + margin);
   box.max.z() = std::min(box.max.z(), f.bounds.max.z());
   return box;
 }

@@ -36,8 +36,6 @@ RollingCollision::RollingCollision(const world::World& world, const Tensegrity& 
     : world_(world), t_(tensegrity), surface_(surface), clearance_(clearance) {
   const world::Surface* s = world.surface(surface);
   height_ = s != nullptr ? s->height : world.groundHeight();
-  shapes_.reserve(world.obstacles().size());
-  for (const Obstacle& o : world.obstacles()) shapes_.emplace_back(o);
 }
 
 bool RollingCollision::supported(const Pose& pose) const {
@@ -57,8 +55,7 @@ bool RollingCollision::supported(const Pose& pose) const {
 RollingCollision::Verdict RollingCollision::triangle(const Vec3& a, const Vec3& b, const Vec3& c,
                                                      double need, double r, int depth) const {
   const Vec3 g = (a + b + c) / 3.0;
-  double d = std::numeric_limits<double>::infinity();
-  for (const world::PreparedObstacle* o : near_) d = std::min(d, o->distance(g));
+  const double d = near_.distance(g);
   if (d >= need + r) return Verdict::kClear;
   if (d < clearance_) return Verdict::kBlocked;
   if (depth >= kMaxTriangleDepth) return Verdict::kUnknown;
@@ -99,13 +96,10 @@ RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w,
     box.max = box.max.cwiseMax(p);
   }
   const Aabb grown{box.min - Vec3::Constant(need), box.max + Vec3::Constant(need)};
-  near_.clear();
-  for (int k : world_.obstaclesInBox(grown))
-    if (surface_ == kGround || world_.surfaceOfObstacle(k) != surface_)
-      near_.push_back(&shapes_[k]);
+  world_.nearby(grown, surface_, &near_);
   // A node closer than the clearance is a violation: found before any face is subdivided.
   for (const Vec3& p : w)
-    for (const world::PreparedObstacle* o : near_)
+    for (const world::PreparedObstacle* o : near_.shapes())
       if (o->distance(p) < clearance_) return Verdict::kBlocked;
   // Faces cover the edges (sphere tracing along an edge beside an obstacle would crawl).
   for (const FaceNodes& f : t_.faces()) {
@@ -116,7 +110,7 @@ RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w,
     unknown = unknown || v == Verdict::kUnknown;
   }
   // An obstacle wholly inside the hull touches no face: its point nearest the centre is inside.
-  for (const world::PreparedObstacle* o : near_) {
+  for (const world::PreparedObstacle* o : near_.shapes()) {
     const world::DistanceResult d = o->signedDistance(centre);
     if (d.distance < 0.0 || insideHull(w, centre, t_, d.closest)) return Verdict::kBlocked;
   }

@@ -7,11 +7,7 @@
 
 #include "tensegrone/core/pose.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
-#include "tensegrone/world/shapes.hpp"
-
-namespace tensegrone::world {
-class World;
-}
+#include "tensegrone/world/world.hpp"
 
 namespace tensegrone::rolling {
 
@@ -56,8 +52,7 @@ class RollingCollision {
   double height_ = 0.0;
   double clearance_ = 0.05;
   mutable long checks_ = 0;
-  std::vector<world::PreparedObstacle> shapes_;               ///< per obstacle of the world
-  mutable std::vector<const world::PreparedObstacle*> near_;  ///< near the body in this check
+  mutable world::Nearby near_;  ///< the obstacles near the body in this check
 };
 
 }  // namespace tensegrone::rolling

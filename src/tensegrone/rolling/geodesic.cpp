@@ -14,19 +14,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Obstacles standing on the ground and reaching `min_top`: their footprint distance is a lower
-/// bound on the distance from any point above the ground below `min_top`.
-std::vector<Obstacle> standing(const world::World& w, double min_top) {
-  std::vector<Obstacle> out;
-  for (const Obstacle& o : w.obstacles()) {
-    const Aabb b = world::boundingBox(o);
-    if (b.min.z() <= w.groundHeight() + 1e-9 && b.max.z() >= w.groundHeight() + min_top &&
-        o.type != ShapeType::kSphere)
-      out.push_back(o);
-  }
-  return out;
-}
-
 }  // namespace
 
 GeodesicField::GeodesicField(const world::World& w, double radius, double min_top, double cell,
@@ -44,12 +31,14 @@ GeodesicField::GeodesicField(const world::World& w, double radius, double min_to
   top_ = w.bounds().max.head<2>();
   // Buckets of kBucket m list the obstacles whose bounding box grown by `need` meets them; a
   // cell's verdict is computed on first use from its bucket.
-  obstacles_ = standing(w, min_top);
+  // What stands on the ground reaching `min_top`: its footprint distance is a lower bound on the
+  // distance from any point above the ground below `min_top`.
+  obstacles_ = w.standingFootprints(min_top);
   bx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / kBucket)));
   by_ = std::max(1, static_cast<int>(std::ceil(extent.y() / kBucket)));
   buckets_.assign(static_cast<std::size_t>(bx_) * by_, {});
   for (int k = 0; k < static_cast<int>(obstacles_.size()); ++k) {
-    const Aabb b = world::boundingBox(obstacles_[k]);
+    const Aabb& b = obstacles_[k].box;
     const auto bucket = [&](double v, double o, int n) {
       return std::clamp(static_cast<int>(std::floor((v - o) / kBucket)), 0, n - 1);
     };
@@ -71,7 +60,7 @@ bool GeodesicField::isFree(int c) const {
     free_[c] = side_need_ < 0.0 || side >= side_need_ ? 1 : 0;
     if (free_[c] != 0)
       for (int k : buckets_[i + bx_ * j])
-        if (world::footprintSignedDistance(obstacles_[k], p) < need_) {
+        if (obstacles_[k].signedDistance(p) < need_) {
           free_[c] = 0;
           break;
         }

@@ -9,12 +9,10 @@
 
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/world/world.hpp"
 
 namespace tensegrone {
 class Tensegrity;
-}
-namespace tensegrone::world {
-class World;
 }
 
 namespace tensegrone::rolling {
@@ -69,9 +67,9 @@ class GeodesicField {
   static constexpr double kBucket = 2.0;
   bool isFree(int c) const;
   double need_ = 0.0;
-  double side_need_ = -1.0;          ///< < 0: the bounds' sides are not obstacles
-  Vec2 top_ = Vec2::Zero();          ///< the bounds' upper corner in the plane
-  std::vector<Obstacle> obstacles_;  ///< standing on the ground, reaching min_top
+  double side_need_ = -1.0;                  ///< < 0: the bounds' sides are not obstacles
+  Vec2 top_ = Vec2::Zero();                  ///< the bounds' upper corner in the plane
+  std::vector<world::Footprint> obstacles_;  ///< standing on the ground, reaching min_top
   int bx_ = 0, by_ = 0;
   std::vector<std::vector<int>> buckets_;
   mutable std::vector<signed char> free_;  ///< -1 until first used, then 0 blocked / 1 free

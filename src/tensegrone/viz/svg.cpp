@@ -91,12 +91,12 @@ void drawWorld(std::ostream& out, const Canvas& cv, const world::World& world) {
       << "\" height=\"" << Canvas::num((b.max.y() - b.min.y()) * cv.scale()) << "\" fill=\""
       << (world.spec().ground_rollable ? "#dfe8f5" : "#eeeeee") << "\" stroke=\"#888\"/>\n";
   // Lower obstacles first, so that a taller one hides what it stands over.
-  std::vector<int> order(world.obstacles().size());
+  std::vector<int> order(world.shapes().size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  auto top = [&](int i) { return world::boundingBox(world.obstacles()[i]).max.z(); };
+  auto top = [&](int i) { return world::boundingBox(world.shapes()[i]).max.z(); };
   std::stable_sort(order.begin(), order.end(), [&](int a, int c) { return top(a) < top(c); });
   for (int i : order) {
-    const Obstacle& o = world.obstacles()[i];
+    const Obstacle& o = world.shapes()[i];
     out << outline(cv, o,
                    "data-kind=\"obstacle\" data-index=\"" + std::to_string(i) +
                        "\" fill=\"#9aa0a6\" stroke=\"#555\" stroke-width=\"1\"")

@@ -47,7 +47,7 @@ Json obstaclesJson(const world::World& world) {
                  {"xy", Json::array()},
                  {"z", Json::array()},
                  {"surface", Json::array()}};
-  const auto& all = world.obstacles();
+  const auto& all = world.shapes();
   for (int i = 0; i < static_cast<int>(all.size()); ++i) {
     const Obstacle& o = all[i];
     const SurfaceId s = world.surfaceOfObstacle(i);

@@ -192,6 +192,18 @@ void rasterize(const Obstacle& o, const VoxelGrid& grid, std::vector<std::uint8_
 
 }  // namespace
 
+bool World::markOccupied(const VoxelGrid& grid, std::vector<std::uint8_t>& occ,
+                         const Termination& stop) const {
+  Aabb covered;
+  covered.min = grid.origin;
+  covered.max = grid.origin + grid.dims.cast<double>() * grid.resolution;
+  for (int k : obstaclesInBox(covered)) {
+    if (stop.expired()) return false;
+    rasterize(shapes()[k], grid, occ);
+  }
+  return true;
+}
+
 Esdf::Esdf(const World& world, const Aabb& region, double resolution, const Termination& stop)
     : grid_{region.min, resolution, Eigen::Vector3i::Zero()} {
   const Vec3 n = (region.max - region.min) / resolution;
@@ -202,15 +214,9 @@ Esdf::Esdf(const World& world, const Aabb& region, double resolution, const Term
     complete_ = false;
     return;
   }
-  Aabb covered;
-  covered.min = grid_.origin;
-  covered.max = grid_.origin + dims.cast<double>() * resolution;
-  for (int k : world.obstaclesInBox(covered)) {
-    if (stop.expired()) {
-      complete_ = false;
-      return;
-    }
-    rasterize(world.obstacles()[k], grid_, occ_);
+  if (!world.markOccupied(grid_, occ_, stop)) {
+    complete_ = false;
+    return;
   }
   computeDistances(stop);
 }

@@ -204,4 +204,33 @@ std::vector<int> World::obstaclesInBox(const Aabb& box) const {
   return out;
 }
 
+void World::nearby(const Aabb& box, SurfaceId ignore, Nearby* out) const {
+  const detail::WorldState& w = *impl_;
+  const int skip = w.slotOf(ignore);
+  out->shapes_.clear();
+  out->index_.clear();
+  for (int k : obstaclesInBox(box)) {
+    if (skip >= 0 && w.slotOf(k) == skip) continue;
+    out->shapes_.push_back(&w.prepared[k]);
+    out->index_.push_back(k);
+  }
+}
+
+double World::topIn(const Aabb& box) const {
+  double top = -kInf;
+  for (int k : obstaclesInBox(box)) top = std::max(top, impl_->index.box(k).max.z());
+  return top;
+}
+
+std::vector<Footprint> World::standingFootprints(double min_top) const {
+  std::vector<Footprint> out;
+  for (const Obstacle& o : impl_->spec.obstacles) {
+    const Aabb b = boundingBox(o);
+    if (b.min.z() <= groundHeight() + 1e-9 && b.max.z() >= groundHeight() + min_top &&
+        o.type != ShapeType::kSphere)
+      out.push_back({o, b});
+  }
+  return out;
+}
+
 }  // namespace tensegrone::world

@@ -1,10 +1,17 @@
 #pragma once
 // The world: obstacles with a spatial index, exact distance and segment queries, rollable surfaces.
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/scenario.hpp"
+#include "tensegrone/core/termination.hpp"
+#include "tensegrone/world/shapes.hpp"
+#include "tensegrone/world/voxel_grid.hpp"
 
 namespace tensegrone::world {
 
@@ -18,6 +25,36 @@ struct Surface {
   Aabb box;                    ///< xy extent (z = height)
 };
 
+/// The obstacles near a region, prepared for many exact distance queries inside it
+/// (World::nearby): cheaper than the world's own queries when a body is tested point by point.
+class Nearby {
+ public:
+  /// The least signed distance from p to the set; +inf when it is empty.
+  double distance(const Vec3& p) const {
+    double d = std::numeric_limits<double>::infinity();
+    for (const PreparedObstacle* o : shapes_) d = std::min(d, o->distance(p));
+    return d;
+  }
+  /// The shapes of the set, each with its exact signed distance and closest point.
+  const std::vector<const PreparedObstacle*>& shapes() const { return shapes_; }
+  /// What shape i is, for messages ("obstacle 3").
+  std::string name(std::size_t i) const { return "obstacle " + std::to_string(index_[i]); }
+
+ private:
+  friend class World;
+  std::vector<const PreparedObstacle*> shapes_;
+  std::vector<int> index_;
+};
+
+/// The footprint of something standing on the ground (World::standingFootprints): an xy outline
+/// extruded from the ground up to its top.
+struct Footprint {
+  Obstacle shape;  ///< a box, cylinder or prism whose top footprint is the outline
+  Aabb box;        ///< its bounding box
+  /// Signed distance in the plane from xy to the outline (negative inside).
+  double signedDistance(const Vec2& xy) const { return footprintSignedDistance(shape, xy); }
+};
+
 class World {
  public:
   /// Builds the spatial index and labels the surface components.  @pre spec is valid.
@@ -29,7 +66,9 @@ class World {
   const WorldSpec& spec() const;
   const Aabb& bounds() const;
   double groundHeight() const { return bounds().min.z(); }
-  const std::vector<Obstacle>& obstacles() const { return spec().obstacles; }
+  /// The analytic obstacles, for drawing and reports only: every geometric question goes through
+  /// the queries below, which also answer for what is not a shape.
+  const std::vector<Obstacle>& shapes() const { return spec().obstacles; }
 
   /// Exact signed distance to the nearest obstacle (ground and bounds not included); +inf without
   /// obstacles. Obstacles of `ignore` (a surface component) are skipped. `nearest` receives its
@@ -44,6 +83,20 @@ class World {
   bool segmentClear(const Vec3& a, const Vec3& b, double clearance, SurfaceId ignore = kAir) const;
   /// Obstacle indices whose bounding boxes meet `box` (ascending), from the spatial index.
   std::vector<int> obstaclesInBox(const Aabb& box) const;
+  /// Fills `out` with the obstacles whose bounding boxes meet `box`, but those of `ignore`'s
+  /// component: every obstacle within d of a point p of `box` is in it when p grown by d stays
+  /// inside `box`.
+  void nearby(const Aabb& box, SurfaceId ignore, Nearby* out) const;
+  /// The highest top (bounding box) of the obstacles whose bounding boxes meet `box`; -inf when
+  /// none does.
+  double topIn(const Aabb& box) const;
+  /// The footprints of what stands on the ground (its bottom within 1e-9 m of it) and reaches
+  /// `min_top` above it; spheres have none.
+  std::vector<Footprint> standingFootprints(double min_top) const;
+  /// Sets occ[grid.index(v)] = 1 for every voxel v whose centre lies strictly inside an obstacle
+  /// (occ holds grid.size() entries). False when `stop` expired first.
+  bool markOccupied(const VoxelGrid& grid, std::vector<std::uint8_t>& occ,
+                    const Termination& stop) const;
 
   /// The ground first (when rollable), then components in order of their smallest obstacle index.
   const std::vector<Surface>& surfaces() const;

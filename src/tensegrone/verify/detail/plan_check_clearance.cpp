@@ -37,11 +37,12 @@ bool Checker::bodyClear(const Nodes& w, SurfaceId support, std::string* why) con
     box.min = box.min.cwiseMin(p);
     box.max = box.max.cwiseMax(p);
   }
-  for (int k : world_.obstaclesInBox(box)) {
-    if (world_.surfaceOfObstacle(k) == support && support != kAir) continue;
-    const auto d = world::signedDistance(world_.obstacles()[k], centre);
+  world::Nearby near;
+  world_.nearby(box, support, &near);
+  for (std::size_t i = 0; i < near.shapes().size(); ++i) {
+    const auto d = near.shapes()[i]->signedDistance(centre);
     if (d.distance < 0.0 || insideHull(w, d.closest)) {
-      *why = "obstacle " + std::to_string(k) + " is inside the body";
+      *why = near.name(i) + " is inside the body";
       return false;
     }
   }
