@@ -20,6 +20,15 @@ inline std::string fieldDump(Scenario s) {
   const WorldSpec& w = s.world;
   o << "bounds " << w.bounds.min.transpose() << " / " << w.bounds.max.transpose() << "\n";
   o << "ground " << w.ground_rollable << "\n";
+  if (w.map) {
+    const MapSpec& m = *w.map;
+    o << "map " << m.file << " res " << m.resolution_m << " occ " << m.occupied_threshold
+      << " free " << m.free_threshold << " unknown_free " << m.unknown_free << " range "
+      << m.max_range_m << " surfaces " << m.step_m << " " << m.max_slope_deg << " "
+      << m.min_radius_m << " origins";
+    for (const Vec3& v : m.sensor_origins) o << " " << v.transpose();
+    o << "\n";
+  }
   for (const Obstacle& ob : w.obstacles) {
     o << "obstacle " << toString(ob.type) << " c " << ob.center.transpose() << " s "
       << ob.size.transpose() << " yaw " << ob.yaw_deg << " r " << ob.radius << " z " << ob.z_min

@@ -175,6 +175,23 @@ TEST_F(Fixture, ObstacleInsideTheBodyIsRejected) {
   EXPECT_NE(dump(v).find("inside the body"), std::string::npos) << dump(v);
 }
 
+// docs/plan.md, map_sha256: the digest of the scenario's map file, checked like the scenario's.
+TEST_F(Fixture, AMapDigestOtherThanTheScenariosIsRejected) {
+  Plan p = rollingPlan(4);
+  EXPECT_FALSE(hasRule(check(p), "map"));
+  p.map_sha256 = std::string(64, 'a');  // the scenario names no map
+  EXPECT_TRUE(hasRule(check(p), "map")) << dump(check(p));
+  MapSpec m;
+  m.file = "scan.xyz";
+  m.sha256 = std::string(64, 'b');  // no data: the World stays analytic
+  sc.world.map = m;
+  EXPECT_TRUE(hasRule(check(p), "map"));
+  p.map_sha256 = m.sha256;
+  EXPECT_TRUE(check(p).empty()) << dump(check(p));
+  p.map_sha256.clear();
+  EXPECT_TRUE(hasRule(check(p), "map"));
+}
+
 TEST_F(Fixture, WrongCostsAreRejected) {
   Plan p = rollingPlan(4);
   p.cost.energy *= 1.1;

@@ -89,6 +89,7 @@ struct RobotSummary {
 struct Plan {
   std::string scenario;
   std::string scenario_sha256;
+  std::string map_sha256;  ///< of the scenario's world.map file, empty without one
   PlannerStatus status = PlannerStatus::kExactSolution;  ///< a plan file holds solved plans only
   std::uint64_t seed = 1;
   StopReason stopped_by = StopReason::kBudget;  ///< kBudget, or kDeadline if a clock cut a stage

@@ -2,10 +2,12 @@
 // The scenario as plain data (docs/scenario.md): world, robot, start, goal, planner
 // settings. io reads and writes it; every later stage only reads it.
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "tensegrone/core/map_data.hpp"
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/primitive_data.hpp"
 #include "tensegrone/core/settings.hpp"
@@ -34,10 +36,28 @@ struct Obstacle {
   bool top_rollable = false;   ///< box, cylinder, prism
 };
 
+/// `world.map` (docs/scenario.md, docs/maps.md): an OctoMap or a point cloud whose occupied cells
+/// are obstacles beside the listed ones.
+struct MapSpec {
+  std::string file;                  ///< as written, relative to the scenario
+  double resolution_m = 0.0;         ///< 0: 0.1 m for clouds, the file's own for octrees
+  double occupied_threshold = 0.5;   ///< a known cell is occupied above this probability...
+  double free_threshold = 0.5;       ///< ...and free at or below this one
+  bool unknown_free = false;         ///< unknown air: an obstacle unless set (`unknown: free`)
+  std::vector<Vec3> sensor_origins;  ///< clouds: free space is ray cast from these
+  double max_range_m = 0.0;          ///< clouds: free space cleared this far along a ray (0: all)
+  double step_m = 0.06;              ///< surfaces: the height step between neighbouring cells
+  double max_slope_deg = 5.0;        ///< surfaces: the steepest rollable top
+  double min_radius_m = 0.3;         ///< surfaces: the widest disk a rollable top must hold
+  std::string sha256;                ///< of the file's bytes when read (docs/plan.md)
+  std::shared_ptr<const MapData> data;  ///< the file as read, shared by copies of the scenario
+};
+
 struct WorldSpec {
   Aabb bounds;
   bool ground_rollable = true;
   std::vector<Obstacle> obstacles;
+  std::optional<MapSpec> map;
 };
 
 struct TensegritySpec {

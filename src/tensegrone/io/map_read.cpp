@@ -17,7 +17,6 @@
 namespace tensegrone::io {
 namespace {
 
-constexpr std::size_t kMaxMapBytes = std::size_t{4} << 30;  // a 200 m x 200 m scan fits well below
 
 std::string lowerExtension(const std::string& path) {
   std::size_t slash = path.find_last_of('/');

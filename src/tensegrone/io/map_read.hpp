@@ -1,6 +1,7 @@
 #pragma once
 // Map files (docs/maps.md): OctoMap .bt and .ot, point clouds as PCD (ASCII and binary, as PCL
 // writes them), PLY (ASCII and binary little-endian) and XYZ text; and their writers.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,9 @@
 #include "tensegrone/core/math.hpp"
 
 namespace tensegrone::io {
+
+/// The largest map file read (a 200 m x 200 m scan fits well below).
+inline constexpr std::size_t kMaxMapBytes = std::size_t{4} << 30;
 
 /// The format a file name's extension names: .bt .ot .pcd .ply .xyz (.txt is XYZ).
 /// @throws InputError naming the file for any other extension.

@@ -338,27 +338,28 @@ std::string writePlanJson(const Plan& plan) {
   for (const auto& a : plan.attempts) attempts.push_back(a);
   Json j = {{"format", kPlanFormat},
             {"scenario", plan.scenario},
-            {"scenario_sha256", plan.scenario_sha256},
-            {"status", toText(plan.status)},
-            {"seed", plan.seed},
-            {"stopped_by", toText(plan.stopped_by)},
-            {"robot", robotJson(plan.robot)},
-            {"cost",
-             {{"energy", plan.cost.energy},
-              {"roll_length_m", plan.cost.roll_length_m},
-              {"fly_length_m", plan.cost.fly_length_m},
-              {"rolls", plan.cost.rolls},
-              {"flights", plan.cost.flights},
-              {"duration_s", plan.cost.duration_s}}},
-            {"timing_ms",
-             {{"world", plan.timing.world},
-              {"roadmap", plan.timing.roadmap},
-              {"rolling", plan.timing.rolling},
-              {"aerial", plan.timing.aerial},
-              {"total", plan.timing.total}}},
-            {"segments", segments},
-            {"guide", guideJson(plan.guide)},
-            {"attempts", attempts}};
+            {"scenario_sha256", plan.scenario_sha256}};
+  if (!plan.map_sha256.empty()) j["map_sha256"] = plan.map_sha256;  // beside the scenario's
+  j.update(Json{{"status", toText(plan.status)},
+                {"seed", plan.seed},
+                {"stopped_by", toText(plan.stopped_by)},
+                {"robot", robotJson(plan.robot)},
+                {"cost",
+                 {{"energy", plan.cost.energy},
+                  {"roll_length_m", plan.cost.roll_length_m},
+                  {"fly_length_m", plan.cost.fly_length_m},
+                  {"rolls", plan.cost.rolls},
+                  {"flights", plan.cost.flights},
+                  {"duration_s", plan.cost.duration_s}}},
+                {"timing_ms",
+                 {{"world", plan.timing.world},
+                  {"roadmap", plan.timing.roadmap},
+                  {"rolling", plan.timing.rolling},
+                  {"aerial", plan.timing.aerial},
+                  {"total", plan.timing.total}}},
+                {"segments", segments},
+                {"guide", guideJson(plan.guide)},
+                {"attempts", attempts}});
   if (plan.executed) j["executed"] = true;
   return j.dump(1, ' ') + "\n";
 }
@@ -386,6 +387,7 @@ Plan parsePlanJson(const std::string& text, const std::string& file_label) {
   }
   plan.scenario = r.text(j, "scenario", "");
   plan.scenario_sha256 = r.text(j, "scenario_sha256", "");
+  if (j.contains("map_sha256")) plan.map_sha256 = r.text(j, "map_sha256", "");
   plan.status = r.enumerated(j, "status", plan.status);
   const double seed = r.number(j, "seed", "");
   if (!(seed >= 0 && seed < 1.8e19 && seed == std::floor(seed)))

@@ -98,6 +98,22 @@ std::string settings(Settings s) {
 void writeWorld(std::ostream& o, const WorldSpec& w) {
   o << "world:\n  bounds: {min: " << vec(w.bounds.min, 3) << ", max: " << vec(w.bounds.max, 3)
     << "}\n  ground: " << (w.ground_rollable ? "rollable" : "none") << "\n";
+  if (w.map) {
+    const MapSpec& m = *w.map;
+    o << "  map:\n    file: " << quoted(m.file) << "\n";
+    if (m.resolution_m > 0.0) o << "    resolution_m: " << num(m.resolution_m) << "\n";
+    o << "    occupied_threshold: " << num(m.occupied_threshold)
+      << "\n    free_threshold: " << num(m.free_threshold)
+      << "\n    unknown: " << (m.unknown_free ? "free" : "occupied") << "\n";
+    if (!m.sensor_origins.empty()) {
+      std::string origins;
+      for (const Vec3& v : m.sensor_origins) origins += (origins.empty() ? "" : ", ") + vec(v, 3);
+      o << "    sensor_origins: [" << origins << "]\n";
+    }
+    if (m.max_range_m > 0.0) o << "    max_range_m: " << num(m.max_range_m) << "\n";
+    o << "    surfaces: {step_m: " << num(m.step_m) << ", max_slope_deg: " << num(m.max_slope_deg)
+      << ", min_radius_m: " << num(m.min_radius_m) << "}\n";
+  }
   if (w.obstacles.empty()) {
     o << "  obstacles: []\n";
     return;

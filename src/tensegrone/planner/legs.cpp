@@ -334,6 +334,7 @@ Plan assemblePlan(const LegContext& ctx, Attempt a, const GuidePath& guide) {
   Plan plan;
   plan.scenario = sc.name;
   plan.scenario_sha256 = sc.sha256;
+  if (sc.world.map) plan.map_sha256 = sc.world.map->sha256;
   plan.seed = sc.planner.seed;
   auto& r = plan.robot;
   r.rod_length = sc.robot.tensegrity.rod_length;

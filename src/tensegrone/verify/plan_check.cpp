@@ -93,6 +93,12 @@ bool Checker::checkHeader() {
   if (!sc_.sha256.empty() && plan_.scenario_sha256 != sc_.sha256) {
     add(-1, -1, "scenario", "scenario_sha256 does not match the scenario file");
   }
+  const std::string map_sha256 = sc_.world.map ? sc_.world.map->sha256 : "";
+  if (plan_.map_sha256 != map_sha256) {
+    add(-1, -1, "map",
+        map_sha256.empty() ? "the plan has a map_sha256 but the scenario names no map file"
+                           : "map_sha256 does not match the scenario's map file");
+  }
   if (plan_.status != PlannerStatus::kExactSolution)
     add(-1, -1, "status", "status must be \"solved\"");
   if (plan_.stopped_by != StopReason::kBudget && plan_.stopped_by != StopReason::kDeadline) {

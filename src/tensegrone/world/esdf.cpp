@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "tensegrone/world/detail/footprint.hpp"
+#include "tensegrone/world/occupancy_map.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::world {
@@ -200,6 +201,16 @@ bool World::markOccupied(const VoxelGrid& grid, std::vector<std::uint8_t>& occ,
   for (int k : obstaclesInBox(covered)) {
     if (stop.expired()) return false;
     rasterize(shapes()[k], grid, occ);
+  }
+  if (const OccupancyMap* m = map()) {
+    for (int k = 0; k < grid.dims.z(); ++k) {
+      if (stop.expired()) return false;
+      for (int j = 0; j < grid.dims.y(); ++j)
+        for (int i = 0; i < grid.dims.x(); ++i) {
+          const Eigen::Vector3i c = m->cellOf(grid.centerOf({i, j, k}));
+          if (m->blocked(c.x(), c.y(), c.z())) occ[grid.index({i, j, k})] = 1;
+        }
+    }
   }
   return true;
 }

@@ -230,7 +230,7 @@ Aabb OccupancyMap::cellBox(int i, int j, int k) const {
 // The least distance from p to a cell whose blocked flag is `target`, or `best` when none is
 // nearer: blocks in growing Chebyshev shells around p's block; a shell k lies at least (k - 1)
 // blocks away.
-double OccupancyMap::nearest(const Vec3& p, bool target, double best) const {
+double OccupancyMap::nearest(const Vec3& p, bool target, double best, int floor) const {
   const std::vector<std::uint32_t>& count = target ? block_blocked_ : block_open_;
   Eigen::Vector3i c = cellOf(p), pb;
   for (int a = 0; a < 3; ++a)
@@ -246,10 +246,10 @@ double OccupancyMap::nearest(const Vec3& p, bool target, double best) const {
                      static_cast<std::size_t>(by)) *
                         static_cast<std::size_t>(blocks_.x()) +
                     static_cast<std::size_t>(bx);
-    if (count[b] == 0) return;
+    if (count[b] == 0 || (bz + 1) * kBlock <= floor) return;
     Vec3 lo = origin_ + block_m * Vec3(bx, by, bz);
     if (boxDistance(p, lo, lo + Vec3::Constant(block_m)) >= best) return;
-    for (int k = bz * kBlock; k < std::min(dims_.z(), (bz + 1) * kBlock); ++k)
+    for (int k = std::max(bz * kBlock, floor); k < std::min(dims_.z(), (bz + 1) * kBlock); ++k)
       for (int j = by * kBlock; j < std::min(dims_.y(), (by + 1) * kBlock); ++j)
         for (int i = bx * kBlock; i < std::min(dims_.x(), (bx + 1) * kBlock); ++i) {
           if ((blocked_[index(i, j, k)] != 0) != target) continue;
@@ -269,16 +269,18 @@ double OccupancyMap::nearest(const Vec3& p, bool target, double best) const {
   return best;
 }
 
-double OccupancyMap::signedDistance(const Vec3& p, double max_dist) const {
+double OccupancyMap::signedDistance(const Vec3& p, double max_dist, int floor) const {
   Eigen::Vector3i c = cellOf(p);
-  if (!blocked(c.x(), c.y(), c.z())) return nearest(p, true, max_dist);
+  if (c.z() < floor || !blocked(c.x(), c.y(), c.z())) return nearest(p, true, max_dist, floor);
   // Inside: the distance to the nearest cell that is not blocked, the grid's outside included.
   Vec3 lo = origin_, hi = origin_ + res_ * dims_.cast<double>();
   double out = std::min((p - lo).minCoeff(), (hi - p).minCoeff());
-  return -nearest(p, false, std::min(out, max_dist));
+  // Blocked cells below the floor still count as blocked here: the depth may come out larger,
+  // never the sign.
+  return -nearest(p, false, std::min(out, max_dist), 0);
 }
 
-bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance) const {
+bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance, int floor) const {
   clearance = std::max(0.0, clearance);
   const double block_m = kBlock * res_;
   Vec3 lo = a.cwiseMin(b) - Vec3::Constant(clearance),
@@ -297,10 +299,10 @@ bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance) 
                            static_cast<std::size_t>(by)) *
                               static_cast<std::size_t>(blocks_.x()) +
                           static_cast<std::size_t>(bx);
-        if (block_blocked_[blk] == 0) continue;
+        if (block_blocked_[blk] == 0 || (bz + 1) * kBlock <= floor) continue;
         Vec3 blo = origin_ + block_m * Vec3(bx, by, bz);
         if (detail::segmentMissesBox(a, b, blo, blo + Vec3::Constant(block_m), clearance)) continue;
-        for (int k = bz * kBlock; k < std::min(dims_.z(), (bz + 1) * kBlock); ++k)
+        for (int k = std::max(bz * kBlock, floor); k < std::min(dims_.z(), (bz + 1) * kBlock); ++k)
           for (int j = by * kBlock; j < std::min(dims_.y(), (by + 1) * kBlock); ++j)
             for (int i = bx * kBlock; i < std::min(dims_.x(), (bx + 1) * kBlock); ++i) {
               if (blocked_[index(i, j, k)] == 0) continue;

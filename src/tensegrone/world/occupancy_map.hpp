@@ -54,12 +54,14 @@ class OccupancyMap {
 
   /// Exact signed distance from p to the union of the blocked cells' boxes (negative inside; ground
   /// and bounds not included), +inf when nothing is blocked. Exact when below max_dist, else
-  /// >= max_dist.
-  double signedDistance(const Vec3& p,
-                        double max_dist = std::numeric_limits<double>::infinity()) const;
-  /// True when every point of segment ab lies outside every blocked box and at least `clearance`
-  /// (>= 0) from it; with clearance 0 a segment touching a box is not clear. Exact up to rounding.
-  bool segmentClear(const Vec3& a, const Vec3& b, double clearance) const;
+  /// >= max_dist. Cells of layers below `floor` are left out (a body resting on a top ignores the
+  /// cells under its support plane, as the analytic world ignores the support's obstacles).
+  double signedDistance(const Vec3& p, double max_dist = std::numeric_limits<double>::infinity(),
+                        int floor = 0) const;
+  /// True when every point of segment ab lies outside every blocked box (of layers >= floor) and
+  /// at least `clearance` (>= 0) from it; with clearance 0 a segment touching a box is not clear.
+  /// Exact up to rounding.
+  bool segmentClear(const Vec3& a, const Vec3& b, double clearance, int floor = 0) const;
 
   /// Every known cell (free and occupied) of the grid, one per cell, in grid order: what a .bt of
   /// this map holds.
@@ -72,7 +74,7 @@ class OccupancyMap {
   void fill(const std::vector<MapCell>& cells);
   void finish(bool unknown_is_free);
   std::size_t index(int i, int j, int k) const;
-  double nearest(const Vec3& p, bool blocked_target, double best) const;
+  double nearest(const Vec3& p, bool blocked_target, double best, int floor) const;
 
   double res_ = 0.1;
   Aabb bounds_;

@@ -165,6 +165,7 @@ const std::vector<Surface>& World::surfaces() const { return impl_->surfaces; }
 
 const Surface* World::surface(SurfaceId id) const {
   if (id == kGround) return impl_->spec.ground_rollable ? &impl_->surfaces.front() : nullptr;
+  if (impl_->mapTopOf(id) >= 0) return &impl_->surfaces[impl_->map_slot[id - kMapSurfaceBase]];
   const int s = impl_->slotOf(id);
   return s < 0 ? nullptr : &impl_->surfaces[s];
 }
@@ -215,13 +216,22 @@ double depthInComponent(const detail::WorldState& w, int root, const Vec2& xy) {
 }  // namespace
 
 bool World::onSurface(SurfaceId id, const Vec2& xy) const {
-  if (id == kGround) return onGround(*impl_, xy, 0.0);
+  const Impl& w = *impl_;
+  if (id == kGround)
+    return onGround(w, xy, 0.0) && (!w.map || (w.map_ground >= 0 && w.mapColumnAt(xy) >= 0 &&
+                                               w.mapSurfaceOn(w.map_ground, w.mapColumnAt(xy))));
+  if (const int t = w.mapTopOf(id); t >= 0)
+    return w.mapColumnAt(xy) >= 0 && w.mapSurfaceOn(t, w.mapColumnAt(xy));
   const int s = impl_->slotOf(id);
   return s >= 0 && depthInComponent(*impl_, impl_->surfaces[s].id, xy) >= 0.0;
 }
 
 bool World::diskOnSurface(SurfaceId id, const Vec2& xy, double r) const {
-  if (id == kGround) return onGround(*impl_, xy, r);
+  const Impl& w = *impl_;
+  if (id == kGround)
+    return onGround(w, xy, r) &&
+           (!w.map || (w.map_ground >= 0 && w.diskOnMapSurface(w.map_ground, xy, r)));
+  if (const int t = w.mapTopOf(id); t >= 0) return w.diskOnMapSurface(t, xy, r);
   const int s = impl_->slotOf(id);
   if (s < 0) return false;
   const int root = impl_->surfaces[s].id;
@@ -245,7 +255,13 @@ SurfaceId World::surfaceAt(const Vec3& p, double tol) const {
       best = best == kAir ? w.component[k] : std::min(best, w.component[k]);
   }
   if (best != kAir) return best;
-  if (std::abs(p.z() - w.spec.bounds.min.z()) <= tol && onGround(w, p.head<2>(), 0.0))
+  if (w.map) {
+    const long col = w.mapColumnAt(p.head<2>());
+    const int s = col >= 0 ? w.map_column[col] : -1;
+    if (s >= 0 && std::abs(w.map_surfaces[s].height - p.z()) <= tol)
+      return kMapSurfaceBase + w.map_surfaces[s].id;
+  }
+  if (std::abs(p.z() - w.spec.bounds.min.z()) <= tol && onSurface(kGround, p.head<2>()))
     return kGround;
   return kAir;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "tensegrone/world/detail/segment.hpp"
 #include "tensegrone/world/detail/world_impl.hpp"
@@ -48,6 +49,90 @@ int detail::WorldState::slotOf(SurfaceId id) const {
   return slot[component[id]];
 }
 
+int detail::WorldState::mapTopOf(SurfaceId id) const {
+  if (!map || id < kMapSurfaceBase || id - kMapSurfaceBase >= static_cast<int>(map_top.size()))
+    return -1;
+  return map_top[id - kMapSurfaceBase];
+}
+
+int detail::WorldState::mapFloor(SurfaceId ignore) const {
+  const int t = mapTopOf(ignore);
+  if (t < 0) return 0;
+  return map->cellOf(Vec3(map->origin().x(), map->origin().y(), map_surfaces[t].height)).z() + 1;
+}
+
+long detail::WorldState::mapColumnAt(const Vec2& xy) const {
+  const Eigen::Vector3i c = map->cellOf(Vec3(xy.x(), xy.y(), map->origin().z()));
+  if (c.x() < 0 || c.y() < 0 || c.x() >= map->dims().x() || c.y() >= map->dims().y()) return -1;
+  return c.x() + static_cast<long>(map->dims().x()) * c.y();
+}
+
+bool detail::WorldState::diskOnMapSurface(int s, const Vec2& xy, double r) const {
+  const double res = map->resolution();
+  const Vec2 o = map->origin().head<2>();
+  const int i0 = static_cast<int>(std::floor((xy.x() - r - o.x()) / res));
+  const int i1 = static_cast<int>(std::floor((xy.x() + r - o.x()) / res));
+  const int j0 = static_cast<int>(std::floor((xy.y() - r - o.y()) / res));
+  const int j1 = static_cast<int>(std::floor((xy.y() + r - o.y()) / res));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const Vec2 lo = o + res * Vec2(i, j), hi = lo + Vec2::Constant(res);
+      const Vec2 q = xy.cwiseMax(lo).cwiseMin(hi);
+      if ((q - xy).norm() >= r) continue;  // the disk only touches this column
+      if (i < 0 || j < 0 || i >= map->dims().x() || j >= map->dims().y()) return false;
+      if (!mapSurfaceOn(s, i + static_cast<long>(map->dims().x()) * j)) return false;
+    }
+  return true;
+}
+
+namespace {
+
+MapSettings mapSettingsOf(const MapSpec& m) {
+  MapSettings s;
+  s.resolution_m = m.resolution_m;
+  s.occupied_threshold = m.occupied_threshold;
+  s.free_threshold = m.free_threshold;
+  s.unknown_is_free = m.unknown_free;
+  s.sensor_origins = m.sensor_origins;
+  s.max_range_m = m.max_range_m > 0.0 ? m.max_range_m : -1.0;
+  return s;
+}
+
+/// The occupancy of world.map and the surfaces found in it, labeled (docs/maps.md).
+void addMap(detail::WorldState& w) {
+  const MapSpec& spec = *w.spec.map;
+  w.map = std::make_shared<const OccupancyMap>(
+      OccupancyMap::fromData(*spec.data, w.spec.bounds, mapSettingsOf(spec)));
+  w.map_surfaces =
+      findSurfaces(*w.map, MapSurfaceSettings{spec.step_m, spec.max_slope_deg, spec.min_radius_m});
+  const Eigen::Vector3i dims = w.map->dims();
+  w.map_column.assign(static_cast<std::size_t>(dims.x()) * dims.y(), -1);
+  w.map_ground_column.assign(w.map_column.size(), 0);
+  for (int s = 0; s < static_cast<int>(w.map_surfaces.size()); ++s) {
+    const MapSurface& m = w.map_surfaces[s];
+    if (m.id == kGround) {
+      w.map_ground = s;
+      for (int c : m.cells) w.map_ground_column[c] = 1;
+      continue;
+    }
+    for (int c : m.cells) w.map_column[c] = s;
+    if (m.id >= static_cast<int>(w.map_top.size())) {
+      w.map_top.resize(m.id + 1, -1);
+      w.map_slot.resize(m.id + 1, -1);
+    }
+    w.map_top[m.id] = s;
+    w.map_slot[m.id] = static_cast<int>(w.surfaces.size());
+    Surface top;
+    top.id = kMapSurfaceBase + m.id;
+    top.height = m.height;
+    top.area = m.area;
+    top.box = m.box;
+    w.surfaces.push_back(top);
+  }
+}
+
+}  // namespace
+
 World::World(WorldSpec spec) : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
   w.spec = std::move(spec);
@@ -59,6 +144,18 @@ World::World(WorldSpec spec) : impl_(std::make_unique<Impl>()) {
   }
   w.index = detail::SpatialIndex(boxes, indexExtent(w.spec, boxes));
   detail::labelSurfaces(w);
+  if (w.spec.map && w.spec.map->data) addMap(w);
+}
+
+const OccupancyMap* World::map() const { return impl_->map.get(); }
+const std::vector<MapSurface>& World::mapSurfaces() const { return impl_->map_surfaces; }
+
+std::string Nearby::name(std::size_t i) const {
+  if (index_[i] >= 0) return "obstacle " + std::to_string(index_[i]);
+  const Vec3& c = shapes_[i]->obstacle().center;
+  std::ostringstream s;
+  s << "an occupied map cell near (" << c.x() << ", " << c.y() << ", " << c.z() << ")";
+  return s.str();
 }
 
 World::~World() = default;
@@ -159,11 +256,21 @@ double nearestObstacle(const detail::WorldState& w, const Vec3& p, double best, 
 }  // namespace
 
 double World::signedDistance(const Vec3& p, SurfaceId ignore, int* nearest) const {
-  return nearestObstacle(*impl_, p, kInf, ignore, nearest);
+  double d = nearestObstacle(*impl_, p, kInf, ignore, nearest);
+  if (impl_->map) {
+    const double m = impl_->map->signedDistance(p, d, impl_->mapFloor(ignore));
+    if (m < d) {
+      d = m;
+      if (nearest) *nearest = -1;  // a map cell: no obstacle index
+    }
+  }
+  return d;
 }
 
 double World::signedDistanceUpTo(const Vec3& p, double max_dist, SurfaceId ignore) const {
-  return nearestObstacle(*impl_, p, max_dist, ignore, nullptr);
+  const double d = nearestObstacle(*impl_, p, max_dist, ignore, nullptr);
+  if (!impl_->map) return d;
+  return std::min(d, impl_->map->signedDistance(p, std::min(d, max_dist), impl_->mapFloor(ignore)));
 }
 
 // Candidates from the spatial index (the segment's xy box grown by the clearance), a slab test
@@ -190,7 +297,7 @@ bool World::segmentClear(const Vec3& a, const Vec3& b, double clearance, Surface
       }
     }
   }
-  return true;
+  return !w.map || w.map->segmentClear(a, b, clearance, w.mapFloor(ignore));
 }
 
 std::vector<int> World::obstaclesInBox(const Aabb& box) const {
@@ -214,11 +321,46 @@ void World::nearby(const Aabb& box, SurfaceId ignore, Nearby* out) const {
     out->shapes_.push_back(&w.prepared[k]);
     out->index_.push_back(k);
   }
+  out->owned_.clear();
+  if (!w.map) return;
+  // The map's blocked cells in the box, merged into runs along x (the same union, fewer boxes).
+  const OccupancyMap& m = *w.map;
+  const Eigen::Vector3i lo = m.cellOf(box.min).cwiseMax(Eigen::Vector3i(0, 0, w.mapFloor(ignore)));
+  const Eigen::Vector3i hi = m.cellOf(box.max).cwiseMin(m.dims() - Eigen::Vector3i::Ones());
+  for (int k = lo.z(); k <= hi.z(); ++k)
+    for (int j = lo.y(); j <= hi.y(); ++j)
+      for (int i = lo.x(); i <= hi.x(); ++i) {
+        if (!m.blocked(i, j, k)) continue;
+        int end = i;
+        while (end + 1 <= hi.x() && m.blocked(end + 1, j, k)) ++end;
+        const Aabb a = m.cellBox(i, j, k), b = m.cellBox(end, j, k);
+        Obstacle run;
+        run.type = ShapeType::kBox;
+        run.center = 0.5 * (a.min + b.max);
+        run.size = b.max - a.min;
+        out->owned_.emplace_back(run);
+        i = end;
+      }
+  for (const PreparedObstacle& o : out->owned_) {
+    out->shapes_.push_back(&o);
+    out->index_.push_back(-1);
+  }
 }
 
 double World::topIn(const Aabb& box) const {
   double top = -kInf;
   for (int k : obstaclesInBox(box)) top = std::max(top, impl_->index.box(k).max.z());
+  if (!impl_->map) return top;
+  const OccupancyMap& m = *impl_->map;
+  const Eigen::Vector3i lo = m.cellOf(box.min).cwiseMax(0);
+  const Eigen::Vector3i hi = m.cellOf(box.max).cwiseMin(m.dims() - Eigen::Vector3i::Ones());
+  for (int j = lo.y(); j <= hi.y(); ++j)
+    for (int i = lo.x(); i <= hi.x(); ++i)
+      for (int k = hi.z(); k >= lo.z(); --k)
+        if (m.blocked(i, j, k)) {
+          top = std::max(top, m.cellBox(i, j, k).max.z());
+          break;
+        }
   return top;
 }
 
@@ -230,6 +372,35 @@ std::vector<Footprint> World::standingFootprints(double min_top) const {
         o.type != ShapeType::kSphere)
       out.push_back({o, b});
   }
+  if (!impl_->map) return out;
+  // A map column stands when its blocked cells run up from the ground's layer to min_top; runs of
+  // standing columns along x are one footprint.
+  const OccupancyMap& m = *impl_->map;
+  const Eigen::Vector3i d = m.dims();
+  auto top = [&](int i, int j) {
+    int k = 1;
+    while (k < d.z() && m.blocked(i, j, k)) ++k;
+    return k == 1 ? -kInf : m.cellBox(i, j, k - 1).max.z();
+  };
+  for (int j = 0; j < d.y(); ++j)
+    for (int i = 0; i < d.x(); ++i) {
+      double t = top(i, j);
+      if (t < groundHeight() + min_top) continue;
+      int end = i;
+      double run_top = t;
+      while (end + 1 < d.x() && (t = top(end + 1, j)) >= groundHeight() + min_top) {
+        ++end;
+        run_top = std::max(run_top, t);
+      }
+      Obstacle run;
+      run.type = ShapeType::kBox;
+      const Aabb a = m.cellBox(i, j, 0), b = m.cellBox(end, j, 0);
+      run.center = Vec3(0.5 * (a.min.x() + b.max.x()), 0.5 * (a.min.y() + b.max.y()),
+                        0.5 * (groundHeight() + run_top));
+      run.size = Vec3(b.max.x() - a.min.x(), b.max.y() - a.min.y(), run_top - groundHeight());
+      out.push_back({run, boundingBox(run)});
+      i = end;
+    }
   return out;
 }
 

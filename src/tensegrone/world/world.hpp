@@ -15,6 +15,13 @@
 
 namespace tensegrone::world {
 
+class OccupancyMap;
+struct MapSurface;
+
+/// A top found in a map (docs/maps.md) is surface kMapSurfaceBase + its label: above every obstacle
+/// index, so that analytic obstacles listed beside a map keep theirs.
+inline constexpr SurfaceId kMapSurfaceBase = 1 << 20;
+
 /// A rollable surface: the ground, or a component of rollable tops at one height whose footprints
 /// touch or overlap (labeled by the smallest obstacle index, docs/scenario.md).
 struct Surface {
@@ -37,13 +44,14 @@ class Nearby {
   }
   /// The shapes of the set, each with its exact signed distance and closest point.
   const std::vector<const PreparedObstacle*>& shapes() const { return shapes_; }
-  /// What shape i is, for messages ("obstacle 3").
-  std::string name(std::size_t i) const { return "obstacle " + std::to_string(index_[i]); }
+  /// What shape i is, for messages ("obstacle 3", or a map's occupied cells).
+  std::string name(std::size_t i) const;
 
  private:
   friend class World;
   std::vector<const PreparedObstacle*> shapes_;
-  std::vector<int> index_;
+  std::vector<int> index_;               ///< obstacle index, -1 for a run of map cells
+  std::vector<PreparedObstacle> owned_;  ///< the runs of map cells, as boxes
 };
 
 /// The footprint of something standing on the ground (World::standingFootprints): an xy outline
@@ -57,7 +65,9 @@ struct Footprint {
 
 class World {
  public:
-  /// Builds the spatial index and labels the surface components.  @pre spec is valid.
+  /// Builds the spatial index and labels the surface components; with `spec.map`, the occupancy
+  /// of its file over the bounds and the surfaces found in it (docs/maps.md).  @pre spec is valid.
+  /// @throws InputError naming the map file when no point or known cell of it lies in the bounds.
   explicit World(WorldSpec spec);
   ~World();
   World(World&&) noexcept;
@@ -66,6 +76,10 @@ class World {
   const WorldSpec& spec() const;
   const Aabb& bounds() const;
   double groundHeight() const { return bounds().min.z(); }
+  /// The map's occupancy, nullptr without `world.map`.
+  const OccupancyMap* map() const;
+  /// The surfaces found in the map (the ground first when found), empty without one.
+  const std::vector<MapSurface>& mapSurfaces() const;
   /// The analytic obstacles, for drawing and reports only: every geometric question goes through
   /// the queries below, which also answer for what is not a shape.
   const std::vector<Obstacle>& shapes() const { return spec().obstacles; }

@@ -1,8 +1,13 @@
-// The world block of a scenario file (docs/scenario.md): bounds and obstacles.
+// The world block of a scenario file (docs/scenario.md): bounds, a map file and obstacles.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "tensegrone/core/error.hpp"
 #include "tensegrone/io/detail/scenario_reader.hpp"
+#include "tensegrone/io/files.hpp"
+#include "tensegrone/io/map_read.hpp"
+#include "tensegrone/io/sha256.hpp"
 
 namespace tensegrone::io::detail {
 
@@ -13,8 +18,84 @@ void ScenarioReader::readWorld(const YNode& n) {
     std::string v;
     if (r_.choice(*g, {"rollable", "none"}, v)) s_.world.ground_rollable = v == "rollable";
   }
+  if (const YNode* m = f.get("map")) readMap(*m);
   if (const YNode* o = f.get("obstacles")) readObstacles(*o);
   f.finish();
+}
+
+// world.map (docs/scenario.md, docs/maps.md): the keys first, then the file, read once here so
+// that the digest written into plans is of the bytes parsed.
+void ScenarioReader::readMap(const YNode& n) {
+  Fields f(r_, n);
+  if (!f.ok()) return;
+  MapSpec m;
+  const YNode* file = f.require("file");
+  if (const YNode* v = f.get("resolution_m")) r_.positive(*v, m.resolution_m);
+  const auto probability = [&](const char* key, double& out) -> const YNode* {
+    const YNode* v = f.get(key);
+    if (v == nullptr || !r_.number(*v, out)) return nullptr;
+    if (!(out >= 0.0 && out <= 1.0)) {
+      r_.fault(*v, "must be a probability in [0, 1], got " + describe(*v));
+      return nullptr;
+    }
+    return v;
+  };
+  const YNode* occupied = probability("occupied_threshold", m.occupied_threshold);
+  const YNode* free = probability("free_threshold", m.free_threshold);
+  if (occupied != nullptr && free != nullptr && m.free_threshold > m.occupied_threshold) {
+    r_.fault(*free,
+             "must be <= occupied_threshold (" + describe(*occupied) + "), got " + describe(*free));
+  }
+  if (const YNode* u = f.get("unknown")) {
+    std::string v;
+    if (r_.choice(*u, {"occupied", "free"}, v)) m.unknown_free = v == "free";
+  }
+  if (const YNode* o = f.get("sensor_origins"); o && r_.list(*o, 1, kMaxSensorOrigins)) {
+    for (const YNode& item : o->items) {
+      Vec3 v = Vec3::Zero();
+      if (r_.vec3(item, v)) m.sensor_origins.push_back(v);
+    }
+  }
+  if (const YNode* v = f.get("max_range_m")) r_.positive(*v, m.max_range_m);
+  if (const YNode* s = f.get("surfaces")) {
+    readNumbers(*s, {{"step_m", &m.step_m, Rule::kPositive},
+                     {"max_slope_deg", &m.max_slope_deg, Rule::kPositive},
+                     {"min_radius_m", &m.min_radius_m, Rule::kPositive}});
+    if (m.max_slope_deg >= 90.0) {
+      for (std::size_t i = 0; i < s->keys.size(); ++i)
+        if (s->keys[i].value == "max_slope_deg")
+          r_.fault(s->items[i], "must be in (0, 90) degrees, got " + describe(s->items[i]));
+    }
+  }
+  f.finish();
+  if (file != nullptr && r_.text(*file, m.file)) readMapBytes(*file, m);
+  s_.world.map = std::move(m);
+}
+
+void ScenarioReader::readMapBytes(const YNode& n, MapSpec& m) {
+  if (m.file.empty()) {
+    r_.fault(n, "must be a map file path, got an empty string");
+    return;
+  }
+  const std::string full =
+      m.file.front() == '/' || base_dir_.empty() ? m.file : base_dir_ + "/" + m.file;
+  std::string bytes;
+  const std::string problem = tryReadFile(full, kMaxMapBytes, bytes);
+  if (problem == "does not exist") {
+    r_.fault(n, "no such map file: " + full);
+    return;
+  }
+  if (!problem.empty()) {
+    r_.fault(n, "the map file " + full + " " + problem);
+    return;
+  }
+  try {
+    m.data = std::make_shared<const MapData>(parseMap(bytes, mapFormatOf(full), full));
+    m.sha256 = sha256Hex(bytes);
+  } catch (const InputError& e) {
+    r_.fault(n, "names a faulty map file: " + full);
+    library_faults_.insert(library_faults_.end(), e.faults().begin(), e.faults().end());
+  }
 }
 
 void ScenarioReader::readBounds(const YNode& n) {

@@ -19,6 +19,7 @@ namespace tensegrone::io::detail {
 using Kind = YNode::Kind;
 inline constexpr std::size_t kMaxPolygonVertices = 1000;
 inline constexpr std::size_t kMaxObstacles = 100000;
+inline constexpr std::size_t kMaxSensorOrigins = 1000;
 
 /// Reads one settings struct through its visit() (core/settings.hpp): each field is optional and
 /// keeps its default; numbers must be >= 0.
@@ -89,6 +90,8 @@ class ScenarioReader {
   bool increasing(const YNode& lo_node, const YNode& hi_node, const Vec3& lo, const Vec3& hi,
                   int axes);
   void readObstacles(const YNode& n);
+  void readMap(const YNode& n);
+  void readMapBytes(const YNode& n, MapSpec& m);
   void readObstacle(const YNode& n, Obstacle& o);
   void readBox(Fields& f, Obstacle& o);
   void readCylinder(Fields& f, Obstacle& o);
