@@ -98,6 +98,36 @@ MapSettings mapSettingsOf(const MapSpec& m) {
   return s;
 }
 
+/// Closes the map ground's holes up to 2 kGroundHole + 1 columns wide (a dilation, then an
+/// erosion): a sparse scan leaves ground columns without a return far from its viewpoints, and a
+/// resting disk must lie wholly on ground (docs/maps.md). A column under an obstacle or a top never
+/// becomes ground.
+constexpr int kGroundHole = 2;
+
+void closeGroundHoles(detail::WorldState& w) {
+  if (w.map_ground < 0) return;
+  const OccupancyMap& m = *w.map;
+  const int nx = m.dims().x(), ny = m.dims().y();
+  const auto at = [nx](int i, int j) { return i + static_cast<std::size_t>(nx) * j; };
+  const auto window = [&](const std::vector<char>& in, int i, int j, bool all) {
+    for (int b = j - kGroundHole; b <= j + kGroundHole; ++b)
+      for (int a = i - kGroundHole; a <= i + kGroundHole; ++a) {
+        const bool v = a < 0 || b < 0 || a >= nx || b >= ny ? all : in[at(a, b)] != 0;
+        if (v != all) return !all;
+      }
+    return all;
+  };
+  std::vector<char> grown(static_cast<std::size_t>(nx) * ny, 0), closed(grown.size(), 0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) grown[at(i, j)] = window(w.map_ground_column, i, j, false);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) closed[at(i, j)] = window(grown, i, j, true);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      if (closed[at(i, j)] && w.map_column[at(i, j)] < 0 && !m.blocked(i, j, 1))
+        w.map_ground_column[at(i, j)] = 1;
+}
+
 /// The occupancy of world.map and the surfaces found in it, labeled (docs/maps.md).
 void addMap(detail::WorldState& w) {
   const MapSpec& spec = *w.spec.map;
@@ -129,6 +159,7 @@ void addMap(detail::WorldState& w) {
     top.box = m.box;
     w.surfaces.push_back(top);
   }
+  closeGroundHoles(w);
 }
 
 }  // namespace
