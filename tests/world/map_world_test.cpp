@@ -172,5 +172,26 @@ TEST_F(MapWorld, ABodyOnAMapTopIgnoresTheCellsUnderItsPlane) {
   EXPECT_GT(map.signedDistance(contact, kMapSurfaceBase + 1), 0.0);
 }
 
+TEST(MapWorldGround, HolesUpToFourColumnsAreClosedWiderOnesAreNot) {
+  // The ground layer without returns in a 3 x 3 patch round (2, 2) and a 5 x 5 one round (6, 6).
+  WorldSpec spec = mapOf(WorldSpec{Aabb{Vec3(0, 0, 0), Vec3(8, 8, 4)}, true, {}, {}});
+  auto data = std::make_shared<MapData>(*spec.map->data);
+  const auto hole = [](const Vec3& c, double x, double y, int half) {
+    return std::abs(c.x() - x) < (half + 0.5) * kRes && std::abs(c.y() - y) < (half + 0.5) * kRes;
+  };
+  for (MapCell& cell : data->cells) {
+    if (cell.center.z() > kRes) continue;
+    if (hole(cell.center, 2.0625, 2.0625, 1) || hole(cell.center, 6.0625, 6.0625, 2))
+      cell.occupancy = 0.12;
+  }
+  spec.map->data = data;
+  const World w(spec);
+  EXPECT_TRUE(w.onSurface(kGround, {2.06, 2.06}));              // closed
+  EXPECT_FALSE(w.onSurface(kGround, {6.06, 6.06}));             // too wide: its centre stays open
+  EXPECT_FALSE(w.onSurface(kGround, {6.06 + 2 * kRes, 6.06}));  // nor is its rim: no shrinking
+  EXPECT_TRUE(w.diskOnSurface(kGround, {2.06, 2.06}, 0.4));
+  EXPECT_FALSE(w.diskOnSurface(kGround, {6.06, 6.06}, 0.4));
+}
+
 }  // namespace
 }  // namespace tensegrone::world

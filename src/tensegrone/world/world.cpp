@@ -98,7 +98,7 @@ MapSettings mapSettingsOf(const MapSpec& m) {
   return s;
 }
 
-/// Closes the map ground's holes up to 2 kGroundHole + 1 columns wide (a dilation, then an
+/// Closes the map ground's holes up to 2 kGroundHole columns wide (a dilation, then an
 /// erosion): a sparse scan leaves ground columns without a return far from its viewpoints, and a
 /// resting disk must lie wholly on ground (docs/maps.md). A column under an obstacle or a top never
 /// becomes ground.
