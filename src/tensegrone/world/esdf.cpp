@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "tensegrone/world/detail/footprint.hpp"
+#include "tensegrone/world/occupancy_map.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::world {
@@ -192,6 +193,28 @@ void rasterize(const Obstacle& o, const VoxelGrid& grid, std::vector<std::uint8_
 
 }  // namespace
 
+bool World::markOccupied(const VoxelGrid& grid, std::vector<std::uint8_t>& occ,
+                         const Termination& stop) const {
+  Aabb covered;
+  covered.min = grid.origin;
+  covered.max = grid.origin + grid.dims.cast<double>() * grid.resolution;
+  for (int k : obstaclesInBox(covered)) {
+    if (stop.expired()) return false;
+    rasterize(shapes()[k], grid, occ);
+  }
+  if (const OccupancyMap* m = map()) {
+    for (int k = 0; k < grid.dims.z(); ++k) {
+      if (stop.expired()) return false;
+      for (int j = 0; j < grid.dims.y(); ++j)
+        for (int i = 0; i < grid.dims.x(); ++i) {
+          const Eigen::Vector3i c = m->cellOf(grid.centerOf({i, j, k}));
+          if (m->blocked(c.x(), c.y(), c.z())) occ[grid.index({i, j, k})] = 1;
+        }
+    }
+  }
+  return true;
+}
+
 Esdf::Esdf(const World& world, const Aabb& region, double resolution, const Termination& stop)
     : grid_{region.min, resolution, Eigen::Vector3i::Zero()} {
   const Vec3 n = (region.max - region.min) / resolution;
@@ -202,15 +225,9 @@ Esdf::Esdf(const World& world, const Aabb& region, double resolution, const Term
     complete_ = false;
     return;
   }
-  Aabb covered;
-  covered.min = grid_.origin;
-  covered.max = grid_.origin + dims.cast<double>() * resolution;
-  for (int k : world.obstaclesInBox(covered)) {
-    if (stop.expired()) {
-      complete_ = false;
-      return;
-    }
-    rasterize(world.obstacles()[k], grid_, occ_);
+  if (!world.markOccupied(grid_, occ_, stop)) {
+    complete_ = false;
+    return;
   }
   computeDistances(stop);
 }
