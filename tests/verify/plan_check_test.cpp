@@ -10,19 +10,11 @@
 namespace tensegrone {
 namespace {
 
+using testing::dump;
+using testing::hasRule;
 using testing::hop;
 using testing::rollEast;
 using testing::smallScenario;
-
-bool hasRule(const std::vector<verify::Violation>& v, const std::string& rule) {
-  return std::any_of(v.begin(), v.end(), [&](const auto& x) { return x.rule == rule; });
-}
-
-std::string dump(const std::vector<verify::Violation>& v) {
-  std::string s;
-  for (const auto& x : v) s += x.str() + "\n";
-  return s;
-}
 
 /// Costs computed here by the formula of scenario.md, the flight's length by fine integration of
 /// |v|.

@@ -1,5 +1,7 @@
 #pragma once
 // Small hand-built plans for the verifier's tests, made from exact rolls and explicit B-splines.
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include "tensegrone/core/plan.hpp"
@@ -31,6 +33,18 @@ inline Scenario smallScenario() {
   sc.goal.position = Vec3(12, 2, 0);
   sc.goal.tolerance = 30.0;
   return sc;
+}
+
+/// True when some violation breaks `rule`.
+inline bool hasRule(const std::vector<verify::Violation>& v, const std::string& rule) {
+  return std::any_of(v.begin(), v.end(), [&](const auto& x) { return x.rule == rule; });
+}
+
+/// The violations one a line, for failure messages.
+inline std::string dump(const std::vector<verify::Violation>& v) {
+  std::string s;
+  for (const auto& x : v) s += x.str() + "\n";
+  return s;
 }
 
 inline Quat canonical(Quat q) {

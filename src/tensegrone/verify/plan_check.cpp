@@ -90,11 +90,12 @@ void Checker::add(int seg, int step, const std::string& rule, const std::string&
 }
 
 bool Checker::checkHeader() {
-  if (!sc_.sha256.empty() && plan_.scenario_sha256 != sc_.sha256) {
+  // Truth mode: the digests name the map's scenario and file, not the truth's (docs/verify.md).
+  if (!truthMode() && !sc_.sha256.empty() && plan_.scenario_sha256 != sc_.sha256) {
     add(-1, -1, "scenario", "scenario_sha256 does not match the scenario file");
   }
   const std::string map_sha256 = sc_.world.map ? sc_.world.map->sha256 : "";
-  if (plan_.map_sha256 != map_sha256) {
+  if (!truthMode() && plan_.map_sha256 != map_sha256) {
     add(-1, -1, "map",
         map_sha256.empty() ? "the plan has a map_sha256 but the scenario names no map file"
                            : "map_sha256 does not match the scenario's map file");
@@ -158,6 +159,20 @@ Pose Checker::startPose() const {
 }
 
 double Checker::surfaceHeight(SurfaceId id) const { return world_.surfaceHeight(id); }
+
+bool Checker::sameSurface(SurfaceId a, SurfaceId b) const {
+  if (a == b) return true;
+  return truthMode() && world_.surface(a) != nullptr && world_.surface(a) == world_.surface(b);
+}
+
+double Checker::contactHeight(const RollStep& st) const {
+  double z = 0.0;
+  for (int i : st.face) {
+    if (i < 0 || i >= static_cast<int>(plan_.robot.nodes_body.size())) return st.center.z();
+    z += (st.rotation * plan_.robot.nodes_body[i] + st.center).z() / 3.0;
+  }
+  return z;
+}
 
 Nodes Checker::worldNodes(const Quat& q, const Vec3& c) const {
   Nodes w;

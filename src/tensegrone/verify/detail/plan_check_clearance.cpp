@@ -14,9 +14,11 @@ namespace tensegrone::verify::detail {
 /// radius is clear.
 bool Checker::bodyClear(const Nodes& w, SurfaceId support, std::string* why) const {
   const Aabb& bounds = world_.bounds();
+  // Truth mode: a body on the map's ground may rest up to the support tolerance below the truth's.
+  const double below = std::max(opt_.tol_m, opt_.support_tol_m);
   for (const auto& p : w) {
-    if ((p.array() < bounds.min.array() - opt_.tol_m).any() ||
-        (p.array() > bounds.max.array() + opt_.tol_m).any()) {
+    if ((p.head<2>().array() < bounds.min.head<2>().array() - opt_.tol_m).any() ||
+        p.z() < bounds.min.z() - below || (p.array() > bounds.max.array() + opt_.tol_m).any()) {
       *why = "the body leaves the bounds";
       return false;
     }

@@ -24,7 +24,7 @@ void Checker::checkGoal(const Pose& pose, bool at_rest) {
       add(-1, -1, "goal", "the hover point is not within tolerance of the goal");
     return;
   }
-  if (!at_rest || pose.surface != g.on) {
+  if (!at_rest || !sameSurface(pose.surface, g.on)) {
     add(-1, -1, "goal", "the plan does not end resting on the goal's surface");
     return;
   }

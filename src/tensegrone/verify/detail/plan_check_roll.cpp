@@ -15,7 +15,18 @@ Pose Checker::checkRoll(int seg, const RollSegment& r, Pose prev) {
     return prev;
   }
   if (r.steps.empty()) return prev;
-  const double h = surfaceHeight(r.on);
+  double h = surfaceHeight(r.on);
+  if (truthMode()) {
+    // A plan made in a map rests on the map's estimate of the surface: its own plane, within the
+    // support tolerance of the truth's height. The rules below hold on that plane.
+    const double plane = contactHeight(r.steps[0]);
+    if (std::abs(plane - h) > opt_.support_tol_m) {
+      add(seg, 0, "roll.contact",
+          "the support plane " + fmt(plane) + " m is more than " + fmt(opt_.support_tol_m) +
+              " m from the truth surface's height " + fmt(h) + " m");
+    }
+    h = plane;
+  }
   checkSameRest(seg, r.steps[0], prev, r.on);
   if (std::abs(r.steps[0].t - totals_.end_time) > 1e-6) {
     add(seg, 0, "time",
@@ -54,10 +65,14 @@ double Checker::rollDuration(const RollStep& a, const RollStep& b) const {
 void Checker::checkSameRest(int seg, const RollStep& st, const Pose& prev, SurfaceId on) {
   if (canonicalFace(st.face) != canonicalFace(prev.face))
     add(seg, 0, "continuity", "step 0's face is not the current face");
-  if ((st.center - prev.center).norm() > opt_.tol_m) {
+  // Truth mode: the start is the truth's, on the truth's height; the plan's on the map's.
+  const Vec3 d = st.center - prev.center;
+  if (truthMode() ? d.head<2>().norm() > opt_.tol_m || std::abs(d.z()) > opt_.support_tol_m
+                  : d.norm() > opt_.tol_m) {
     add(seg, 0, "continuity", "step 0's centre is not where the robot is");
   }
-  if (on != prev.surface) add(seg, 0, "continuity", "on is not the surface the robot rests on");
+  if (!sameSurface(on, prev.surface))
+    add(seg, 0, "continuity", "on is not the surface the robot rests on");
   // Equal up to a yaw: the start fixes the yaw too; after a flight any yaw is allowed.
   Quat rel = st.rotation * prev.rotation.inverse();
   const bool yaw_only = std::abs(rel.x()) < 1e-6 && std::abs(rel.y()) < 1e-6;

@@ -61,6 +61,11 @@ class Checker {
   Pose startPose() const;
   double surfaceHeight(SurfaceId id) const;
   Nodes worldNodes(const Quat& q, const Vec3& c) const;
+  bool truthMode() const { return opt_.support_tol_m > 0.0; }
+  /// Equal ids, or (truth mode) two ids naming the same rollable surface.
+  bool sameSurface(SurfaceId a, SurfaceId b) const;
+  /// The plane a roll segment's step 0 rests on: its contact nodes' mean height.
+  double contactHeight(const RollStep& st) const;
   // rolling (plan_check_roll.cpp)
   Pose checkRoll(int seg, const RollSegment& r, Pose prev);
   /// How long the roll a -> b takes: the library's outcome (geometric: the robot's roll_s).
