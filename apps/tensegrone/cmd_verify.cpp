@@ -53,12 +53,15 @@ const bool registered = registerCommand(
        auto args = std::make_shared<VerifyArgs>();
        sub.add_option("scenario", args->scenario, "Scenario file")->required();
        sub.add_option("plan", args->plan, "Plan file")->required();
-       sub.add_flag("--truth", args->truth,
-                    "The plan was made in another scenario (a map): check it against this one, "
-                    "the analytic truth (docs/verify.md)");
-       sub.add_option("--map-resolution", args->map_resolution,
-                      "With --truth: the map's cell side in m (support tolerance: half of it and 5 mm)")
-           ->capture_default_str();
+       auto* truth =
+           sub.add_flag("--truth", args->truth,
+                        "The plan was made in another scenario (a map): check it against this one, "
+                        "the analytic truth (docs/verify.md)");
+       sub.add_option(
+              "--map-resolution", args->map_resolution,
+              "With --truth: the map's cell side in m (support tolerance: half of it and 5 mm)")
+           ->capture_default_str()
+           ->needs(truth);
        return [args]() { return runVerify(*args); };
      }});
 

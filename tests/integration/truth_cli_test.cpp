@@ -110,6 +110,9 @@ TEST_F(TruthCli, APlanMadeInAScanIsCheckedAgainstTheAnalyticWorld) {
   EXPECT_NE(bad.output.find("roll.clearance"), std::string::npos) << bad.output;
 
   EXPECT_EQ(run("verify " + truth + " " + plan + " --truth --map-resolution -1").code, 2);
+  const CommandRun alone = run("verify " + truth + " " + plan + " --map-resolution 0.2");
+  EXPECT_EQ(alone.code, 2) << alone.output;
+  EXPECT_NE(alone.output.find("--map-resolution requires --truth"), std::string::npos);
 }
 
 }  // namespace
