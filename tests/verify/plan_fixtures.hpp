@@ -1,6 +1,7 @@
 #pragma once
 // Small hand-built plans for the verifier's tests, made from exact rolls and explicit B-splines.
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,45 @@ inline FlySegment hop(const Vec3& from, const Vec3& to, double top_z, double dt)
     if (t == T) break;
   }
   return f;
+}
+
+/// Costs computed here by the formula of scenario.md, the flight's length by fine integration of
+/// |v|.
+inline void fillCosts(const Scenario& sc, Plan& plan) {
+  PlanCost c;
+  double climb = 0.0, end = 0.0;
+  int landings = 0;
+  for (std::size_t i = 0; i < plan.segments.size(); ++i) {
+    const auto& s = plan.segments[i];
+    if (s.mode() == Mode::kRoll) {
+      for (std::size_t k = 1; k < s.roll().steps.size(); ++k) {
+        c.roll_length_m +=
+            (s.roll().steps[k].center - s.roll().steps[k - 1].center).head<2>().norm();
+        ++c.rolls;
+      }
+      end =
+          s.roll().steps.back().t + (s.roll().steps.size() > 1 ? sc.robot.tensegrity.roll_s : 0.0);
+    } else {
+      const double T = verify::flightDuration(s.fly());
+      const int n = 200000;
+      Vec3 prev = s.fly().control_points.front();
+      for (int j = 1; j <= n; ++j) {
+        const Vec3 p = verify::evalUniformBspline(s.fly().control_points, 3,
+                                                  s.fly().knot_interval_s, T * j / n);
+        c.fly_length_m += (p - prev).norm();
+        climb += std::max(0.0, p.z() - prev.z());
+        prev = p;
+      }
+      ++c.flights;
+      landings += i + 1 < plan.segments.size();
+      end = s.fly().t0 + T;
+    }
+  }
+  const auto& e = sc.robot.energy;
+  c.energy = e.roll_per_m * c.roll_length_m + e.fly_per_m * c.fly_length_m + e.climb_per_m * climb +
+             e.takeoff * c.flights + e.landing * landings;
+  c.duration_s = end;
+  plan.cost = c;
 }
 
 }  // namespace tensegrone::testing

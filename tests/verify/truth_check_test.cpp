@@ -12,6 +12,7 @@ namespace tensegrone {
 namespace {
 
 using testing::dump;
+using testing::fillCosts;
 using testing::hasRule;
 
 struct Truth : ::testing::Test {
@@ -77,6 +78,30 @@ TEST_F(Truth, ALabelOverNoTopOfTheTruthIsRefused) {
   sc.goal.on = kGround;
   const auto v = inTruth(onMapTop(2.0, Vec2(15, 15)));  // the map saw a top where none stands
   EXPECT_TRUE(hasRule(v, "roll.surface")) << dump(v);
+}
+
+TEST_F(Truth, AFlightLandsOnTheTruthsTopUnderTheMapsLabel) {
+  sc.start.position = Vec2(2, 2);
+  sc.start.on = kGround;
+  const Pose a = g.restingPose(kGround, 0.0, sc.start.face, sc.start.position, 0.0);
+  const Pose b = g.restingPose(world::kMapSurfaceBase, 2.03, a.face, Vec2(10, 10), g.yawOf(a));
+  Plan p;
+  p.robot = testing::robotOf(sc, g);
+  Segment f;
+  f.motion = FlySegment{};
+  f.fly() = testing::hop(a.center, b.center, 4.0, 3.0);
+  Segment land;
+  land.roll().on = world::kMapSurfaceBase;
+  land.roll().steps.push_back({verify::flightDuration(f.fly()), "landing", b.face, b.center,
+                               testing::canonical(b.rotation)});
+  p.segments = {f, land};
+  fillCosts(sc, p);
+  const auto v = inTruth(p);
+  EXPECT_TRUE(v.empty()) << dump(v);
+  // Landed 8 cm above the truth's top: no surface of the truth there.
+  p.segments[0].fly() = testing::hop(a.center, b.center + Vec3(0, 0, 0.05), 4.0, 3.0);
+  p.segments[1].roll().steps[0].center.z() += 0.05;
+  EXPECT_TRUE(hasRule(inTruth(p), "roll.surface")) << dump(inTruth(p));
 }
 
 TEST_F(Truth, DigestsDoNotHideTheRestOfTheCheck) {
