@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Execution benchmark (docs/benchmarks.md, Execution): for each suite seed, plan with the geometric
-# primitive library and with the sim-calibrated one, then execute each plan open loop in the
-# simulator, nominal (one run) and with --perturb default (RUNS runs). Prints a markdown table.
+# primitive library and with two sim-calibrated ones (calibrated nominally, one sample a roll; and
+# under --perturb default, SAMPLES a roll), then execute each plan open loop in the simulator,
+# nominal (one run) and with --perturb default (RUNS runs). Prints a markdown table.
 # Files already in OUT_DIR are kept (delete them to measure again). Usage:
 #   scripts/bench-execution.sh BUILD_DIR OUT_DIR [RUNS] [SAMPLES] [SUITE:SEED ...]
 set -euo pipefail
@@ -14,14 +15,17 @@ first=${cases[0]}; base0="$out/${first%%:*}-${first##*:}"
 # One gait table and one calibrated library serve every case: the suites share the robot.
 [ -f "$out/gait.json" ] || "$cli" gait "$base0.yaml" -o "$out/gait.json" >/dev/null
 [ -f "$out/calibrated.json" ] || "$cli" calibrate "$base0.yaml" --gait "$out/gait.json" \
-  --samples "$samples" --perturb default --format 1 -o "$out/calibrated.json" >/dev/null
+  --samples "$samples" --perturb default -o "$out/calibrated.json" >/dev/null
+[ -f "$out/calibrated-nominal.json" ] || "$cli" calibrate "$base0.yaml" --gait "$out/gait.json" \
+  --samples 1 -o "$out/calibrated-nominal.json" >/dev/null
 for c in "${cases[@]}"; do
   suite=${c%%:*}; seed=${c##*:}; base="$out/$suite-$seed"
   [ -f "$base.yaml" ] || "$cli" generate "$suite" --seed "$seed" -o "$base.yaml" >/dev/null
-  # The same scenario planned with the calibrated library (its path is relative to the scenario).
+  # The same scenario planned with each calibrated library (its path is relative to the scenario).
   sed 's/^\(    primitives: \).*/\1"calibrated.json"/' "$base.yaml" >"$base.cal.yaml"
-  for lib in geo cal; do
-    scen="$base.yaml"; [ "$lib" = cal ] && scen="$base.cal.yaml"
+  sed 's/^\(    primitives: \).*/\1"calibrated-nominal.json"/' "$base.yaml" >"$base.nom.yaml"
+  for lib in geo nom cal; do
+    scen="$base.yaml"; [ "$lib" != geo ] && scen="$base.$lib.yaml"
     [ -f "$base.$lib.plan.json" ] || "$cli" plan "$scen" -o "$base.$lib.plan.json" >/dev/null || true
     [ -f "$base.$lib.plan.json" ] || continue  # no plan: the row says so
     [ -f "$base.$lib.nominal.json" ] || "$cli" simulate "$scen" "$base.$lib.plan.json" \
@@ -55,19 +59,29 @@ def per_roll(runs):
             de.append(math.hypot(ex, ey))
             dy.append(abs(wrap((mb["yaw_deg"] - ma["yaw_deg"]) - (pb["yaw_deg"] - pa["yaw_deg"]))))
     return de, dy
+def drift(runs):
+    """10 x how far the last roll measured ended from where the plan has it, per m rolled: the
+    open-loop drift, apart from where the plan ends against the goal and where a run stopped."""
+    v = []
+    for r in runs:
+        if not r["rolls"] or r["rolled_m"] <= 0: continue
+        p, m = r["rolls"][-1]["planned"], r["rolls"][-1]["measured"]
+        v.append(10 * math.dist(p["center"][:2], m["center"][:2]) / r["rolled_m"])
+    return v
 out, runs, cases = sys.argv[1], sys.argv[2], sys.argv[3:]
 print("| case | library | perturb | success | end error m (median) | error per 10 m rolled m (median) "
-      "| centre error m along the plan (median / p95) | yaw error ° along the plan (median / p95) "
+      "| drift per 10 m rolled m (median) | centre error m along the plan (median / p95) | yaw error ° along the plan (median / p95) "
       "| per-roll centre error m (median / p95) | per-roll yaw error ° (median / p95) | rolls made / run "
       "| steps / s |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for c in cases:
     base = f"{out}/{c.replace(':', '-')}"
-    for lib, name in (("geo", "geometric"), ("cal", "sim-calibrated")):
+    for lib, name in (("geo", "geometric"), ("nom", "sim-calibrated nominal"),
+                      ("cal", "sim-calibrated perturbed")):
         for mode, pert in (("nominal", "none"), ("perturbed", "default")):
             f = f"{base}.{lib}.{mode}.json"
             if not os.path.exists(f):
-                print(f"| {c} | {name} | {pert} | no plan | | | | | | | | |")
+                print(f"| {c} | {name} | {pert} | no plan | | | | | | | | | |")
                 continue
             t = json.load(open(f))
             s, rs = t["summary"], t["runs"]
@@ -75,7 +89,7 @@ for c in cases:
             made = sum(len(r["rolls"]) for r in rs) / len(rs)
             de, dy = per_roll(rs)
             print(f"| {c} | {name} | {pert} | {ok}/{len(rs)} | {s['end_error_m']['median']:.2f} | "
-                  f"{s['error_per_10m_rolled_m']['median']:.2f} | "
+                  f"{s['error_per_10m_rolled_m']['median']:.2f} | {q(drift(rs), .5):.3f} | "
                   f"{s['roll_center_error_m']['median']:.3f} / {s['roll_center_error_m']['p95']:.3f} | "
                   f"{s['roll_yaw_error_deg']['median']:.1f} / {s['roll_yaw_error_deg']['p95']:.1f} | "
                   f"{q(de, .5):.3f} / {q(de, .95):.3f} | {q(dy, .5):.1f} / {q(dy, .95):.1f} | "

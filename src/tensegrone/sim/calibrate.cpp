@@ -34,19 +34,38 @@ double mean(const std::vector<double>& v) {
 
 }  // namespace
 
-RollSample sampleRoll(const Scenario& scenario, const GaitRoll& roll, const RunSettings& s) {
+const GaitRoll* arrivalFor(const GaitTable& gait, const GaitRoll& roll) {
+  const FaceNodes from = canonicalFace(roll.from), to = canonicalFace(roll.to);
+  for (const GaitRoll& g : gait.rolls)
+    if (g.verified && canonicalFace(g.to) == from && canonicalFace(g.from) != to) return &g;
+  return nullptr;
+}
+
+RollSample sampleRoll(const Scenario& scenario, const GaitRoll& roll, const RunSettings& s,
+                      const GaitRoll* arrive) {
   const Tensegrity body(scenario.robot.tensegrity);
   WorldSpec flat;
   flat.bounds = Aabb{Vec3(-50, -50, 0), Vec3(50, 50, 10)};
   const world::World world(flat);
   SimBody sim(flat, body, s.physics, s.ground_tilt_deg, s.actuator_delay_s);
   const BodyObserver obs(body, world, s.physics.rod_radius_m, kFaceEpsilon * body.rodLength());
-  sim.place(body.restingPose(kGround, 0.0, roll.from, Vec2::Zero(), 0.0));
+  const FaceNodes from = canonicalFace(roll.from);
   RollSample out;
   try {
-    if (!settle(sim, obs, s.physics, kSettleS)) {
-      out.reason = "did not come to rest on from";
-      return out;
+    if (arrive) {
+      sim.place(body.restingPose(kGround, 0.0, arrive->from, Vec2::Zero(), 0.0));
+      if (settle(sim, obs, s.physics, kSettleS)) {
+        const RollResult a = executeRoll(sim, obs, s.physics, *arrive);
+        out.arrived = a.landed && a.settled && a.end.face_known && a.end.face == from;
+      }
+    }
+    if (!out.arrived) {
+      sim.place(body.restingPose(kGround, 0.0, roll.from, Vec2::Zero(), 0.0));
+      if (!settle(sim, obs, s.physics, kSettleS)) {
+        out.reason = "did not come to rest on from";
+        return out;
+      }
+      waitStill(sim, obs, s.physics);
     }
     const MeasuredPose before = obs.measure(sim.nodes(), sim.time());
     const RollResult r = executeRoll(sim, obs, s.physics, roll);
@@ -113,7 +132,8 @@ std::vector<CalibratedRoll> calibrate(const Scenario& scenario, const GaitTable&
     std::vector<RollSample> samples;
     for (int j = 0; j < s.samples; ++j) {
       const int run = 60 * j + static_cast<int>(r) + 1;
-      samples.push_back(sample(scenario, gait.rolls[r], drawRun(nominal, s.perturb, s.seed, run)));
+      samples.push_back(sample(scenario, gait.rolls[r], drawRun(nominal, s.perturb, s.seed, run),
+                               arrivalFor(gait, gait.rolls[r])));
       if (s.progress) s.progress(++done, total);
     }
     out.push_back(aggregate(gait.rolls[r], samples));

@@ -21,18 +21,28 @@ struct RollSample {
   double yaw_change_deg = 0.0;       ///< measured yaw after minus before, in (-180, 180]
   double duration_s = 0.0;           ///< from the command to at rest
   std::string reason;                ///< why it did not land ("" when it did)
+  bool arrived = false;              ///< it started after a roll onto roll.from
 };
 
-/// Executes one roll in MuJoCo on flat ground (tilted by settings.ground_tilt_deg).
-RollSample sampleRoll(const Scenario& scenario, const GaitRoll& roll, const RunSettings& settings);
+/// Executes one roll in MuJoCo on flat ground (tilted by settings.ground_tilt_deg). With `arrive`
+/// (a command onto roll.from), the body first rolls onto roll.from by it, from rest on its face,
+/// and the sample starts from there, still: the state a plan's roll starts from (a body settled
+/// from the rigid pose can rest in another shape). When `arrive` does not land on roll.from, the
+/// sample starts from rest on roll.from placed (RollSample::arrived false).
+RollSample sampleRoll(const Scenario& scenario, const GaitRoll& roll, const RunSettings& settings,
+                      const GaitRoll* arrive = nullptr);
+
+/// The command `calibrate` arrives by for `roll`: the first verified one in `gait` onto roll.from
+/// that does not start on roll.to; null when there is none.
+const GaitRoll* arrivalFor(const GaitTable& gait, const GaitRoll& roll);
 
 using io::CalibratedRoll;
 
 /// Mean and spread of one roll's samples (0 spread from fewer than two landed samples).
 CalibratedRoll aggregate(const GaitRoll& roll, const std::vector<RollSample>& samples);
 
-using SampleRollFn =
-    std::function<RollSample(const Scenario&, const GaitRoll&, const RunSettings&)>;
+using SampleRollFn = std::function<RollSample(const Scenario&, const GaitRoll&, const RunSettings&,
+                                              const GaitRoll* arrive)>;
 
 struct CalibrationSettings {
   int samples = 5;
@@ -42,7 +52,8 @@ struct CalibrationSettings {
 };
 
 /// Every roll of `gait`, K samples each; sample j (from 0) of roll r (from 0) is run
-/// 60 * j + r + 1 of the seed (sim::drawRun), so adding samples keeps the earlier ones.
+/// 60 * j + r + 1 of the seed (sim::drawRun), so adding samples keeps the earlier ones; each
+/// arrives by arrivalFor(gait, roll).
 std::vector<CalibratedRoll> calibrate(const Scenario& scenario, const GaitTable& gait,
                                       const PhysicsSpec& nominal, const CalibrationSettings& s,
                                       const SampleRollFn& sample);

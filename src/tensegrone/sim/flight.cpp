@@ -113,6 +113,7 @@ FlightResult executeFlight(SimBody& sim, const BodyObserver& obs, const PhysicsS
   sim.setDroneWrench(Vec3::Zero(), Vec3::Zero());
   sim.setMerged(false);
   out.settled = settle(sim, obs, physics, 4.0 * physics.settle_time_s + 2.0, watch);
+  if (out.settled) waitStill(sim, obs, physics, watch);  // the next roll starts still
   out.landed = obs.measure(sim.nodes(), sim.time());
   return out;
 }

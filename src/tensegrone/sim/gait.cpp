@@ -234,7 +234,9 @@ bool landsFrom(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics
     EarlyStop stop;
     stop.from = canonicalFace(cmd.from);
     stop.to = canonicalFace(cmd.to);
-    const RollResult r = executeRoll(sim, obs, physics, cmd, &stop);
+    RollOptions where_only;  // where it lands, not how still it ends
+    where_only.wait_still = false;
+    const RollResult r = executeRoll(sim, obs, physics, cmd, &stop, where_only);
     return r.landed && r.settled && r.end.face_known && r.end.face == stop.to;
   } catch (const Unstable&) {
     return false;

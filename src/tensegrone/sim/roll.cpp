@@ -15,10 +15,9 @@ MeasuredPose advance(SimBody& sim, const BodyObserver& obs, Watch* watch, Nodes&
   return m;
 }
 
-}  // namespace
-
-bool settle(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics, double max_s,
-            Watch* watch) {
+// Steps until every node has been slower than `speed` for `hold` seconds, or max_s passed.
+bool restBelow(SimBody& sim, const BodyObserver& obs, double speed, double hold, double max_s,
+               Watch* watch) {
   const double end = sim.time() + max_s;
   Nodes prev = sim.nodes(), now;
   double still_since = sim.time();
@@ -30,14 +29,26 @@ bool settle(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics, d
     for (int i = 0; i < Tensegrity::kNodes; ++i)
       fastest = std::max(fastest, (now[i] - prev[i]).norm() / dt);
     prev = now;
-    if (fastest > physics.settle_speed_m_per_s) still_since = sim.time();
-    if (sim.time() - still_since >= physics.settle_time_s) return true;
+    if (fastest > speed) still_since = sim.time();
+    if (sim.time() - still_since >= hold) return true;
   }
   return false;
 }
 
+}  // namespace
+
+bool settle(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics, double max_s,
+            Watch* watch) {
+  return restBelow(sim, obs, physics.settle_speed_m_per_s, physics.settle_time_s, max_s, watch);
+}
+
+bool waitStill(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics, Watch* watch) {
+  return restBelow(sim, obs, kStillSpeedFraction * physics.settle_speed_m_per_s,
+                   physics.settle_time_s, kStillMaxS, watch);
+}
+
 RollResult executeRoll(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics,
-                       const GaitRoll& roll, Watch* watch) {
+                       const GaitRoll& roll, Watch* watch, RollOptions options) {
   const double start = sim.time();
   RestLengths target = sim.nominalRestLengths();
   for (std::size_t i = 0; i < roll.cables.size(); ++i)
@@ -60,6 +71,7 @@ RollResult executeRoll(SimBody& sim, const BodyObserver& obs, const PhysicsSpec&
   const double restored = sim.time() + restore_s;
   while (sim.time() < restored) advance(sim, obs, watch, nodes);
   r.settled = settle(sim, obs, physics, 4.0 * physics.settle_time_s + 2.0, watch);
+  if (r.settled && options.wait_still) r.still = waitStill(sim, obs, physics, watch);
   r.end = obs.measure(sim.nodes(), sim.time());
   r.seconds = sim.time() - start;
   return r;

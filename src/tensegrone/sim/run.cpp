@@ -85,8 +85,23 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
         plan.segments.front().roll().steps.empty())
       throw InputError("the plan does not start with a roll segment's start pose");
     const RollSegment& first = plan.segments.front().roll();
-    sim.place(poseOf(first.steps.front(), first.on));
+    // The body is put where the plan starts as measured: placed rigidly, settled, measured, and
+    // placed again moved by the difference (the settled shape's centre and yaw differ from the
+    // rigid pose's by up to a few cm and 1.3 degrees: docs/sim.md, Rest shape).
+    Pose start = poseOf(first.steps.front(), first.on);
+    sim.place(start);
+    settle(sim, obs, physics, 3.0);
+    const MeasuredPose placed = obs.measure(sim.nodes(), sim.time());
+    if (placed.face_known && placed.face == start.face) {
+      const double yaw_off = (placed.yaw_deg - body.yawOf(start) * 180.0 / M_PI) * M_PI / 180.0;
+      const Quat turn(Eigen::AngleAxisd(-yaw_off, Vec3::UnitZ()));
+      const Vec2 centre_off = (placed.center - start.center).head<2>();
+      start.rotation = turn * start.rotation;
+      start.center.head<2>() -= turn.toRotationMatrix().topLeftCorner<2, 2>() * centre_off;
+      sim.place(start);
+    }
     settle(sim, obs, physics, 3.0, &watch);
+    waitStill(sim, obs, physics, &watch);
     last = obs.measure(sim.nodes(), sim.time());
     for (std::size_t si = 0; si < plan.segments.size() && !stopped; ++si) {
       const Segment& seg = plan.segments[si];
