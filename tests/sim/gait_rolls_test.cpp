@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "tensegrone/sim/calibrate.hpp"
 #include "tensegrone/sim/gait.hpp"
@@ -112,6 +113,28 @@ TEST(GaitRolls, RestoredStateRepeatsTheRunBitForBit) {
   for (int n = 0; n < Tensegrity::kNodes; ++n)
     moved = std::max(moved, (first[n] - before[n]).norm());
   EXPECT_GT(moved, 1e-4);  // the cable's contraction moved the body: the runs compared are not rest
+}
+
+// A roll started still does not depend on the roll that brought the body to its face: (0, 7, 9)
+// -> (7, 9, 11) after arriving from the closed face (0, 9, 10) and after arriving over the virtual
+// edge from (0, 7, 8). Ended "at rest" only (the settle rule), the two outcomes differed by 1.8
+// degrees and 6 mm: the body was still creeping on its soft-friction contacts (docs/sim.md,
+// Rolling).
+TEST(GaitRolls, ARollStartedStillDoesNotDependOnTheRollBefore) {
+  const Tensegrity body(0.8, 45.0);
+  const Scenario sc;  // L = 0.8 m, 45°
+  RunSettings nominal;
+  nominal.physics = physicsDefaults(0.8);
+  const GaitRoll from_closed = command({0, 9, 10}, {0, 7, 9}, {7, 2}, {-0.45, 0.2}, body);
+  const GaitRoll from_open = command({0, 7, 8}, {0, 7, 9}, {22, 23, 11, 13, 18, 1},
+                                     {-0.6, 0.2, -0.6, -0.6, -0.6, 0.2}, body);
+  const GaitRoll roll = command({0, 7, 9}, {7, 9, 11}, {2}, {-0.45}, body);
+  const RollSample a = sampleRoll(sc, roll, nominal, &from_closed);
+  const RollSample b = sampleRoll(sc, roll, nominal, &from_open);
+  ASSERT_TRUE(a.arrived && a.landed) << a.reason;
+  ASSERT_TRUE(b.arrived && b.landed) << b.reason;
+  EXPECT_LT((a.displacement - b.displacement).norm(), 0.001);
+  EXPECT_LT(std::abs(a.yaw_change_deg - b.yaw_change_deg), 0.2);
 }
 
 }  // namespace
