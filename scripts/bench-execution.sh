@@ -4,7 +4,7 @@
 # under --perturb default, SAMPLES a roll), then execute each plan open loop in the simulator,
 # nominal (one run) and with --perturb default (RUNS runs). Prints a markdown table.
 # Files already in OUT_DIR are kept (delete them to measure again). Usage:
-#   scripts/bench-execution.sh BUILD_DIR OUT_DIR [RUNS] [SAMPLES] [SUITE:SEED ...]
+#   scripts/bench-execution.sh BUILD_DIR OUT_DIR [RUNS] [SAMPLES] [SUITE:SEED ...]   (RUNS 0: nominal only)
 set -euo pipefail
 build=${1:?build dir}; out=${2:?output dir}; runs=${3:-3}; samples=${4:-5}; shift 4 || shift $#
 cases=("$@"); [ ${#cases[@]} -gt 0 ] || cases=(city:1 city:2 forest:1 forest:2 wall:1 wall:2)
@@ -30,6 +30,7 @@ for c in "${cases[@]}"; do
     [ -f "$base.$lib.plan.json" ] || continue  # no plan: the row says so
     [ -f "$base.$lib.nominal.json" ] || "$cli" simulate "$scen" "$base.$lib.plan.json" \
       --gait "$out/gait.json" -o "$base.$lib.nominal.json" >/dev/null
+    [ "$runs" -gt 0 ] || continue  # RUNS=0: nominal runs only
     [ -f "$base.$lib.perturbed.json" ] || "$cli" simulate "$scen" "$base.$lib.plan.json" \
       --gait "$out/gait.json" --runs "$runs" --perturb default -o "$base.$lib.perturbed.json" >/dev/null
   done
@@ -81,7 +82,8 @@ for c in cases:
         for mode, pert in (("nominal", "none"), ("perturbed", "default")):
             f = f"{base}.{lib}.{mode}.json"
             if not os.path.exists(f):
-                print(f"| {c} | {name} | {pert} | no plan | | | | | | | | | |")
+                why = "not run" if os.path.exists(f"{base}.{lib}.plan.json") else "no plan"
+                print(f"| {c} | {name} | {pert} | {why} | | | | | | | | | |")
                 continue
             t = json.load(open(f))
             s, rs = t["summary"], t["runs"]

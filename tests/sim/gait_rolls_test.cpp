@@ -119,7 +119,8 @@ TEST(GaitRolls, RestoredStateRepeatsTheRunBitForBit) {
 // -> (7, 9, 11) after arriving from the closed face (0, 9, 10) and after arriving over the virtual
 // edge from (0, 7, 8). Ended "at rest" only (the settle rule), the two outcomes differed by 1.8
 // degrees and 6 mm: the body was still creeping on its soft-friction contacts (docs/sim.md,
-// Rolling).
+// Rolling). Still, they differ by 0.04 degrees and 0.13 mm (0.12 degrees with a still speed of
+// 1/30 of the settle speed instead of 1/100).
 TEST(GaitRolls, ARollStartedStillDoesNotDependOnTheRollBefore) {
   const Tensegrity body(0.8, 45.0);
   const Scenario sc;  // L = 0.8 m, 45°
@@ -133,8 +134,8 @@ TEST(GaitRolls, ARollStartedStillDoesNotDependOnTheRollBefore) {
   const RollSample b = sampleRoll(sc, roll, nominal, &from_open);
   ASSERT_TRUE(a.arrived && a.landed) << a.reason;
   ASSERT_TRUE(b.arrived && b.landed) << b.reason;
-  EXPECT_LT((a.displacement - b.displacement).norm(), 0.001);
-  EXPECT_LT(std::abs(a.yaw_change_deg - b.yaw_change_deg), 0.2);
+  EXPECT_LT((a.displacement - b.displacement).norm(), 0.0005);
+  EXPECT_LT(std::abs(a.yaw_change_deg - b.yaw_change_deg), 0.1);
 }
 
 }  // namespace

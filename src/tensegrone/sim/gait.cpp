@@ -10,7 +10,6 @@
 
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/sim/gait.hpp"
-#include "tensegrone/sim/model_xml.hpp"
 #include "tensegrone/sim/observer.hpp"
 #include "tensegrone/sim/perturb.hpp"
 #include "tensegrone/sim/roll.hpp"
@@ -175,25 +174,12 @@ struct GaitSearch::Impl {
         perturb(parsePerturb(s.perturb)),
         seed(seed) {}
 
-  // How many perturbed worlds judge a command for `roll` (docs/sim.md, Gait search).
-  int worldsFor(int roll) const {
-    const int from = body.rolls()[roll].from;
-    const FaceNodes f = body.faces()[from];
-    const Edge& drone = Tensegrity::rods()[kDroneRod];
-    const bool at_drone =
-        std::any_of(f.begin(), f.end(), [&](int n) { return n == drone[0] || n == drone[1]; });
-    const int n = std::max(0, settings.perturbed_samples);
-    return n > 0 && !body.isClosed(from) && at_drone
-               ? n + std::max(0, settings.octocopter_face_samples)
-               : n;
-  }
-
   void buildWorlds(int roll) {
     if (worlds_roll == roll) return;
     worlds.clear();
     worlds_roll = roll;
     const FaceNodes from = body.faces()[body.rolls()[roll].from];
-    for (int j = 0; j < worldsFor(roll); ++j) {
+    for (int j = 0; j < settings.perturbed_samples; ++j) {
       World w;
       w.run = gaitSearchWorld(physics, perturb, seed, roll, j);
       w.sim = std::make_unique<SimBody>(flat, body, w.run.physics, w.run.ground_tilt_deg,
@@ -300,7 +286,7 @@ GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
   const GaitRoll base = g;
   s.last_landed = -1;
   int tried = 0, best = -1;
-  const int all = s.worldsFor(index);
+  const int all = std::max(0, s.settings.perturbed_samples);
   // Keeps the command landing in the most perturbed worlds (the first of equals); true (stop
   // searching) when it lands in all of them.
   const auto attempt = [&](GaitRoll c) {
@@ -345,8 +331,7 @@ std::string describe(const GaitSearchSettings& s) {
   std::ostringstream out;
   out << "max_candidates_per_roll=" << s.max_candidates_per_roll << " max_roll_s=" << s.max_roll_s
       << " perturbed_samples=" << s.perturbed_samples;
-  if (s.perturbed_samples > 0)
-    out << " octocopter_face_samples=" << s.octocopter_face_samples << " perturb=" << s.perturb;
+  if (s.perturbed_samples > 0) out << " perturb=" << s.perturb;
   return out.str();
 }
 

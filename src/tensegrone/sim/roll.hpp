@@ -27,7 +27,7 @@ bool settle(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics, d
 /// "Still" (docs/sim.md, Rolling): every node slower than this fraction of settle_speed for
 /// settle_time. MuJoCo's soft friction lets a body at rest creep while its contacts carry a
 /// tangential load, for seconds after a roll; the next roll's outcome depends on how far it got.
-inline constexpr double kStillSpeedFraction = 1.0 / 30.0;
+inline constexpr double kStillSpeedFraction = 1.0 / 100.0;
 /// The longest wait for "still" after "at rest" (on a tilted ground the creep never ends).
 inline constexpr double kStillMaxS = 6.0;
 

@@ -53,11 +53,6 @@ struct GaitSearchSettings {
   /// first landing in all of them ends the roll's search (docs/sim.md, Gait search). 0: nominal
   /// only.
   int perturbed_samples = 4;
-  /// Rolls from an open face at the octocopter's rod (a face with node 4 or 5: the least sure
-  /// ones, the octocopter's mass on the face's edge) are run in this many more perturbed worlds
-  /// (with perturbed_samples > 0): 4 worlds do not tell a command landing 85 % of the time from a
-  /// sure one.
-  int octocopter_face_samples = 16;
   std::string perturb = "default";  ///< a --perturb SPEC (docs/sim.md, Perturbations)
   /// The caller's stop flag: raised, the search throws StopRequested before its next candidate.
   const std::atomic<bool>* stop = nullptr;
