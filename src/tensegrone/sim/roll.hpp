@@ -28,7 +28,7 @@ bool settle(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics, d
 /// settle_time. MuJoCo's soft friction lets a body at rest creep while its contacts carry a
 /// tangential load, for seconds after a roll; the next roll's outcome depends on how far it got.
 inline constexpr double kStillSpeedFraction = 1.0 / 100.0;
-/// The longest wait for "still" after "at rest" (on a tilted ground the creep never ends).
+/// The longest wait for "still" after "at rest" (a tilted ground may keep the body creeping).
 inline constexpr double kStillMaxS = 6.0;
 
 /// After settle(): steps until every node has been slower than kStillSpeedFraction settle_speed
