@@ -84,8 +84,8 @@ def plan_rolls(p):
 def gait(scenario, seed=1, rolls=None, max_candidates_per_roll=64, max_roll_s=6.0):
     """Searches the cable command of each directed roll in simulation and returns a Gait.
 
-    rolls=None searches every roll of the body, as `tensegrone gait SCENARIO --seed SEED` (some
-    10 s of CPU, docs/sim.md). rolls may name only some, as (from_face, to_face) pairs or a Plan
+    rolls=None searches every roll of the body, as `tensegrone gait SCENARIO --seed SEED` (about
+    a minute of CPU, docs/sim.md). rolls may name only some, as (from_face, to_face) pairs or a Plan
     (the rolls it makes): a table of those alone, searched in the body's order (the commands may
     differ from a full table's). The GIL is released; Ctrl-C stops the search before its next
     candidate.
