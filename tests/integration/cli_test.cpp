@@ -113,8 +113,12 @@ TEST_F(Cli, BadInputExitsTwoWithFileLineAndField) {
 
 TEST_F(Cli, SameSeedSameBytesTimingsAside) {
   const auto a = (dir / "a.json").string(), b = (dir / "b.json").string();
-  ASSERT_EQ(run("plan " + scenario("paper_fig9") + " -o " + a + " --seed 7").code, 0);
-  ASSERT_EQ(run("plan " + scenario("paper_fig9") + " -o " + b + " --seed 7").code, 0);
+  // A generous limit: the default one can stop a loaded sanitizer build (a deadline plan is not
+  // byte-reproducible, docs/guarantees.md).
+  ASSERT_EQ(run("plan " + scenario("paper_fig9") + " -o " + a + " --seed 7 --time-limit 120").code,
+            0);
+  ASSERT_EQ(run("plan " + scenario("paper_fig9") + " -o " + b + " --seed 7 --time-limit 120").code,
+            0);
   auto strip = [](std::string s) {
     const auto t0 = s.find("\"timing_ms\""), t1 = s.find('}', t0);
     return s.erase(t0, t1 - t0);
@@ -133,7 +137,9 @@ TEST_F(Cli, AnInputFileIsNeverWritten) {
   EXPECT_EQ(run("view " + sc.string() + " -o " + sc.string()).code, 2);
   EXPECT_EQ(slurp(sc), before);
   // A real run leaves its input as it was too.
-  EXPECT_EQ(run("plan " + sc.string() + " -o " + (dir / "p.json").string()).code, 0);
+  EXPECT_EQ(
+      run("plan " + sc.string() + " -o " + (dir / "p.json").string() + " --time-limit 120").code,
+      0);
   EXPECT_EQ(slurp(sc), before);
 }
 
