@@ -20,6 +20,7 @@ Roadmap build(const world::World& world, const RoadmapQuery& query, double margi
               std::uint64_t seed = 1) {
   RoadmapSettings s;
   s.region_margin_m = margin;
+  s.max_time_s = 600.0;  // the roadmap's own clock would cut a loaded sanitizer build short
   Rng rng(seed);
   return buildRoadmap(world, query, s, rng, Termination{});
 }

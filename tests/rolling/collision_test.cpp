@@ -41,7 +41,7 @@ world::World testWorld() {
 /// coarser one of its inside (shells toward the centre): an obstacle inside the body is a
 /// collision.
 double bruteForceClearance(const world::World& w, const Tensegrity& t, const Pose& p,
-                           SurfaceId ignore, int m = 60) {
+                           SurfaceId ignore, int m = 60, bool inside = true) {
   const auto n = t.worldNodes(p);
   Vec3 c = Vec3::Zero();
   for (const Vec3& q : n) c += q / double(n.size());
@@ -52,7 +52,7 @@ double bruteForceClearance(const world::World& w, const Tensegrity& t, const Pos
         const Vec3 q =
             n[f[0]] + (n[f[1]] - n[f[0]]) * (double(i) / m) + (n[f[2]] - n[f[0]]) * (double(j) / m);
         best = std::min(best, w.signedDistance(q, ignore));
-        if (i % 3 == 0 && j % 3 == 0)
+        if (inside && i % 3 == 0 && j % 3 == 0)
           for (double s : {0.2, 0.4, 0.6, 0.8})
             best = std::min(best, std::max(0.0, w.signedDistance(c + s * (q - c), ignore)));
       }
@@ -95,7 +95,8 @@ TEST(Collision, ObstacleInsideTheBodyIsFound) {
   // The sphere (r 0.15 at z 0.4) sits at the centre of a body resting at (5, 7.5): no face meets
   // it.
   const Pose p = t.restingPose(kGround, 0.0, {0, 4, 8}, Vec2(5, 7.5), 0.0);
-  EXPECT_GT(bruteForceClearance(w, t, p, kGround), 0.05);
+  EXPECT_GT(bruteForceClearance(w, t, p, kGround, 60, /*inside=*/false), 0.05);  // the hull's
+  EXPECT_LE(bruteForceClearance(w, t, p, kGround), 0.0);                         // the body's
   EXPECT_FALSE(c.bodyClear(p));
 }
 
