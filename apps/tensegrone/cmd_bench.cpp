@@ -46,7 +46,29 @@ struct Row {
   // Obstacle-aware yardsticks (rolling/quality_bound.hpp): -1 / 0 where they do not apply.
   int rolls_bound = -1;
   double energy_bound = 0.0;
+  double roll_s = 0.0, flight_s = 0.0;  ///< the plan's time rolling and flying
 };
+
+/// The paper's prototype on one charge (docs/energy.md, Endurance): about half an hour of rolling
+/// or about 3 minutes of hovering.
+constexpr double kPaperRollS = 1800.0, kPaperHoverS = 180.0;
+
+/// Plans beyond those figures: rolling alone, flying alone, and both together on one charge (each
+/// mode's share of its figure summed).
+struct EnduranceCount {
+  int roll = 0, flight = 0, charge = 0;
+};
+
+EnduranceCount beyondPaper(const std::vector<Row>& rows) {
+  EnduranceCount c;
+  for (const Row& r : rows) {
+    if (!r.valid) continue;
+    c.roll += r.roll_s > kPaperRollS;
+    c.flight += r.flight_s > kPaperHoverS;
+    c.charge += r.roll_s / kPaperRollS + r.flight_s / kPaperHoverS > 1.0;
+  }
+  return c;
+}
 
 std::pair<int, int> parseSeeds(const std::string& s) {
   const auto dash = s.find('-');
@@ -79,6 +101,9 @@ double quantile(std::vector<double> v, double q) {
   const std::size_t hi = std::min(v.size() - 1, lo + 1);
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
+
+constexpr double kBoundCell = 0.05;     ///< m: the geodesic bound's cell (its default)
+constexpr double kMaxBoundCells = 5e7;  ///< beyond this the bound's fill is not built
 
 double peakRssMiB() {
   rusage u{};
@@ -113,11 +138,27 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve,
     row.energy = out.plan.cost.energy;
     row.rolls = out.plan.cost.rolls;
     row.flights = out.plan.cost.flights;
+    // The plan's clock advances only while rolling or flying (docs/plan.md).
+    for (const Segment& seg : out.plan.segments) {
+      if (seg.mode() != Mode::kFly) continue;
+      const FlySegment& f = seg.fly();
+      row.flight_s += (static_cast<double>(f.control_points.size()) - f.degree) * f.knot_interval_s;
+    }
+    row.roll_s = std::max(0.0, out.plan.cost.duration_s - row.flight_s);
     const Tensegrity t(sc.robot.tensegrity);
+    // The geodesic's flood fill covers the whole ground at 5 cm: beyond kMaxBoundCells (the
+    // kilometre worlds: 2e8 cells and more) the straight line stands in, a weaker bound that
+    // still holds, and the rolls' bound is left out.
+    const Vec2 extent = (sc.world.bounds.max - sc.world.bounds.min).head<2>() / kBoundCell;
+    const bool fill = extent.x() * extent.y() <= kMaxBoundCells;
+    const double straight =
+        std::max(0.0, (sc.goal.position.head<2>() - sc.start.position).norm() - sc.goal.tolerance);
     const double geodesic =
-        rolling::groundGeodesic(jp.world(), t, sc.robot.tensegrity.clearance, sc.start.position,
-                                sc.goal.position.head<2>(), sc.goal.tolerance);
-    if (row.flights == 0 && sc.goal.on == kGround)
+        fill ? rolling::groundGeodesic(jp.world(), t, sc.robot.tensegrity.clearance,
+                                       sc.start.position, sc.goal.position.head<2>(),
+                                       sc.goal.tolerance, kBoundCell)
+             : straight;
+    if (fill && row.flights == 0 && sc.goal.on == kGround)
       row.rolls_bound = rolling::rollsBound(geodesic, rolling::bestProgressPerRoll(t));
     row.energy_bound = rolling::energyBound(sc, geodesic);
   }
@@ -138,13 +179,14 @@ std::string csvOf(const std::vector<Row>& rows) {
   s.precision(6);
   s << "seed,solved,valid,world_ms,roadmap_ms,rolling_ms,aerial_ms,total_ms,wall_ms,energy,energy_"
        "lower_bound,"
-       "rolls,flights,cpu_ms,rolls_geodesic_bound,energy_obstacle_bound,peak_heap_mib,reason\n";
+       "rolls,flights,cpu_ms,rolls_geodesic_bound,energy_obstacle_bound,roll_time_s,flight_time_s,"
+       "peak_heap_mib,reason\n";
   for (const Row& r : rows) {
     s << r.seed << ',' << r.solved << ',' << r.valid << ',' << r.t.world << ',' << r.t.roadmap
       << ',' << r.t.rolling << ',' << r.t.aerial << ',' << r.t.total << ',' << r.wall_ms << ','
       << r.energy << ',' << r.lower_bound << ',' << r.rolls << ',' << r.flights << ',' << r.cpu_ms
-      << ',' << r.rolls_bound << ',' << r.energy_bound << ',' << r.heap_mib << ",\"" << r.reason
-      << "\"\n";
+      << ',' << r.rolls_bound << ',' << r.energy_bound << ',' << r.roll_s << ',' << r.flight_s
+      << ',' << r.heap_mib << ",\"" << r.reason << "\"\n";
   }
   return s.str();
 }
@@ -191,6 +233,11 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
       rolls_ratio.size(), quantile(energy_ratio, 0.5), quantile(energy_ratio, 0.95),
       over.empty() ? 0.0 : *std::max_element(over.begin(), over.end()), rss, heap);
   s << buf;
+  const EnduranceCount e = beyondPaper(rows);
+  s << "\nBeyond the paper's endurance (" << kPaperRollS / 60 << " min rolling, "
+    << kPaperHoverS / 60 << " min hovering; of " << ok << " valid plans): " << e.roll
+    << " roll longer, " << e.flight << " fly longer, " << e.charge
+    << " exceed one charge (the two shares summed)\n";
   for (const Row& r : rows) {
     if (!r.valid) s << "\n- seed " << r.seed << ": " << (r.reason.empty() ? "failed" : r.reason);
   }
@@ -220,6 +267,8 @@ std::vector<Row> rowsOf(const std::vector<campaign::CsvRecord>& records) {
     r.cpu_ms = num("cpu_ms");
     r.rolls_bound = std::atoi(c.at("rolls_geodesic_bound").c_str());
     r.energy_bound = num("energy_obstacle_bound");
+    r.roll_s = num("roll_time_s");
+    r.flight_s = num("flight_time_s");
     r.heap_mib = num("peak_heap_mib");
     r.reason = c.at("reason");
     rows.push_back(r);
@@ -287,7 +336,8 @@ const bool registered = registerCommand(
      [](CLI::App& sub) {
        auto args = std::make_shared<BenchArgs>();
        sub.add_option("suite", args->suite,
-                      "forest | city | wall | plateau | maze | scale-10 | scale-100 | scale-1000");
+                      "forest | city | wall | plateau | maze | scale-10 | scale-100 | scale-1000 | "
+                      "scale-10000 | site");
        sub.add_option("--seeds", args->seeds, "Seed range A-B (default 1-100)");
        sub.add_option("--time-limit", args->time_limit, "Seconds per plan (default 1)")
            ->check(CLI::PositiveNumber);

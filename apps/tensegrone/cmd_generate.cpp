@@ -35,7 +35,7 @@ const bool registered = registerCommand(
        auto a = std::make_shared<GenerateArgs>();
        sub.add_option("family", a->family,
                       "forest | city | wall | plateau | scale-10 | "
-                      "scale-100 | scale-1000")
+                      "scale-100 | scale-1000 | scale-10000 | site")
            ->required();
        sub.add_option("--seed", a->seed, "seed (the same seed gives the same bytes)");
        sub.add_option("-o,--output", a->output, "output file")->required();

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../io/scenario_compare.hpp"
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
@@ -141,6 +143,38 @@ TEST(Generate, MazeWallsHaveOneStaggeredGapEach) {
       gap_mid[k] = (open.front() + open.back()) / 2;
     }
     EXPECT_NE(gap_mid[0] < 10.0, gap_mid[1] < 10.0);
+  }
+}
+
+// The kilometre worlds (docs/suites.md): seed 1 only (each holds 10,000 or 50,000 obstacles),
+// checked like the other families, plus their sizes and the site's local trip.
+TEST(Generate, KilometreWorldsValidWitnessClearAndSized) {
+  for (const std::string family : {"scale-10000", "site"}) {
+    for (std::uint64_t seed = 1; seed <= 1; ++seed) {
+      SCOPED_TRACE(family + " seed " + std::to_string(seed));
+      const Generated g = generateScenario(family, seed);
+      const Scenario& s = g.scenario;
+      const std::string text = io::writeScenario(s);
+      Scenario back;
+      ASSERT_NO_THROW(back = io::parseScenario(text, "gen.yaml"));
+      EXPECT_EQ(testing::fieldDump(back), testing::fieldDump(s));
+      const world::World w(back.world);
+      EXPECT_EQ(faultText(verify::checkScenario(back, w)), "");
+      expectWitnessClear(g, w);
+      const Vec3 size = s.world.bounds.size();
+      const double trip = (s.goal.position.head<2>() - s.start.position).norm();
+      if (family == "site") {
+        EXPECT_EQ(s.world.obstacles.size(), 50000u);
+        EXPECT_EQ(size, Vec3(2000, 2000, 8));
+        EXPECT_GE(trip, 100.0 - 0.02);  // rounded to 1 cm
+        EXPECT_LE(trip, 500.0 + 0.02);
+      } else {
+        EXPECT_EQ(s.world.obstacles.size(), 10000u);
+        EXPECT_NEAR(size.x(), 40.0 * std::sqrt(10000.0 / 30.0), 0.01);  // 730.3 m: city density
+        EXPECT_EQ(size.x(), size.y());
+        EXPECT_GT(trip, std::sqrt(2.0) * (size.x() - 4.0) - 0.02);  // opposite corners
+      }
+    }
   }
 }
 

@@ -36,7 +36,7 @@ inline std::string fieldDump(Scenario s) {
   o << "\naerial " << a.max_vel << " " << a.max_acc << " " << a.clearance << " " << a.max_flight_s;
   const EnergyModel& e = s.robot.energy;
   o << "\nenergy " << e.roll_per_m << " " << e.fly_per_m << " " << e.climb_per_m << " " << e.takeoff
-    << " " << e.landing << "\nmodes " << s.robot.can_roll << s.robot.can_fly;
+    << " " << e.landing << " " << e.max_roll_s << "\nmodes " << s.robot.can_roll << s.robot.can_fly;
   o << "\nsensing " << s.robot.sensing.range_m;
   for (const auto& [key, values] : s.robot.physics) {
     o << "\nphysics " << key;

@@ -71,6 +71,7 @@ TEST(ScenarioYaml, ReadsEveryField) {
   EXPECT_EQ(s.planner.rolling.planner, RollingMethod::kReference);
   EXPECT_EQ(s.planner.aerial.collision, CollisionMethod::kGuided);
   EXPECT_DOUBLE_EQ(s.planner.aerial.resolution, 0.15);
+  EXPECT_DOUBLE_EQ(s.robot.energy.max_roll_s, 1800.0);
 }
 
 TEST(ScenarioYaml, FillsSourceHashAndBaseDir) {

@@ -67,6 +67,9 @@ struct EnergyModel {
   double climb_per_m = 2.0;
   double takeoff = 10.0;
   double landing = 5.0;
+  /// Endurance: all rolls of a plan together last at most this (s); 0 = no limit (the key absent).
+  /// Flights are bounded by AerialLimits::max_flight_s (docs/energy.md, Endurance).
+  double max_roll_s = 0.0;
 };
 
 /// robot.physics as the file gives it (docs/scenario.md): key -> value (three for

@@ -198,10 +198,42 @@ void scale(FamilyBuilder& f, int n) {
   cityObstacles(f, n, 6.0);
 }
 
+// site: a 2 x 2 km site of 50,000 city obstacles, 8 m high, and a local trip: start anywhere, the
+// goal 100-500 m away in any direction (docs/suites.md). The witness rolls through one point off
+// the straight line, up to a quarter of the trip to either side.
+constexpr double kSiteSide = 2000.0;
+constexpr int kSiteObstacles = 50000;
+
+void site(FamilyBuilder& f) {
+  Scenario& s = f.scenario();
+  const double margin = 20.0;
+  s.start.position = f.randomPoint(margin);
+  const Aabb& b = s.world.bounds;
+  Vec2 goal;
+  for (;;) {
+    const double d = f.rng().uniform(100.0, 500.0);  // named locals: see randomPoint
+    const double heading = f.rng().uniform(0.0, 2.0 * kPi);
+    goal = s.start.position + d * Vec2(std::cos(heading), std::sin(heading));
+    if (goal.x() >= b.min.x() + margin && goal.x() <= b.max.x() - margin &&
+        goal.y() >= b.min.y() + margin && goal.y() <= b.max.y() - margin)
+      break;
+  }
+  s.goal.position = Vec3(goal.x(), goal.y(), 0);
+  const Vec2 along = goal - s.start.position;
+  const Vec2 normal(-along.y(), along.x());
+  const double side = f.rng().uniform(-0.25, 0.25);
+  Vec2 via = s.start.position + 0.5 * along + side * normal;
+  via =
+      via.cwiseMax(Vec2::Constant(b.min.x() + margin)).cwiseMin(Vec2::Constant(b.max.x() - margin));
+  f.rollLeg({s.start.position, via, goal});
+  cityObstacles(f, kSiteObstacles, 6.0);
+}
+
 int scaleCount(const std::string& family) {
   if (family == "scale-10") return 10;
   if (family == "scale-100") return 100;
   if (family == "scale-1000") return 1000;
+  if (family == "scale-10000") return 10000;
   return 0;
 }
 
@@ -225,8 +257,9 @@ Generated attempt(const std::string& family, std::uint64_t seed, std::uint64_t s
   Rng rng(seed, stream);
   const int n = scaleCount(family);
   const double side = n > 0 ? centimetres(40.0 * std::sqrt(n / 30.0)) : 40.0;
-  const Vec3 size =
-      family == "maze" ? Vec3(30, 20, 5) : Vec3(side, side, family == "forest" ? 5.0 : 8.0);
+  const Vec3 size = family == "maze"   ? Vec3(30, 20, 5)
+                    : family == "site" ? Vec3(kSiteSide, kSiteSide, 8.0)
+                                       : Vec3(side, side, family == "forest" ? 5.0 : 8.0);
   Generated g{baseScenario(family, seed, size), {}};
   FamilyBuilder f(g.scenario, g.witness, rng);
   if (family == "forest") forest(f);
@@ -234,6 +267,7 @@ Generated attempt(const std::string& family, std::uint64_t seed, std::uint64_t s
   if (family == "wall") wall(f);
   if (family == "plateau") plateau(f);
   if (family == "maze") maze(f);
+  if (family == "site") site(f);
   if (n > 0) scale(f, n);
   roundToCentimetres(g.scenario);
   return g;
@@ -261,8 +295,9 @@ std::string Witness::describe() const {
 }
 
 const std::vector<std::string>& familyNames() {
-  static const std::vector<std::string> names = {"forest", "city",     "wall",      "plateau",
-                                                 "maze",   "scale-10", "scale-100", "scale-1000"};
+  static const std::vector<std::string> names = {
+      "forest",   "city",      "wall",       "plateau",     "maze",
+      "scale-10", "scale-100", "scale-1000", "scale-10000", "site"};
   return names;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // The scenario suites of docs/suites.md (tensegrone generate FAMILY --seed N): forest, city,
-// wall, plateau, maze and scale-N. Deterministic (one seeded Rng), valid (checked with verify's
-// scenario rules before they are returned) and solvable by construction: each carries a witness, a
-// clear rolling corridor on a rollable surface or a clear flight, kept free of obstacles while they
-// are placed.
+// wall, plateau, maze, scale-N and site. Deterministic (one seeded Rng), valid (checked with
+// verify's scenario rules before they are returned) and solvable by construction: each carries a
+// witness, a clear rolling corridor on a rollable surface or a clear flight, kept free of obstacles
+// while they are placed.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,7 +34,8 @@ struct Generated {
   Witness witness;
 };
 
-/// "forest", "city", "wall", "plateau", "maze", "scale-10", "scale-100", "scale-1000".
+/// "forest", "city", "wall", "plateau", "maze", "scale-10", "scale-100", "scale-1000",
+/// "scale-10000" and "site" (the kilometre worlds).
 const std::vector<std::string>& familyNames();
 
 /// Generates one scenario of `family` from `seed` (the same seed gives the same scenario).

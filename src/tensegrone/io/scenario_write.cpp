@@ -126,7 +126,9 @@ void writeRobot(std::ostream& o, const RobotSpec& r) {
   const EnergyModel& e = r.energy;
   o << "  energy: {roll_per_m: " << num(e.roll_per_m) << ", fly_per_m: " << num(e.fly_per_m)
     << ", climb_per_m: " << num(e.climb_per_m) << ", takeoff: " << num(e.takeoff)
-    << ", landing: " << num(e.landing) << "}\n";
+    << ", landing: " << num(e.landing);
+  if (e.max_roll_s > 0.0) o << ", max_roll_s: " << num(e.max_roll_s);  // absent: no limit
+  o << "}\n";
   std::string modes = r.can_roll ? "roll" : "";
   if (r.can_fly) modes += modes.empty() ? "fly" : ", fly";
   o << "  modes: [" << modes << "]\n";

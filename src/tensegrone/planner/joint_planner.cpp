@@ -12,6 +12,7 @@
 #include "tensegrone/roadmap/roadmap.hpp"
 #include "tensegrone/rolling/rolling_planner.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::planner {
@@ -99,6 +100,24 @@ std::string formatted(const char* format, double v) {
 
 std::string energyText(double e) { return formatted("%.2f", e); }
 
+/// The order in which guide paths are followed: cheapest first (the roadmap's order), except that
+/// with robot.energy.max_roll_s set, those whose estimated rolling time exceeds it go last
+/// (docs/energy.md, Endurance): a long roll is then traded for the flights of a dearer guide path
+/// without first spending the time limit on rolls that cannot fit. `deferred` marks them.
+std::vector<std::size_t> guideOrder(const Scenario& sc, const PrimitiveLibrary& library,
+                                    const std::vector<GuidePath>& guides,
+                                    std::vector<bool>* deferred) {
+  std::vector<std::size_t> order(guides.size());
+  deferred->assign(guides.size(), false);
+  for (std::size_t g = 0; g < guides.size(); ++g) order[g] = g;
+  const double max_roll = sc.robot.energy.max_roll_s;
+  if (!(max_roll > 0.0)) return order;
+  for (std::size_t g = 0; g < guides.size(); ++g)
+    (*deferred)[g] = estimatedRollingTime(library, sc, guides[g]) > max_roll;
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t g) { return !(*deferred)[g]; });
+  return order;
+}
+
 }  // namespace
 
 /// Anytime search over the guide paths (cheapest roadmap cost first): the first plan found, then
@@ -122,9 +141,18 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
   timing.world = impl_->world_ms;
   timing.roadmap = roadmap_ms;
   std::vector<std::string> attempts;
-  int further = 0;  // guide paths tried after the first plan
-  for (std::size_t g = 0; g < out.roadmap.guide_paths.size(); ++g) {
+  std::string endurance;  // the first attempt that failed on max_roll_s or max_flight_s
+  int further = 0;        // guide paths tried after the first plan
+  std::vector<bool> deferred;
+  const std::vector<std::size_t> order =
+      guideOrder(sc, impl_->rolling.library(), out.roadmap.guide_paths, &deferred);
+  for (const std::size_t g : order) {
     const GuidePath& guide = out.roadmap.guide_paths[g];
+    if (out.solved() && deferred[g]) {
+      attempts.push_back("stopped before guide path " + std::to_string(g) +
+                         ": its estimated rolling exceeds max_roll_s");
+      break;
+    }
     if (out.solved() && !worthTrying(guide, out.plan.cost.energy, further, g, attempts)) break;
     if (termination.expired()) {
       attempts.push_back("time limit reached before guide path " + std::to_string(g));
@@ -137,6 +165,7 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
     timing.aerial += attempt.aerial_ms;
     if (!attempt.ok) {
       attempts.push_back(attemptName(g, guide) + ": " + attempt.reason);
+      if (attempt.over_endurance && endurance.empty()) endurance = attempts.back();
       continue;
     }
     Plan plan = assemblePlan(ctx, std::move(attempt), guide);
@@ -151,6 +180,13 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
     out.reason = out.roadmap.guide_paths.empty()
                      ? noGuidePathReason(ctx, out.roadmap)
                      : "no guide path could be followed: " + attempts.back();
+    if (!endurance.empty()) {
+      out.reason =
+          "no plan within the robot's endurance (max_roll_s " +
+          (sc.robot.energy.max_roll_s > 0.0 ? formatted("%g", sc.robot.energy.max_roll_s) + " s"
+                                            : std::string("not set")) +
+          ", max_flight_s " + formatted("%g", sc.robot.aerial.max_flight_s) + " s): " + endurance;
+    }
     if (termination.reason() != StopReason::kNone) {
       out.status = PlannerStatus::kTimeout;
       out.reason = stoppedReason(termination, out);

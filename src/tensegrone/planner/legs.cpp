@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 #include "tensegrone/aerial/aerial_planner.hpp"
 #include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/rolling/rolling_planner.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::planner {
@@ -59,6 +62,7 @@ class LegRunner {
     if (a_.reason.empty()) finishAtGoal();
     a_.ok = a_.reason.empty();
     a_.time_s = t_;
+    a_.flight_s = flight_s_;
     return std::move(a_);
   }
 
@@ -96,6 +100,7 @@ class LegRunner {
     req.tolerance = tolerance;
     req.final_faces = faces;
     req.guide = guide;
+    req.region = legRegion(target, guide);
     const rolling::RollResult res = ctx_.rolling.plan(req, rng_, ctx_.termination);
     a_.rolling_ms += watch.ms();
     if (!res.ok()) {
@@ -104,6 +109,36 @@ class LegRunner {
       return;
     }
     appendRollSteps(surface, res.steps);
+    const double max_roll = ctx_.scenario.robot.energy.max_roll_s;
+    if (max_roll > 0.0 && a_.roll_s > max_roll + 1e-9) {
+      a_.over_endurance = true;
+      fail(what + " on " + surfaceName(surface) + ": rolls last " + seconds(a_.roll_s) +
+           " s in all, more than max_roll_s (" + seconds(max_roll) + " s)");
+    }
+  }
+
+  /// With the roadmap's query region on (planner.roadmap.region_margin_m > 0), a roll leg's
+  /// fields and sampling stay in the box of its start, target and guide grown by that margin: its
+  /// cost follows the leg, not the world (docs/roadmap.md, Query region). Off: the whole surface.
+  std::optional<Aabb> legRegion(const Vec2& target, const std::vector<Vec3>& guide) const {
+    const double margin = ctx_.scenario.planner.roadmap.region_margin_m;
+    if (!(margin > 0.0)) return std::nullopt;
+    Aabb box{pose_.center, pose_.center};
+    const auto grow = [&box](const Vec3& p) {
+      box.min = box.min.cwiseMin(p);
+      box.max = box.max.cwiseMax(p);
+    };
+    grow(Vec3(target.x(), target.y(), pose_.center.z()));
+    for (const Vec3& p : guide) grow(p);
+    box.min.head<2>() -= Vec2::Constant(margin);
+    box.max.head<2>() += Vec2::Constant(margin);
+    return box;
+  }
+
+  static std::string seconds(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", s);
+    return buf;
   }
 
   void appendRollSteps(SurfaceId surface, const std::vector<rolling::RolledStep>& steps) {
@@ -115,8 +150,11 @@ class LegRunner {
       a_.roll_length_m += (p.center - pose_.center).head<2>().norm();
       seg->steps.push_back(st);
       // A roll lasts what the library says (calibrated libraries measure it; geometric: roll_s).
-      t_ += library.outcome(ctx_.geometry.faceIndex(pose_.face), ctx_.geometry.faceIndex(p.face))
-                .duration_s;
+      const double d =
+          library.outcome(ctx_.geometry.faceIndex(pose_.face), ctx_.geometry.faceIndex(p.face))
+              .duration_s;
+      t_ += d;
+      a_.roll_s += d;
       pose_ = p;
       ++a_.rolls;
     }
@@ -186,6 +224,7 @@ class LegRunner {
         aerial::planFlight(ctx_.world, req, robot, sc.planner.aerial, ctx_.termination);
     a_.aerial_ms += watch.ms();
     if (res.status != PlannerStatus::kExactSolution) {
+      a_.over_endurance = a_.over_endurance || res.reason == "flight exceeds max_flight_s";
       fail("flight from " + surfaceName(pose_.surface) + ": " + res.reason);
       return;
     }
@@ -194,6 +233,7 @@ class LegRunner {
             ? (res.segment.control_points.size() - res.segment.degree) * res.segment.knot_interval_s
             : 0.0;
     if (flight_s_ > sc.robot.aerial.max_flight_s) {
+      a_.over_endurance = true;
       fail("flights exceed max_flight_s");
       return;
     }
@@ -316,6 +356,17 @@ roadmap::BodyFigures bodyFigures(const Tensegrity& geometry, const Scenario& sce
                                 ? geometry.centreHeight(geometry.faceIndex(g.face))
                                 : body.start_centre_height;
   return body;
+}
+
+double estimatedRollingTime(const PrimitiveLibrary& library, const Scenario& scenario,
+                            const GuidePath& guide) {
+  double metres = 0.0;
+  for (const GuideLeg& leg : guide.legs) {
+    if (leg.mode != Mode::kRoll) continue;
+    for (std::size_t i = 1; i < leg.polyline.size(); ++i)
+      metres += (leg.polyline[i] - leg.polyline[i - 1]).head<2>().norm();
+  }
+  return metres / library.maxRollTravel() * scenario.robot.tensegrity.roll_s;
 }
 
 Pose startPose(const LegContext& ctx) {

@@ -12,6 +12,7 @@
 #include "tensegrone/roadmap/query.hpp"
 
 namespace tensegrone {
+class PrimitiveLibrary;
 class Tensegrity;
 namespace world {
 class World;
@@ -39,8 +40,17 @@ struct Attempt {
   double time_s = 0.0;  ///< plan clock at the end
   double roll_length_m = 0.0, fly_length_m = 0.0, climb_m = 0.0;
   int rolls = 0, flights = 0, landings = 0;
+  double roll_s = 0.0,
+         flight_s = 0.0;        ///< time spent rolling and flying (docs/energy.md, Endurance)
+  bool over_endurance = false;  ///< failed on max_roll_s or max_flight_s
   double rolling_ms = 0.0, aerial_ms = 0.0;
 };
+
+/// A guide path's rolling time if every roll covered the library's longest single roll and
+/// lasted roll_s: a rough lower bound on what following it spends of robot.energy.max_roll_s (a
+/// roll leg may be shortened below its guide), used to try first the guide paths that fit.
+double estimatedRollingTime(const PrimitiveLibrary& library, const Scenario& scenario,
+                            const GuidePath& guide);
 
 /// Largest circumradius of a face: the contact nodes lie this far from the centre's projection on
 /// the support (every node lies on the bounding sphere, so a face at centre height h has

@@ -16,13 +16,24 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Obstacles standing on the ground and reaching `min_top`: their footprint distance is a lower
 /// bound on the distance from any point above the ground below `min_top`.
-std::vector<Obstacle> standing(const world::World& w, double min_top) {
+/// With a window, only those whose box grown by `grow` meets it in the plane (from the world's
+/// index: a window's cost follows the obstacles near it).
+std::vector<Obstacle> standing(const world::World& w, double min_top, const Aabb* window,
+                               double grow) {
   std::vector<Obstacle> out;
-  for (const Obstacle& o : w.obstacles()) {
+  const auto keep = [&](const Obstacle& o) {
     const Aabb b = world::boundingBox(o);
     if (b.min.z() <= w.groundHeight() + 1e-9 && b.max.z() >= w.groundHeight() + min_top &&
         o.type != ShapeType::kSphere)
       out.push_back(o);
+  };
+  if (window == nullptr) {
+    for (const Obstacle& o : w.obstacles()) keep(o);
+  } else {
+    const double g = std::max(0.0, grow);
+    const Aabb near{Vec3(window->min.x() - g, window->min.y() - g, w.bounds().min.z() - 1.0),
+                    Vec3(window->max.x() + g, window->max.y() + g, w.bounds().max.z() + 1.0)};
+    for (int k : w.obstaclesInBox(near)) keep(w.obstacles()[k]);
   }
   return out;
 }
@@ -30,12 +41,19 @@ std::vector<Obstacle> standing(const world::World& w, double min_top) {
 }  // namespace
 
 GeodesicField::GeodesicField(const world::World& w, double radius, double min_top, double cell,
-                             const Vec2& goal, double tolerance, double bounds_margin)
+                             const Vec2& goal, double tolerance, double bounds_margin,
+                             const Aabb* window)
     : origin_(w.bounds().min.head<2>()),
       cell_(cell),
       goal_(goal),
       reach_(tolerance + cell * std::sqrt(0.5)) {
-  const Vec2 extent = w.bounds().max.head<2>() - origin_;
+  bottom_ = origin_;
+  Vec2 upper = w.bounds().max.head<2>();
+  if (window != nullptr) {
+    origin_ = origin_.cwiseMax(window->min.head<2>());
+    upper = upper.cwiseMin(window->max.head<2>()).cwiseMax(origin_);
+  }
+  const Vec2 extent = upper - origin_;
   nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell)));
   free_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
@@ -44,7 +62,7 @@ GeodesicField::GeodesicField(const world::World& w, double radius, double min_to
   top_ = w.bounds().max.head<2>();
   // Buckets of kBucket m list the obstacles whose bounding box grown by `need` meets them; a
   // cell's verdict is computed on first use from its bucket.
-  obstacles_ = standing(w, min_top);
+  obstacles_ = standing(w, min_top, window, need_);
   bx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / kBucket)));
   by_ = std::max(1, static_cast<int>(std::ceil(extent.y() / kBucket)));
   buckets_.assign(static_cast<std::size_t>(bx_) * by_, {});
@@ -67,7 +85,7 @@ bool GeodesicField::isFree(int c) const {
     const int i = std::min(bx_ - 1, static_cast<int>((p.x() - origin_.x()) / kBucket));
     const int j = std::min(by_ - 1, static_cast<int>((p.y() - origin_.y()) / kBucket));
     const double side =
-        std::min({p.x() - origin_.x(), p.y() - origin_.y(), top_.x() - p.x(), top_.y() - p.y()});
+        std::min({p.x() - bottom_.x(), p.y() - bottom_.y(), top_.x() - p.x(), top_.y() - p.y()});
     free_[c] = side_need_ < 0.0 || side >= side_need_ ? 1 : 0;
     if (free_[c] != 0)
       for (int k : buckets_[i + bx_ * j])

@@ -29,8 +29,13 @@ class GeodesicField {
   /// cell/sqrt(2) from the sides of the world's bounds (the bounds have no clearance). For a cover,
   /// bounds_margin = the inner radius: every valid centre keeps it, so the cover stays a bound. For
   /// the body field, the bounding radius: sufficient, not necessary (a guide, not a bound).
+  ///
+  /// With a `window` (the leg's region, docs/benchmarks.md "Kilometre worlds"), the cells cover
+  /// only the window's part of the bounds and only the obstacles near it are kept: the field is
+  /// sized by the leg, not by the world. Its sides are the grid's edges (no cell beyond them); the
+  /// bounds' margin still counts from the bounds. Without one, the whole bounds.
   GeodesicField(const world::World& w, double radius, double min_top, double cell, const Vec2& goal,
-                double tolerance, double bounds_margin = 0.0);
+                double tolerance, double bounds_margin = 0.0, const Aabb* window = nullptr);
 
   /// Octile distance (m) from p's cell to a source cell; +inf when p's cell is blocked or
   /// unreached.
@@ -70,6 +75,7 @@ class GeodesicField {
   bool isFree(int c) const;
   double need_ = 0.0;
   double side_need_ = -1.0;          ///< < 0: the bounds' sides are not obstacles
+  Vec2 bottom_ = Vec2::Zero();       ///< the bounds' lower corner in the plane
   Vec2 top_ = Vec2::Zero();          ///< the bounds' upper corner in the plane
   std::vector<Obstacle> obstacles_;  ///< standing on the ground, reaching min_top
   int bx_ = 0, by_ = 0;

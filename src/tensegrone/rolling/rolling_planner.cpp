@@ -108,7 +108,8 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     return fail("no takeoff face reachable in the region", StopReason::kBudget);
 
   RollResult r;
-  LegFields fields(m.world, m.t, m.spec.clearance, req.surface, o.geodesic_cell, goal);
+  LegFields fields(m.world, m.t, m.spec.clearance, req.surface, o.geodesic_cell, goal,
+                   req.region ? &*req.region : nullptr);
   const StageContext c{space, m.bound, goal, termination};
   if (m.settings.planner == RollingMethod::kReference) {
     const StageOutcome s = referenceStage(c, start, &fields, o.reference);
@@ -123,7 +124,12 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   const std::vector<Vec2> guide = stage1Guide(start, req.start.center.z(), req.guide, goal,
                                               o.geodesic_guide ? &fields : nullptr);
   const world::Surface* surf = m.world.surface(req.surface);
-  const Aabb box = surf != nullptr ? surf->box : m.world.bounds();
+  Aabb box = surf != nullptr ? surf->box : m.world.bounds();
+  if (req.region) {  // the leg's region, never empty: the start lies in it
+    box.min.head<2>() = box.min.head<2>().cwiseMax(req.region->min.head<2>());
+    box.max.head<2>() =
+        box.max.head<2>().cwiseMin(req.region->max.head<2>()).cwiseMax(box.min.head<2>());
+  }
   const SstResult s1 = sst(space, start, stage1Region(goal, o.stage2_radius), guide, box, o.stage1,
                            rng, termination);
   r.stage1_iterations = s1.iterations;

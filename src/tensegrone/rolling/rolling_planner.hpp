@@ -4,6 +4,7 @@
 // required face, each with its fallbacks; or the exact reference search, selected by
 // RollingSettings::planner.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct RollRequest {
   double tolerance = 0.5;
   std::vector<FaceNodes> final_faces;  ///< empty = any face
   std::vector<Vec3> guide;             ///< optional guide polyline (from the roadmap)
+  /// Optional: the leg's region in the plane (z ignored). The leg's ground fields and stage 1's
+  /// sampling box stay inside it, so their size follows the leg, not the world; unset: the
+  /// surface's box (the ground's: the bounds).
+  std::optional<Aabb> region;
 };
 
 struct RolledStep {

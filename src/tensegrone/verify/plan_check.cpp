@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "tensegrone/verify/detail/endurance_check.hpp"
 #include "tensegrone/verify/detail/plan_checker.hpp"
 #include "tensegrone/world/world.hpp"
 
@@ -164,6 +165,7 @@ Nodes Checker::worldNodes(const Quat& q, const Vec3& c) const {
 std::vector<Violation> verifyPlan(const Scenario& scenario, const world::World& world,
                                   const Plan& plan, const VerifyOptions& options) {
   std::vector<Violation> v = detail::Checker(scenario, world, plan, options).run();
+  for (Violation& e : detail::checkEndurance(scenario, plan)) v.push_back(std::move(e));
   if (plan.executed) {
     // Measured motion (docs/verify.md, Executed plans): where the body was, not how an exact
     // roll or the planned curve would have put it.

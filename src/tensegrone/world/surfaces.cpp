@@ -42,7 +42,9 @@ double unionLength(std::vector<Interval>& iv, double lo, double hi) {
 /// Area of the union of footprints clipped to [lo, hi], by exact row intervals integrated in y with
 /// the midpoint rule over slabs split at every vertex height (exact for axis-aligned boxes; for
 /// yawed polygons exact except in slabs where two edges cross; circles: relative error ~1e-5).
-double unionArea(const std::vector<const Obstacle*>& fps, const Vec2& lo, const Vec2& hi) {
+/// Rows at most `dy` apart (0: kAreaRows rows over [lo, hi]).
+double unionArea(const std::vector<const Obstacle*>& fps, const Vec2& lo, const Vec2& hi,
+                 double dy = 0.0) {
   if (fps.empty() || hi.x() <= lo.x() || hi.y() <= lo.y()) return 0.0;
   std::vector<double> ys{lo.y(), hi.y()};
   std::vector<Interval> yr;
@@ -58,7 +60,7 @@ double unionArea(const std::vector<const Obstacle*>& fps, const Vec2& lo, const 
   }
   std::sort(ys.begin(), ys.end());
   ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
-  const double dy = (hi.y() - lo.y()) / kAreaRows;
+  if (!(dy > 0.0)) dy = (hi.y() - lo.y()) / kAreaRows;
   double area = 0.0;
   std::vector<Interval> iv;
   for (std::size_t s = 0; s + 1 < ys.size(); ++s) {
@@ -107,23 +109,58 @@ Surface groundSurface(const detail::WorldState& w) {
   g.height = bounds.min.z();
   g.box = bounds;
   g.box.max.z() = g.height;
-  std::vector<const Obstacle*> standing;
-  for (std::size_t k = 0; k < w.spec.obstacles.size(); ++k) {
-    if (w.on_ground[k]) standing.push_back(&w.spec.obstacles[k]);
+  // Footprints standing on the ground that touch or overlap form clusters (union-find over the
+  // index); the union's area is the sum of the clusters' unions, a lone footprint inside the bounds
+  // being its exact area. Rows then meet only their cluster's footprints, not every footprint: the
+  // cost follows the clusters' sizes (about N log N for a city, docs/benchmarks.md "Kilometre
+  // worlds"), where one integration over the bounds grew as N times the vertex count.
+  const std::vector<Obstacle>& obs = w.spec.obstacles;
+  const int n = static_cast<int>(obs.size());
+  const auto takes = [&](int k) { return w.on_ground[k] && obs[k].type != ShapeType::kSphere; };
+  std::vector<int> parent(obs.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int k = 0; k < n; ++k) {
+    if (!takes(k)) continue;
+    const Aabb& b = w.index.box(k);
+    const Vec2 blo = b.min.head<2>().array() - kTouchTol, bhi = b.max.head<2>().array() + kTouchTol;
+    for (int j : w.inRectangle(blo, bhi)) {
+      if (j <= k || !takes(j) || detail::footprintGap(obs[k], obs[j]) > kTouchTol) continue;
+      const int a = findRoot(parent, k), c = findRoot(parent, j);
+      parent[std::max(a, c)] = std::min(a, c);
+    }
   }
+  std::vector<std::vector<int>> members(obs.size());
+  for (int k = 0; k < n; ++k)
+    if (takes(k)) members[findRoot(parent, k)].push_back(k);
   const Vec2 lo = bounds.min.head<2>(), hi = bounds.max.head<2>();
-  g.area = (hi - lo).prod() - unionArea(standing, lo, hi);
+  double taken = 0.0;
+  for (int r = 0; r < n; ++r) {
+    if (members[r].empty()) continue;
+    Aabb box = w.index.box(members[r][0]);
+    std::vector<const Obstacle*> fps;
+    for (int k : members[r]) {
+      fps.push_back(&obs[k]);
+      box.min = box.min.cwiseMin(w.index.box(k).min);
+      box.max = box.max.cwiseMax(w.index.box(k).max);
+    }
+    const Vec2 clo = box.min.head<2>().cwiseMax(lo), chi = box.max.head<2>().cwiseMin(hi);
+    const bool inside = clo == box.min.head<2>() && chi == box.max.head<2>();
+    // Rows as far apart as one integration over the bounds would put them.
+    taken += fps.size() == 1 && inside ? footprintArea(*fps[0])
+                                       : unionArea(fps, clo, chi, (hi.y() - lo.y()) / kAreaRows);
+  }
+  g.area = (hi - lo).prod() - taken;
   return g;
 }
 
-Surface topSurface(const detail::WorldState& w, int root, const std::vector<int>& roots) {
+/// `members`: the component's rollable tops, ascending (root first).
+Surface topSurface(const detail::WorldState& w, int root, const std::vector<int>& members) {
   Surface s;
   s.id = root;
   s.height = topHeight(w.spec.obstacles[root]);
   std::vector<const Obstacle*> fps;
   s.box = w.index.box(root);
-  for (int k = root; k < static_cast<int>(roots.size()); ++k) {
-    if (roots[k] != root || !rollableTop(w.spec.obstacles[k])) continue;
+  for (int k : members) {
     s.obstacles.push_back(k);
     fps.push_back(&w.spec.obstacles[k]);
     s.box.min = s.box.min.cwiseMin(w.index.box(k).min);
@@ -150,12 +187,16 @@ void labelSurfaces(WorldState& w) {
   w.component.assign(obs.size(), kAir);
   w.slot.assign(obs.size(), -1);
   if (w.spec.ground_rollable) w.surfaces.push_back(groundSurface(w));
+  // Members grouped by root in one pass (one scan per component would be N x components).
+  std::vector<std::vector<int>> members(obs.size());
+  for (int k = 0; k < static_cast<int>(obs.size()); ++k)
+    if (rollableTop(obs[k])) members[roots[k]].push_back(k);
   for (int k = 0; k < static_cast<int>(obs.size()); ++k) {
     if (!rollableTop(obs[k])) continue;
     w.component[k] = roots[k];
     if (roots[k] != k) continue;
     w.slot[k] = static_cast<int>(w.surfaces.size());
-    w.surfaces.push_back(topSurface(w, k, roots));
+    w.surfaces.push_back(topSurface(w, k, members[k]));
   }
 }
 

@@ -27,7 +27,7 @@ robot:
     roll_s: 1.0
     clearance: 0.05
   aerial: {max_vel: 2.0, max_acc: 2.0, clearance: 0.2, max_flight_s: 180}
-  energy: {roll_per_m: 1.0, fly_per_m: 3.0, climb_per_m: 2.0, takeoff: 10.0, landing: 5.0}
+  energy: {roll_per_m: 1.0, fly_per_m: 3.0, climb_per_m: 2.0, takeoff: 10.0, landing: 5.0, max_roll_s: 1800}
   modes: [roll, fly]
 start: {position: [2, 2], on: ground, face: [0, 4, 8], yaw_deg: 0}
 goal: {position: [33, 6], on: 2, tolerance: 0.5, face: takeoff}

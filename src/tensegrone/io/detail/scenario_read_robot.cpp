@@ -128,7 +128,8 @@ void ScenarioReader::readEnergy(const YNode& n) {
                   {"fly_per_m", &e.fly_per_m, Rule::kNonNegative},
                   {"climb_per_m", &e.climb_per_m, Rule::kNonNegative},
                   {"takeoff", &e.takeoff, Rule::kNonNegative},
-                  {"landing", &e.landing, Rule::kNonNegative}});
+                  {"landing", &e.landing, Rule::kNonNegative},
+                  {"max_roll_s", &e.max_roll_s, Rule::kPositive}});
 }
 
 void ScenarioReader::readModes(const YNode& n) {

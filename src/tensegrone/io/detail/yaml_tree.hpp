@@ -23,7 +23,8 @@ struct YNode {
 };
 
 inline constexpr int kMaxYamlDepth = 32;
-inline constexpr std::size_t kMaxYamlNodes = 1000000;
+/// A cap against hostile input; a 2 km site of 50,000 obstacles (docs/suites.md) takes about 1.1 M.
+inline constexpr std::size_t kMaxYamlNodes = 4000000;
 
 /// Parses `text`; appends syntax errors, anchors, aliases, tags, extra documents and excess depth
 /// to `faults`, and records every node's mark in `marks`. Returns the first document's root (kNull

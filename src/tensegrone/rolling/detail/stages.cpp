@@ -50,8 +50,10 @@ StageOptions stageOptions(const RollingSettings& s) {
 }
 
 LegFields::LegFields(const world::World& w, const Tensegrity& t, double clearance,
-                     SurfaceId surface, double cell, const RollGoal& goal)
-    : w_(w), t_(t), clearance_(clearance), cell_(surface == kGround ? cell : 0.0), goal_(goal) {}
+                     SurfaceId surface, double cell, const RollGoal& goal, const Aabb* window)
+    : w_(w), t_(t), clearance_(clearance), cell_(surface == kGround ? cell : 0.0), goal_(goal) {
+  if (window != nullptr) window_ = *window;
+}
 
 LegFields::~LegFields() = default;
 
@@ -63,7 +65,8 @@ std::vector<Vec2> LegFields::guide(const Vec2& from, double z) {
   if (cell_ <= 0.0 || straightClear(from, z)) return {};
   // Cells twice as large as the fields': the guide need not be exact, and the A* is 4x cheaper.
   const GeodesicField coarse(w_, t_.boundingRadius() + clearance_, t_.boundingRadius(), 2.0 * cell_,
-                             goal_.xy, goal_.tolerance, t_.boundingRadius());
+                             goal_.xy, goal_.tolerance, t_.boundingRadius(),
+                             window_ ? &*window_ : nullptr);
   std::vector<Vec2> path = coarse.searchPath(from);
   return path.empty() ? cover()->searchPath(from) : path;
 }
@@ -83,7 +86,8 @@ const GeodesicField* LegFields::get(double radius, std::unique_ptr<GeodesicField
   if (cell_ <= 0.0) return nullptr;
   if (*f == nullptr)
     *f = std::make_unique<GeodesicField>(w_, radius + clearance_, t_.boundingRadius(), cell_,
-                                         goal_.xy, goal_.tolerance, radius);
+                                         goal_.xy, goal_.tolerance, radius,
+                                         window_ ? &*window_ : nullptr);
   return f->get();
 }
 

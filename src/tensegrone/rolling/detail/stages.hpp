@@ -10,6 +10,7 @@
 // Stage 2, 2a and the last resort end with the shortcut post-pass and the improvement pass. 1a-2b
 // are additions to the paper.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "tensegrone/core/random.hpp"
@@ -63,8 +64,9 @@ StageOptions stageOptions(const RollingSettings& settings);
 /// heading: the guide and the last resort's estimate).
 class LegFields {
  public:
+  /// `window`: the leg's region (RollRequest::region), nullptr for the whole bounds.
   LegFields(const world::World& w, const Tensegrity& t, double clearance, SurfaceId surface,
-            double cell, const RollGoal& goal);
+            double cell, const RollGoal& goal, const Aabb* window = nullptr);
   ~LegFields();
   const GeodesicField* cover();
   const GeodesicField* body();
@@ -79,6 +81,7 @@ class LegFields {
   const Tensegrity& t_;
   double clearance_, cell_;
   RollGoal goal_;
+  std::optional<Aabb> window_;
   std::unique_ptr<GeodesicField> cover_, body_;
 };
 
