@@ -36,6 +36,15 @@ for family in forest city wall plateau maze scale-10 scale-100 scale-1000; do
     plan_one "$name" "$out/$name.yaml"
   done
 done
+# The kilometre worlds: their generated files only (seeds 1-2). Their plans at the default limits stop
+# on the roadmap's clock (`stopped_by: deadline`), so they would not be compared.
+for family in scale-10000 site; do
+  for seed in 1 2; do
+    name="$family-$seed"
+    "$cli" generate "$family" --seed "$seed" -o "$out/$name.yaml" >/dev/null
+    echo "generate:$name $(digest <"$out/$name.yaml")" >>"$results"
+  done
+done
 
 if [ "$save" -eq 1 ]; then
   mkdir -p "$(dirname "$golden")"

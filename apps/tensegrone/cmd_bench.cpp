@@ -34,6 +34,7 @@ struct BenchArgs {
   std::string shard;  ///< "I/N" (docs/campaigns.md); empty: the whole range
   int jobs = 1;
   double region_margin = RoadmapSettings().region_margin_m;  ///< planner.roadmap.region_margin_m
+  double roadmap_time = RoadmapSettings().max_time_s;        ///< planner.roadmap.max_time_s
 };
 
 struct Row {
@@ -111,14 +112,15 @@ double peakRssMiB() {
   return u.ru_maxrss / 1024.0;
 }
 
-Row runOne(const std::string& suite, int seed, double time_limit, int improve,
-           double region_margin) {
+Row runOne(const std::string& suite, int seed, double time_limit, int improve, double region_margin,
+           double roadmap_time) {
   Row row;
   row.seed = seed;
   Scenario sc = generate::generateScenario(suite, static_cast<std::uint64_t>(seed)).scenario;
   sc.planner.time_limit_s = time_limit;
   sc.planner.improve_attempts = improve;
   sc.planner.roadmap.region_margin_m = region_margin;
+  sc.planner.roadmap.max_time_s = roadmap_time;
   row.lower_bound = energyLowerBound(sc);
   // The planner runs on this one thread: its CPU time is steadier than wall time on a busy machine.
   const Stopwatch watch;
@@ -289,7 +291,8 @@ int runBench(const BenchArgs& args) {
   campaign::forEachParallel(
       seeds.size(), args.jobs,
       [&](std::size_t i) {
-        rows[i] = runOne(args.suite, seeds[i], args.time_limit, args.improve, args.region_margin);
+        rows[i] = runOne(args.suite, seeds[i], args.time_limit, args.improve, args.region_margin,
+                         args.roadmap_time);
       },
       [&](std::size_t done) { progress(static_cast<int>(done), static_cast<int>(seeds.size())); });
   std::filesystem::create_directories(args.out_dir);
@@ -304,6 +307,9 @@ int runBench(const BenchArgs& args) {
     std::ostringstream settings;
     settings << "time_limit=" << args.time_limit << ",improve=" << args.improve
              << ",region_margin=" << args.region_margin;
+    // Only when changed: shard files of the default settings keep their header.
+    if (args.roadmap_time != RoadmapSettings().max_time_s)
+      settings << ",roadmap_time=" << args.roadmap_time;
     const campaign::ShardHeader h{args.suite,
                                   std::to_string(first) + "-" + std::to_string(last),
                                   campaign::buildId(),
@@ -348,6 +354,9 @@ const bool registered = registerCommand(
        sub.add_option("--region-margin", args->region_margin,
                       "The roadmap's query region: metres beyond the trip (0: the whole world)")
            ->check(CLI::NonNegativeNumber);
+       sub.add_option("--roadmap-time", args->roadmap_time,
+                      "The roadmap's wall-clock net, s (planner.roadmap.max_time_s; default 0.5)")
+           ->check(CLI::PositiveNumber);
        sub.add_option("--shard", args->shard,
                       "Plan only shard I of N: the seeds with seed mod N = I-1");
        sub.add_option("-j,--jobs", args->jobs, "Threads planning seeds at once (default 1)")

@@ -141,8 +141,9 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
   timing.world = impl_->world_ms;
   timing.roadmap = roadmap_ms;
   std::vector<std::string> attempts;
-  std::string endurance;  // the first attempt that failed on max_roll_s or max_flight_s
-  int further = 0;        // guide paths tried after the first plan
+  std::string endurance;       // the first attempt that failed on max_roll_s or max_flight_s
+  bool other_failure = false;  // an attempt failed for another reason
+  int further = 0;             // guide paths tried after the first plan
   std::vector<bool> deferred;
   const std::vector<std::size_t> order =
       guideOrder(sc, impl_->rolling.library(), out.roadmap.guide_paths, &deferred);
@@ -166,6 +167,7 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
     if (!attempt.ok) {
       attempts.push_back(attemptName(g, guide) + ": " + attempt.reason);
       if (attempt.over_endurance && endurance.empty()) endurance = attempts.back();
+      other_failure = other_failure || !attempt.over_endurance;
       continue;
     }
     Plan plan = assemblePlan(ctx, std::move(attempt), guide);
@@ -180,7 +182,7 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
     out.reason = out.roadmap.guide_paths.empty()
                      ? noGuidePathReason(ctx, out.roadmap)
                      : "no guide path could be followed: " + attempts.back();
-    if (!endurance.empty()) {
+    if (!endurance.empty() && !other_failure) {  // the endurance alone stood in the way
       out.reason =
           "no plan within the robot's endurance (max_roll_s " +
           (sc.robot.energy.max_roll_s > 0.0 ? formatted("%g", sc.robot.energy.max_roll_s) + " s"
