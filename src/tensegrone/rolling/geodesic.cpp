@@ -14,30 +14,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Obstacles standing on the ground and reaching `min_top`: their footprint distance is a lower
-/// bound on the distance from any point above the ground below `min_top`.
-/// With a window, only those whose box grown by `grow` meets it in the plane (from the world's
-/// index: a window's cost follows the obstacles near it).
-std::vector<Obstacle> standing(const world::World& w, double min_top, const Aabb* window,
-                               double grow) {
-  std::vector<Obstacle> out;
-  const auto keep = [&](const Obstacle& o) {
-    const Aabb b = world::boundingBox(o);
-    if (b.min.z() <= w.groundHeight() + 1e-9 && b.max.z() >= w.groundHeight() + min_top &&
-        o.type != ShapeType::kSphere)
-      out.push_back(o);
-  };
-  if (window == nullptr) {
-    for (const Obstacle& o : w.obstacles()) keep(o);
-  } else {
-    const double g = std::max(0.0, grow);
-    const Aabb near{Vec3(window->min.x() - g, window->min.y() - g, w.bounds().min.z() - 1.0),
-                    Vec3(window->max.x() + g, window->max.y() + g, w.bounds().max.z() + 1.0)};
-    for (int k : w.obstaclesInBox(near)) keep(w.obstacles()[k]);
-  }
-  return out;
-}
-
 }  // namespace
 
 GeodesicField::GeodesicField(const world::World& w, double radius, double min_top, double cell,
@@ -62,12 +38,23 @@ GeodesicField::GeodesicField(const world::World& w, double radius, double min_to
   top_ = w.bounds().max.head<2>();
   // Buckets of kBucket m list the obstacles whose bounding box grown by `need` meets them; a
   // cell's verdict is computed on first use from its bucket.
-  obstacles_ = standing(w, min_top, window, need_);
+  // What stands on the ground reaching `min_top`: its footprint distance is a lower bound on the
+  // distance from any point above the ground below `min_top`.
+  obstacles_ = w.standingFootprints(min_top);
+  if (window != nullptr) {  // only what lies near the window: the buckets follow the leg
+    const Vec2 lo = origin_ - Vec2::Constant(need_), hi = upper + Vec2::Constant(need_);
+    obstacles_.erase(std::remove_if(obstacles_.begin(), obstacles_.end(),
+                                    [&](const world::Footprint& f) {
+                                      return (f.box.max.head<2>().array() < lo.array()).any() ||
+                                             (f.box.min.head<2>().array() > hi.array()).any();
+                                    }),
+                     obstacles_.end());
+  }
   bx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / kBucket)));
   by_ = std::max(1, static_cast<int>(std::ceil(extent.y() / kBucket)));
   buckets_.assign(static_cast<std::size_t>(bx_) * by_, {});
   for (int k = 0; k < static_cast<int>(obstacles_.size()); ++k) {
-    const Aabb b = world::boundingBox(obstacles_[k]);
+    const Aabb& b = obstacles_[k].box;
     const auto bucket = [&](double v, double o, int n) {
       return std::clamp(static_cast<int>(std::floor((v - o) / kBucket)), 0, n - 1);
     };
@@ -89,7 +76,7 @@ bool GeodesicField::isFree(int c) const {
     free_[c] = side_need_ < 0.0 || side >= side_need_ ? 1 : 0;
     if (free_[c] != 0)
       for (int k : buckets_[i + bx_ * j])
-        if (world::footprintSignedDistance(obstacles_[k], p) < need_) {
+        if (obstacles_[k].signedDistance(p) < need_) {
           free_[c] = 0;
           break;
         }

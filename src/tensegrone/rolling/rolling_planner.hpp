@@ -31,6 +31,9 @@ struct RollRequest {
   double tolerance = 0.5;
   std::vector<FaceNodes> final_faces;  ///< empty = any face
   std::vector<Vec3> guide;             ///< optional guide polyline (from the roadmap)
+  /// Added to the tensegrity's clearance for this request (an executive's execution margin).
+  double extra_clearance = 0.0;
+  bool post_pass = true;  ///< false: stages 2, 2a and the last resort skip the post-pass
   /// Optional: the leg's region in the plane (z ignored). The leg's ground fields and stage 1's
   /// sampling box stay inside it, so their size follows the leg, not the world; unset: the
   /// surface's box (the ground's: the bounds).
