@@ -17,12 +17,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 GeodesicField::GeodesicField(const world::World& w, double radius, double min_top, double cell,
-                             const Vec2& goal, double tolerance, double bounds_margin)
+                             const Vec2& goal, double tolerance, double bounds_margin,
+                             const Aabb* window)
     : origin_(w.bounds().min.head<2>()),
       cell_(cell),
       goal_(goal),
       reach_(tolerance + cell * std::sqrt(0.5)) {
-  const Vec2 extent = w.bounds().max.head<2>() - origin_;
+  bottom_ = origin_;
+  Vec2 upper = w.bounds().max.head<2>();
+  if (window != nullptr) {
+    origin_ = origin_.cwiseMax(window->min.head<2>());
+    upper = upper.cwiseMin(window->max.head<2>()).cwiseMax(origin_);
+  }
+  const Vec2 extent = upper - origin_;
   nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell)));
   free_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
@@ -34,6 +41,15 @@ GeodesicField::GeodesicField(const world::World& w, double radius, double min_to
   // What stands on the ground reaching `min_top`: its footprint distance is a lower bound on the
   // distance from any point above the ground below `min_top`.
   obstacles_ = w.standingFootprints(min_top);
+  if (window != nullptr) {  // only what lies near the window: the buckets follow the leg
+    const Vec2 lo = origin_ - Vec2::Constant(need_), hi = upper + Vec2::Constant(need_);
+    obstacles_.erase(std::remove_if(obstacles_.begin(), obstacles_.end(),
+                                    [&](const world::Footprint& f) {
+                                      return (f.box.max.head<2>().array() < lo.array()).any() ||
+                                             (f.box.min.head<2>().array() > hi.array()).any();
+                                    }),
+                     obstacles_.end());
+  }
   bx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / kBucket)));
   by_ = std::max(1, static_cast<int>(std::ceil(extent.y() / kBucket)));
   buckets_.assign(static_cast<std::size_t>(bx_) * by_, {});
@@ -56,7 +72,7 @@ bool GeodesicField::isFree(int c) const {
     const int i = std::min(bx_ - 1, static_cast<int>((p.x() - origin_.x()) / kBucket));
     const int j = std::min(by_ - 1, static_cast<int>((p.y() - origin_.y()) / kBucket));
     const double side =
-        std::min({p.x() - origin_.x(), p.y() - origin_.y(), top_.x() - p.x(), top_.y() - p.y()});
+        std::min({p.x() - bottom_.x(), p.y() - bottom_.y(), top_.x() - p.x(), top_.y() - p.y()});
     free_[c] = side_need_ < 0.0 || side >= side_need_ ? 1 : 0;
     if (free_[c] != 0)
       for (int k : buckets_[i + bx_ * j])

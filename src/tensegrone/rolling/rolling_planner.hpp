@@ -4,6 +4,7 @@
 // required face, each with its fallbacks; or the exact reference search, selected by
 // RollingSettings::planner.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct RollRequest {
   /// Added to the tensegrity's clearance for this request (an executive's execution margin).
   double extra_clearance = 0.0;
   bool post_pass = true;  ///< false: stages 2, 2a and the last resort skip the post-pass
+  /// Optional: the leg's region in the plane (z ignored). The leg's ground fields and stage 1's
+  /// sampling box stay inside it, so their size follows the leg, not the world; unset: the
+  /// surface's box (the ground's: the bounds).
+  std::optional<Aabb> region;
 };
 
 struct RolledStep {
