@@ -276,8 +276,9 @@ double OccupancyMap::signedDistance(const Vec3& p, double max_dist, int floor) c
   Vec3 lo = origin_, hi = origin_ + res_ * dims_.cast<double>();
   double out = std::min((p - lo).minCoeff(), (hi - p).minCoeff());
   // Blocked cells below the floor still count as blocked here: the depth may come out larger,
-  // never the sign.
-  return -nearest(p, false, std::min(out, max_dist), 0);
+  // never the sign. Not capped by max_dist: a negative result is below it and must be exact (solid
+  // blocks are skipped by their counts, so a deep point stays cheap).
+  return -nearest(p, false, out, 0);
 }
 
 bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance, int floor) const {
