@@ -17,7 +17,6 @@
 namespace tensegrone::io {
 namespace {
 
-
 std::string lowerExtension(const std::string& path) {
   std::size_t slash = path.find_last_of('/');
   std::size_t dot = path.find_last_of('.');
