@@ -25,6 +25,8 @@ std::string vec(const Eigen::VectorXd& v) {
 std::string surfaceName(SurfaceId on) {
   if (on == kGround) return "ground";
   if (on == kAir) return "air";
+  // A top found in a map carries its label above every obstacle index (docs/maps.md).
+  if (on >= world::kMapSurfaceBase) return "map top " + std::to_string(on - world::kMapSurfaceBase);
   return "top of obstacle " + std::to_string(on);
 }
 
@@ -44,7 +46,9 @@ void printWorld(const Scenario& s, const world::World& w) {
   std::cout << "surfaces: " << w.surfaces().size() << "\n";
   for (const world::Surface& surf : w.surfaces()) {
     std::cout << "  " << std::left << std::setw(22)
-              << (surf.id == kGround ? "ground" : "surface " + std::to_string(surf.id))
+              << (surf.id == kGround                  ? "ground"
+                  : surf.id >= world::kMapSurfaceBase ? surfaceName(surf.id)
+                                                      : "surface " + std::to_string(surf.id))
               << std::right << " height " << std::setw(6) << surf.height << " m, area "
               << std::setw(8) << surf.area << " m^2";
     if (!surf.obstacles.empty()) {

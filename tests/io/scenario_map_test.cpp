@@ -119,6 +119,16 @@ TEST(ScenarioMap, FaultsNameTheFileLineAndColumn) {
   has("    file: ../maps\n", "world.map.file");
 }
 
+// A faulty map and a faulty primitive library in one scenario: both files' own faults are listed.
+TEST(ScenarioMap, AFaultyMapAndAFaultyLibraryAreBothListed) {
+  std::string text = scenarioWithMap("    file: lie_width.pcd\n");
+  text += "robot: {tensegrity: {primitives: ../primitives/faulty.json}}\n";
+  const std::string f = faultsOf(text);
+  EXPECT_NE(f.find("lie_width.pcd:"), std::string::npos) << f;
+  EXPECT_NE(f.find("faulty.json:1:"), std::string::npos) << f;
+  EXPECT_NE(f.find("roll_s: must be > 0"), std::string::npos) << f;
+}
+
 /// The default column of docs/scenario.md's row for `path` ("| path | rule | default |").
 std::string documentedDefault(const std::string& doc, const std::string& path) {
   const std::string key = "| " + path + " |";

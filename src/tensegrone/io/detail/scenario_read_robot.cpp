@@ -95,7 +95,7 @@ void ScenarioReader::readPrimitives(const YNode& n, TensegritySpec& t) {
     t.primitives_sha256 = t.primitives_data->sha256;
   } catch (const InputError& e) {
     r_.fault(n, "names a faulty primitive library file: " + full);
-    library_faults_ = e.faults();
+    library_faults_.insert(library_faults_.end(), e.faults().begin(), e.faults().end());
   }
 }
 
