@@ -30,7 +30,8 @@ int runGenerate(const GenerateArgs& a) {
 }
 
 const bool registered = registerCommand(
-    {"generate", "write a scenario of a benchmark suite (forest, city, wall, plateau, scale-N)",
+    {"generate",
+     "write a scenario of a benchmark suite (forest, city, wall, plateau, maze, scale-N, site)",
      [](CLI::App& sub) {
        auto a = std::make_shared<GenerateArgs>();
        sub.add_option("family", a->family,
