@@ -155,7 +155,8 @@ TEST(CampaignSummary, FiguresFromHandMadeRuns) {
   EXPECT_DOUBLE_EQ(s.end_error_m.median, 0.6);
   EXPECT_DOUBLE_EQ(s.roll_center_error_m.median, 3.0);
   EXPECT_DOUBLE_EQ(s.roll_yaw_error_deg.median, 20.0);
-  EXPECT_DOUBLE_EQ(s.error_per_10m_rolled_m.median, 0.1);
+  // The last roll's horizontal error (1 m) over 20 m rolled, not the end's 0.2 m.
+  EXPECT_DOUBLE_EQ(s.error_per_10m_rolled_m.median, 0.5);
   EXPECT_EQ(s.sim_s, 12.5);
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "tensegrone/sim/calibrate.hpp"
 #include "tensegrone/sim/gait.hpp"
@@ -22,6 +23,14 @@ GaitRoll command(FaceNodes from, FaceNodes to, std::vector<int> cables, std::vec
   for (double x : f) g.rest_change_m.push_back(x * body.cableLength());
   g.timeout_s = 6.0;
   return g;
+}
+
+// The index in body.rolls() of the roll from `from` to `to` (-1: none).
+int rollIndex(const Tensegrity& body, const FaceNodes& from, const FaceNodes& to) {
+  for (std::size_t i = 0; i < body.rolls().size(); ++i)
+    if (body.faces()[body.rolls()[i].from] == from && body.faces()[body.rolls()[i].to] == to)
+      return static_cast<int>(i);
+  return -1;
 }
 
 // (0, 7, 8) -> (0, 7, 9) over the virtual edge 0-7: the landing face's own cables (0-9, 7-9)
@@ -53,12 +62,9 @@ TEST(GaitRolls, PerturbedWorldsPreferTheCommandWithAMargin) {
   const PhysicsSpec p = physicsDefaults(0.8);
   GaitSearchSettings settings;
   settings.perturbed_samples = 4;  // as the search
+  settings.steep_world = false;    // the drawn worlds only: sampleRoll's oracle places at yaw 0
   GaitSearch search(body, p, 1, settings);
-  int roll = -1;
-  for (std::size_t i = 0; i < body.rolls().size(); ++i)
-    if (body.faces()[body.rolls()[i].from] == FaceNodes{7, 9, 11} &&
-        body.faces()[body.rolls()[i].to] == FaceNodes{3, 9, 11})
-      roll = static_cast<int>(i);
+  const int roll = rollIndex(body, {7, 9, 11}, {3, 9, 11});
   ASSERT_GE(roll, 0);
   const Scenario sc;  // L = 0.8 m, 45°
   const PerturbSpec perturb = parsePerturb("default");
@@ -82,6 +88,69 @@ TEST(GaitRolls, PerturbedWorldsPreferTheCommandWithAMargin) {
     EXPECT_LT(search.perturbedLandings(roll, tight, settings.perturbed_samples - 1),
               settings.perturbed_samples);
   }
+}
+
+// The steep worlds: the drawn world after the last, with the ground at the top of the tilt range.
+TEST(GaitRolls, SteepWorldsAreDrawnWorldsAtTheTopOfTheTiltRange) {
+  const PhysicsSpec p = physicsDefaults(0.8);
+  const PerturbSpec perturb = parsePerturb("default");
+  const RunSettings drawn = gaitSearchWorld(p, perturb, 1, 40, 4);
+  const std::optional<RunSettings> steep = gaitSearchSteepWorld(p, perturb, 1, 40, 4);
+  ASSERT_TRUE(steep);
+  EXPECT_EQ(steep->ground_tilt_deg, 2.0);  // default: ground_tilt_deg=0:2
+  EXPECT_LT(drawn.ground_tilt_deg, 2.0);
+  EXPECT_EQ(steep->physics.friction, drawn.physics.friction);
+  EXPECT_EQ(steep->actuator_delay_s, drawn.actuator_delay_s);
+  EXPECT_FALSE(gaitSearchSteepWorld(p, parsePerturb("friction=0.7:1.3"), 1, 40, 4));
+  GaitSearchSettings s;
+  EXPECT_EQ(gaitSearchWorlds(s), 4 + kSteepWorlds);
+  s.perturb = "friction=0.7:1.3";  // no tilt: no steep worlds
+  EXPECT_EQ(gaitSearchWorlds(s), 4);
+  s.perturb = "default";
+  s.steep_world = false;
+  EXPECT_EQ(gaitSearchWorlds(s), 4);
+  s.steep_world = true;
+  s.perturbed_samples = 0;  // nominal only
+  EXPECT_EQ(gaitSearchWorlds(s), 0);
+}
+
+// (3, 6, 11) -> (3, 9, 11), cable 21 (6-11) contracted and cable 7 (9-10) let out: by 45 % it
+// lands in the 4 drawn worlds but not on the steepest ground falling some way from the face (it
+// missed 16 of 100 of calibrate's worlds, all with a tilt above 1.3°); by 55 % it lands in all 8.
+TEST(GaitRolls, SteepWorldsPreferTheCommandThatTipsOnTheSteepestGround) {
+  const Tensegrity body(0.8, 45.0);
+  const PhysicsSpec p = physicsDefaults(0.8);
+  GaitSearch search(body, p, 1, {});
+  const int roll = rollIndex(body, {3, 6, 11}, {3, 9, 11});
+  ASSERT_GE(roll, 0);
+  GaitRoll tight = command({3, 6, 11}, {3, 9, 11}, {21, 7}, {-0.45, 0.2}, body);
+  GaitRoll margin = command({3, 6, 11}, {3, 9, 11}, {21, 7}, {-0.55, 0.2}, body);
+  tight.speed_m_per_s = margin.speed_m_per_s = p.motor_speed_m_per_s;
+  const int all = gaitSearchWorlds({});
+  EXPECT_LT(search.perturbedLandings(roll, tight), all);
+  EXPECT_EQ(search.perturbedLandings(roll, margin), all);
+}
+
+// calibrate arrives on an open face from a closed one when the table has one: a body placed on a
+// closed face rests as after a roll onto it, on an open face not always.
+TEST(Calibrate, ArrivesFromAClosedFaceFirst) {
+  const auto roll = [](FaceNodes from, FaceNodes to, bool verified = true) {
+    GaitRoll g;
+    g.from = from;
+    g.to = to;
+    g.verified = verified;
+    return g;
+  };
+  GaitTable t;
+  t.rolls = {roll({2, 4, 8}, {2, 5, 8}), roll({1, 2, 6}, {2, 5, 6}, false),
+             roll({2, 5, 6}, {2, 5, 8}), roll({5, 7, 8}, {2, 5, 8})};
+  const GaitRoll to578 = roll({2, 5, 8}, {5, 7, 8}), to256 = roll({2, 5, 8}, {2, 5, 6});
+  EXPECT_EQ(arrivalFor(t, to578), &t.rolls[2]);  // (2, 5, 6): closed, not the roll's own `to`
+  EXPECT_EQ(arrivalFor(t, to256), &t.rolls[3]);  // (5, 7, 8)
+  // Onto (2, 5, 6) there is only an unverified roll: none.
+  EXPECT_EQ(arrivalFor(t, roll({2, 5, 6}, {2, 5, 8})), nullptr);
+  t.rolls.resize(1);  // only the open face's roll onto (2, 5, 8)
+  EXPECT_EQ(arrivalFor(t, to578), &t.rolls[0]);
 }
 
 // Restoring a saved state continues exactly as the run it was saved from.

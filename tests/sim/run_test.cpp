@@ -3,7 +3,12 @@
 // face, the same seed gives the same numbers.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "tensegrone/sim/bspline.hpp"
+#include "tensegrone/sim/flight.hpp"
+#include "tensegrone/sim/observer.hpp"
 #include "tensegrone/sim/simulator.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 
@@ -144,6 +149,43 @@ TEST(RunPlan, AFlightTracksItsCurveAndLandsOnItsTakeoffFace) {
   std::printf("flight: max %.4f rms %.4f landed %.4f %.4f\n", t.flights[0].max_tracking_error_m,
               t.flights[0].rms_tracking_error_m, t.flights[0].landed.center.x(),
               t.flights[0].landed.center.y());
+}
+
+// A flight that turns the body: the landing pose is the take-off's turned by 10° about the
+// vertical, 1.6 m away. The octocopter turns its held attitude by the planned change and against
+// the turn and shift a landing on that face gives by itself (landingDrift, measured by a vertical
+// hop), so the body lands at the planned yaw and centre.
+TEST(RunPlan, AFlightLandsAtThePlannedYawAndCentre) {
+  const Scenario sc = flatScenario();
+  const Tensegrity body(sc.robot.tensegrity);
+  const FaceNodes face{0, 9, 10};
+  const Pose p0 = body.restingPose(kGround, 0.0, face, Vec2(-0.8, -0.2), -107.0 * M_PI / 180.0);
+  const Pose p1 = body.restingPose(kGround, 0.0, face, Vec2(0.7, 0.3), -97.0 * M_PI / 180.0);
+  Plan plan;
+  RollSegment start;
+  start.steps = {stepOf(p0, 0.0, "start")};
+  FlySegment fly;
+  fly.knot_interval_s = 0.5;
+  const Vec3 a = p0.center, b = p1.center, up(0, 0, 1.0);
+  fly.control_points = {a, a, a, a + up, 0.5 * (a + b) + up, b + up, b, b, b};
+  RollSegment land;
+  land.steps = {stepOf(p1, 3.0, "landing")};
+  plan.segments = {start, fly, land};
+  Scenario goal = sc;
+  goal.goal.position = p1.center;
+  // Without the compensation a landing on this face turns the body by itself (about -0.75°).
+  const LandingDrift drift = landingDrift(body, physicsDefaults(kL), face);
+  EXPECT_GT(std::abs(drift.turn_deg), 0.3);
+  const RunTrace t = runPlan(goal, plan, GaitTable{}, nominal());
+  ASSERT_EQ(t.flights.size(), 1u);
+  ASSERT_EQ(t.flights[0].landing_face, face);
+  EXPECT_LT(angleDiffDeg(t.flights[0].landed.yaw_deg, body.yawOf(p1) * 180.0 / M_PI), 0.1);
+  EXPECT_LT((t.flights[0].landed.center - p1.center).head<2>().norm(), 0.0125 * kL);
+  EXPECT_EQ(t.verdict, Verdict::kReached) << t.reason;
+  std::printf("landed yaw %.4f planned %.4f centre off %.4f (drift %.3f deg, %.4f %.4f m)\n",
+              t.flights[0].landed.yaw_deg, body.yawOf(p1) * 180.0 / M_PI,
+              (t.flights[0].landed.center - p1.center).head<2>().norm(), drift.turn_deg,
+              drift.shift_m.x(), drift.shift_m.y());
 }
 
 }  // namespace

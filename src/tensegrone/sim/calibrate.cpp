@@ -36,9 +36,19 @@ double mean(const std::vector<double>& v) {
 
 const GaitRoll* arrivalFor(const GaitTable& gait, const GaitRoll& roll) {
   const FaceNodes from = canonicalFace(roll.from), to = canonicalFace(roll.to);
-  for (const GaitRoll& g : gait.rolls)
-    if (g.verified && canonicalFace(g.to) == from && canonicalFace(g.from) != to) return &g;
-  return nullptr;
+  // From a closed face first: a body placed on an open face can rest in another shape than after
+  // a roll onto it, and the arrival starts placed (docs/sim.md, Calibrating primitives).
+  const auto closed = [](const FaceNodes& f) {
+    return Tensegrity::isCable(f[0], f[1]) && Tensegrity::isCable(f[1], f[2]) &&
+           Tensegrity::isCable(f[0], f[2]);
+  };
+  const GaitRoll* open = nullptr;
+  for (const GaitRoll& g : gait.rolls) {
+    if (!g.verified || canonicalFace(g.to) != from || canonicalFace(g.from) == to) continue;
+    if (closed(g.from)) return &g;
+    if (!open) open = &g;
+  }
+  return open;
 }
 
 RollSample sampleRoll(const Scenario& scenario, const GaitRoll& roll, const RunSettings& s,

@@ -56,7 +56,13 @@ TraceSummary summarize(const std::vector<RunTrace>& runs) {
   for (const RunTrace& r : runs) {
     if (r.verdict == Verdict::kReached) ++reached;
     end.push_back(r.end_error_m);
-    if (r.rolled_m > 0.0) per10.push_back(10.0 * r.end_error_m / r.rolled_m);
+    // Open-loop drift: where the last roll ended against where the plan has it, per 10 m rolled
+    // (not the end's distance to the goal, which mixes in where a run stopped).
+    if (r.rolled_m > 0.0 && !r.rolls.empty()) {
+      const RollRecord& last = r.rolls.back();
+      per10.push_back(10.0 * (last.measured.center - last.planned_center).head<2>().norm() /
+                      r.rolled_m);
+    }
     s.sim_s += r.sim_s;
     for (const RollRecord& x : r.rolls) {
       center.push_back((x.measured.center - x.planned_center).head<2>().norm());

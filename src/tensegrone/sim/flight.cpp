@@ -5,6 +5,8 @@
 #include <numeric>
 
 #include "tensegrone/sim/bspline.hpp"
+#include "tensegrone/sim/observer.hpp"
+#include "tensegrone/world/world.hpp"
 
 namespace tensegrone::sim {
 namespace {
@@ -51,7 +53,7 @@ struct Controller {
 }  // namespace
 
 FlightResult executeFlight(SimBody& sim, const BodyObserver& obs, const PhysicsSpec& physics,
-                           const FlySegment& fly, Watch* watch) {
+                           const FlySegment& fly, Watch* watch, const LandingTarget* landing) {
   Nodes nodes = sim.nodes();
   Vec3 c = centre(nodes), cv = Vec3::Zero();
   // The body's inertia about its centre as if its mass sat at the nodes (a shell: 2/3 m r^2).
@@ -67,6 +69,32 @@ FlightResult executeFlight(SimBody& sim, const BodyObserver& obs, const PhysicsS
   sim.setMerged(true);
   FlightResult out;
   const double t0 = sim.time(), duration = flightDuration(fly);
+  // The yaw to turn by: the planned landing yaw against the landing face's as measured now, less
+  // the turn the landing itself gives; reached smoothly by the curve's end.
+  const Quat attitude0 = ctl.attitude;
+  double turn = 0.0;
+  Vec3 shift = Vec3::Zero();
+  if (landing) {
+    turn =
+        std::remainder(
+            landing->yaw_deg - faceYawDeg(landing->face, nodes) - landing->drift.turn_deg, 360.0) *
+        M_PI / 180.0;
+    const double y = landing->yaw_deg * M_PI / 180.0;
+    const Vec2 d = landing->drift.shift_m;
+    shift = Vec3(std::cos(y) * d.x() - std::sin(y) * d.y(),
+                 std::sin(y) * d.x() + std::cos(y) * d.y(), 0.0);
+  }
+  const auto ramp = [&](double t) {
+    const double u = duration > 0.0 ? std::clamp(t / duration, 0.0, 1.0) : 1.0;
+    return u * u * (3.0 - 2.0 * u);
+  };
+  // The curve moved against the landing's shift, smoothly (its derivatives left as they are: the
+  // move is a few cm over the whole flight).
+  const auto curve = [&](double t) -> Vec3 { return flightCurve(fly, t) - ramp(t) * shift; };
+  const auto steer = [&](double t) {
+    if (turn != 0.0)
+      ctl.attitude = Quat(Eigen::AngleAxisd(turn * ramp(t), Vec3::UnitZ())) * attitude0;
+  };
   double sum2 = 0.0;
   long samples = 0;
   const auto measure = [&]() {
@@ -84,9 +112,10 @@ FlightResult executeFlight(SimBody& sim, const BodyObserver& obs, const PhysicsS
   // Track the curve; its end rests (v = a = 0) at the landing pose's centre.
   while (sim.time() - t0 < duration) {
     const double t = sim.time() - t0;
-    ctl.update(c, cv, flightCurve(fly, t), flightCurve(fly, t, 1), flightCurve(fly, t, 2), 1.0);
+    steer(t);
+    ctl.update(c, cv, curve(t), flightCurve(fly, t, 1), flightCurve(fly, t, 2), 1.0);
     measure();
-    const double err = (c - flightCurve(fly, sim.time() - t0)).norm();
+    const double err = (c - curve(sim.time() - t0)).norm();
     out.max_error_m = std::max(out.max_error_m, err);
     sum2 += err * err;
     ++samples;
@@ -94,7 +123,8 @@ FlightResult executeFlight(SimBody& sim, const BodyObserver& obs, const PhysicsS
   out.rms_error_m = samples ? std::sqrt(sum2 / samples) : 0.0;
   // Landing: from the curve's end, sink slowly until three nodes touch, then fade the thrust out
   // with the attitude still held, separate and let the body settle.
-  const Vec3 end = flightCurve(fly, duration);
+  steer(duration);
+  const Vec3 end = curve(duration);
   const double sink = 0.1;  // m/s
   const double sink_start = sim.time();
   while (sim.time() - sink_start < 3.0) {
@@ -115,6 +145,33 @@ FlightResult executeFlight(SimBody& sim, const BodyObserver& obs, const PhysicsS
   out.settled = settle(sim, obs, physics, 4.0 * physics.settle_time_s + 2.0, watch);
   if (out.settled) waitStill(sim, obs, physics, watch);  // the next roll starts still
   out.landed = obs.measure(sim.nodes(), sim.time());
+  return out;
+}
+
+LandingDrift landingDrift(const Tensegrity& body, const PhysicsSpec& physics,
+                          const FaceNodes& face) {
+  WorldSpec flat;
+  flat.bounds = Aabb{Vec3(-5, -5, 0), Vec3(5, 5, 5)};
+  const world::World world(flat);
+  SimBody sim(flat, body, physics);
+  const BodyObserver obs(body, world, physics.rod_radius_m, kFaceEpsilon * body.rodLength());
+  sim.place(body.restingPose(kGround, 0.0, face, Vec2::Zero(), 0.0));
+  settle(sim, obs, physics, 3.0);
+  waitStill(sim, obs, physics);
+  const MeasuredPose before = obs.measure(sim.nodes(), sim.time());
+  LandingDrift out;
+  if (!before.face_known || before.face != face) return out;
+  const Vec3 a = before.center, up(0.0, 0.0, 0.75 * body.rodLength());
+  FlySegment hop;
+  hop.knot_interval_s = 0.5;
+  hop.control_points = {a, a, a, a + up, a + up, a + up, a, a, a};
+  const FlightResult f = executeFlight(sim, obs, physics, hop);
+  if (!f.landed.face_known || f.landed.face != face) return out;
+  out.turn_deg = std::remainder(f.landed.yaw_deg - before.yaw_deg, 360.0);
+  const double y = before.yaw_deg * M_PI / 180.0;
+  const Vec2 d = (f.landed.center - before.center).head<2>();
+  out.shift_m =
+      Vec2(std::cos(y) * d.x() + std::sin(y) * d.y(), -std::sin(y) * d.x() + std::cos(y) * d.y());
   return out;
 }
 

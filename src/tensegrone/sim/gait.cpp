@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "tensegrone/core/random.hpp"
@@ -135,6 +136,25 @@ RunSettings gaitSearchWorld(const PhysicsSpec& nominal, const PerturbSpec& pertu
   return drawRun(nominal, perturb, roll_seed, sample + 1);
 }
 
+std::optional<RunSettings> gaitSearchSteepWorld(const PhysicsSpec& nominal,
+                                                const PerturbSpec& perturb, std::uint64_t seed,
+                                                int roll, int sample) {
+  for (const PerturbRange& r : perturb.ranges) {
+    if (r.name != "ground_tilt_deg" || !(r.high > 0.0)) continue;
+    RunSettings w = gaitSearchWorld(nominal, perturb, seed, roll, sample);
+    w.ground_tilt_deg = r.high;
+    return w;
+  }
+  return std::nullopt;
+}
+
+int gaitSearchWorlds(const GaitSearchSettings& s) {
+  const int drawn = std::max(0, s.perturbed_samples);
+  const bool steep = drawn > 0 && s.steep_world &&
+                     gaitSearchSteepWorld(PhysicsSpec{}, parsePerturb(s.perturb), 0, 0, 0);
+  return drawn + (steep ? kSteepWorlds : 0);
+}
+
 struct GaitSearch::Impl {
   const Tensegrity& body;
   PhysicsSpec physics;
@@ -179,14 +199,20 @@ struct GaitSearch::Impl {
     worlds.clear();
     worlds_roll = roll;
     const FaceNodes from = body.faces()[body.rolls()[roll].from];
-    for (int j = 0; j < settings.perturbed_samples; ++j) {
+    const int n = gaitSearchWorlds(settings);
+    for (int j = 0; j < n; ++j) {
       World w;
-      w.run = gaitSearchWorld(physics, perturb, seed, roll, j);
+      // With steep_world the last kSteepWorlds have the ground at the top of its tilt range,
+      // falling away from the body's face in four directions (the body placed turned by 90°).
+      const int steep = j - settings.perturbed_samples;
+      w.run = steep < 0 ? gaitSearchWorld(physics, perturb, seed, roll, j)
+                        : *gaitSearchSteepWorld(physics, perturb, seed, roll, j);
+      const double yaw = steep < 0 ? 0.0 : steep * M_PI / 2.0;
       w.sim = std::make_unique<SimBody>(flat, body, w.run.physics, w.run.ground_tilt_deg,
                                         w.run.actuator_delay_s);
       w.obs = std::make_unique<BodyObserver>(body, world, w.run.physics.rod_radius_m,
                                              kFaceEpsilon * body.rodLength());
-      w.sim->place(body.restingPose(kGround, 0.0, from, Vec2::Zero(), 0.0));
+      w.sim->place(body.restingPose(kGround, 0.0, from, Vec2::Zero(), yaw));
       try {
         if (settle(*w.sim, *w.obs, w.run.physics, 3.0)) w.settled = w.sim->save();
       } catch (const Unstable&) {
@@ -286,7 +312,7 @@ GaitRoll GaitSearch::search(int index, const std::vector<GaitRoll>& known) {
   const GaitRoll base = g;
   s.last_landed = -1;
   int tried = 0, best = -1;
-  const int all = std::max(0, s.settings.perturbed_samples);
+  const int all = gaitSearchWorlds(s.settings);
   // Keeps the command landing in the most perturbed worlds (the first of equals); true (stop
   // searching) when it lands in all of them.
   const auto attempt = [&](GaitRoll c) {
@@ -332,6 +358,7 @@ std::string describe(const GaitSearchSettings& s) {
   out << "max_candidates_per_roll=" << s.max_candidates_per_roll << " max_roll_s=" << s.max_roll_s
       << " perturbed_samples=" << s.perturbed_samples;
   if (s.perturbed_samples > 0) out << " perturb=" << s.perturb;
+  if (gaitSearchWorlds(s) > s.perturbed_samples) out << " steep_world=1";
   return out.str();
 }
 

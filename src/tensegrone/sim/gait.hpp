@@ -1,6 +1,7 @@
 #pragma once
 // The gait search one roll at a time (findGait runs it over all 60 directed rolls).
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "tensegrone/core/physics.hpp"
@@ -16,6 +17,19 @@ namespace tensegrone::sim {
 /// simulate draw from (sim::runSeed).
 RunSettings gaitSearchWorld(const PhysicsSpec& nominal, const PerturbSpec& perturb,
                             std::uint64_t seed, int roll, int sample);
+
+/// gaitSearchWorld(..., sample) with the ground at the top of `perturb`'s ground_tilt_deg range
+/// (GaitSearchSettings::steep_world); none when `perturb` does not tilt the ground.
+std::optional<RunSettings> gaitSearchSteepWorld(const PhysicsSpec& nominal,
+                                                const PerturbSpec& perturb, std::uint64_t seed,
+                                                int roll, int sample);
+
+/// The steep worlds (GaitSearchSettings::steep_world): the ground's fall line in four directions.
+inline constexpr int kSteepWorlds = 4;
+
+/// How many perturbed worlds the search judges a command in: perturbed_samples, and the steep
+/// world with steep_world.
+int gaitSearchWorlds(const GaitSearchSettings& settings);
 
 class GaitSearch {
  public:

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/io/physics_read.hpp"
 #include "tensegrone/sim/contact_watch.hpp"
 #include "tensegrone/sim/flight.hpp"
 #include "tensegrone/sim/observer.hpp"
@@ -68,6 +70,10 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
   std::map<std::pair<FaceNodes, FaceNodes>, const GaitRoll*> commands;
   for (const GaitRoll& g : gait.rolls) commands[{g.from, g.to}] = &g;
   const double tol = scenario.goal.tolerance;
+  // What a landing does to the body by itself, per landing face, measured once with the nominal
+  // body (what a robot would calibrate beforehand, not the run's perturbed one).
+  const PhysicsSpec nominal = io::scenarioPhysics(scenario);
+  std::map<FaceNodes, LandingDrift> landing_drifts;
 
   // Ends the run at this leg with a verdict.
   const auto finish = [&](int segment, Verdict v, double err, const std::string& why) {
@@ -154,7 +160,18 @@ RunTrace runPlan(const Scenario& scenario, const Plan& plan, const GaitTable& ga
         }
       } else {
         watch.contacts.flying = true;
-        const FlightResult f = executeFlight(sim, obs, physics, seg.fly(), &watch);
+        // The landing pose: the next roll segment's first step (docs/plan.md).
+        std::optional<LandingTarget> landing;
+        if (si + 1 < plan.segments.size() && plan.segments[si + 1].mode() == Mode::kRoll) {
+          const RollSegment& next = plan.segments[si + 1].roll();
+          const FaceNodes face = next.steps.front().face;
+          auto [drift, fresh] = landing_drifts.try_emplace(face);
+          if (fresh) drift->second = landingDrift(body, nominal, face);
+          landing = LandingTarget{
+              face, body.yawOf(poseOf(next.steps.front(), next.on)) * 180.0 / M_PI, drift->second};
+        }
+        const FlightResult f =
+            executeFlight(sim, obs, physics, seg.fly(), &watch, landing ? &*landing : nullptr);
         watch.contacts.flying = false;
         last = f.landed;
         FlightRecord rec;

@@ -53,6 +53,11 @@ struct GaitSearchSettings {
   /// first landing in all of them ends the roll's search (docs/sim.md, Gait search). 0: nominal
   /// only.
   int perturbed_samples = 4;
+  /// Four more worlds, drawn as the next one but with the ground at the top of `perturb`'s
+  /// ground_tilt_deg range (when it names one) falling in four directions from the body: a plan
+  /// rolls in every direction, and a command that tips only on the flatter grounds of the range is
+  /// not taken for sure because 4 draws missed the steep ones.
+  bool steep_world = true;
   std::string perturb = "default";  ///< a --perturb SPEC (docs/sim.md, Perturbations)
   /// The caller's stop flag: raised, the search throws StopRequested before its next candidate.
   const std::atomic<bool>* stop = nullptr;
