@@ -87,13 +87,21 @@ void LabeledSampler::label(Rng& rng, const Vec3& p, std::vector<LabeledSample>& 
   const world::World& world = visibility_.world();
   const RoadmapQuery& query = visibility_.query();
   if (query.can_roll) {
-    for (const world::Surface& s : world.surfaces()) {
+    const std::vector<world::Surface>& surfaces = world.surfaces();
+    const auto offer = [&](const world::Surface& s) {
       const double above = p.z() - s.height;
-      if (above < 0.0 || above >= theta_local_) continue;
-      if (!nearBox(s.box, p.head<2>(), theta_local_)) continue;        // no offset could reach it
+      if (above < 0.0 || above >= theta_local_) return;
+      if (!nearBox(s.box, p.head<2>(), theta_local_)) return;          // no offset could reach it
       const Vec2 xy = p.head<2>() + uniformInDisk(rng, theta_local_);  // planeProj, line 7
       const Vec3 q(xy.x(), xy.y(), s.height + query.centre_height);
       if (visibility_.surfaceFree(s.id, q)) out.push_back({q, s.id});  // lines 8-10
+    };
+    // The surfaces near p from the grid, in the same (ascending) order as a scan of them all:
+    // the same draws, without a cost per surface of the world.
+    if (theta_local_ <= ModeVisibility::kSurfaceGridMargin) {
+      visibility_.surfaceGrid().forEachNear(p.head<2>(), [&](int i) { offer(surfaces[i]); });
+    } else {
+      for (const world::Surface& s : surfaces) offer(s);
     }
   }
   if (query.can_fly && visibility_.airFree(p)) out.push_back({p, kAir});  // lines 13-15

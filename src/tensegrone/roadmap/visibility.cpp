@@ -53,7 +53,7 @@ Link reversed(const Link& link) {
 }
 
 ModeVisibility::ModeVisibility(const world::World& world, const RoadmapQuery& query)
-    : world_(world), query_(query) {}
+    : world_(world), query_(query), grid_(world, kSurfaceGridMargin) {}
 
 double ModeVisibility::restingZ(SurfaceId surface) const {
   const world::Surface* s = world_.surface(surface);
@@ -228,14 +228,13 @@ double ModeVisibility::deformationMargin(const Vec3& p) const {
 bool ModeVisibility::surfaceMayBeBelow(const Vec3& a, const Vec3& b) const {
   const double low = std::min(a.z(), b.z()) - airRadius(), high = std::max(a.z(), b.z());
   const Vec2 lo = a.head<2>().cwiseMin(b.head<2>()), hi = a.head<2>().cwiseMax(b.head<2>());
-  for (const world::Surface& s : world_.surfaces()) {
-    if (s.id == kGround || s.height < low || s.height > high) continue;
-    if ((s.box.min.head<2>().array() <= hi.array()).all() &&
-        (s.box.max.head<2>().array() >= lo.array()).all()) {
-      return true;
-    }
-  }
-  return false;
+  const std::vector<world::Surface>& surfaces = world_.surfaces();
+  return grid_.anyInBox(lo, hi, [&](int i) {
+    const world::Surface& s = surfaces[i];
+    return s.height >= low && s.height <= high &&
+           (s.box.min.head<2>().array() <= hi.array()).all() &&
+           (s.box.max.head<2>().array() >= lo.array()).all();
+  });
 }
 
 bool ModeVisibility::deformationLineFree(const Vec3& a, const Vec3& b, double delta_c) const {

@@ -7,6 +7,7 @@
 #include "tensegrone/core/math.hpp"
 #include "tensegrone/core/scenario.hpp"
 #include "tensegrone/roadmap/roadmap.hpp"
+#include "tensegrone/roadmap/surface_grid.hpp"
 
 namespace tensegrone::roadmap {
 
@@ -65,6 +66,10 @@ class ModeVisibility {
   double airRadius() const { return query_.body_radius + query_.aerial_clearance; }
   const RoadmapQuery& query() const { return query_; }
   const world::World& world() const { return world_; }
+  /// The surfaces binned by their boxes grown by kSurfaceGridMargin (the sampler's θ_local at
+  /// most).
+  const SurfaceGrid& surfaceGrid() const { return grid_; }
+  static constexpr double kSurfaceGridMargin = 1.0;
 
  private:
   bool horizontallyInBounds(const Vec3& p) const;
@@ -88,6 +93,7 @@ class ModeVisibility {
 
   const world::World& world_;
   const RoadmapQuery& query_;
+  SurfaceGrid grid_;
 };
 
 }  // namespace tensegrone::roadmap
