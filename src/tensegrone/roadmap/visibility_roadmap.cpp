@@ -5,8 +5,6 @@
 #include <cstdint>
 #include <limits>
 #include <map>
-#include <memory>
-#include <nanoflann.hpp>
 #include <optional>
 #include <set>
 #include <utility>
@@ -19,53 +17,58 @@
 namespace tensegrone::roadmap {
 namespace {
 
-/// Guard positions as a nanoflann dataset (1.4 API).
-struct GuardCloud {
-  std::vector<Vec3> points;
-  std::size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][dim]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, GuardCloud>,
-                                                   GuardCloud, 3, std::uint32_t>;
-
-/// Radius queries over a growing set of guards: a nanoflann tree over the first guards, rebuilt
-/// when the guards added since outnumber half of it, plus a scan of those recent guards.
+/// Radius queries over a growing set of guards: a grid of square columns (x, y) at least the
+/// visibility radius wide over the bounds, so a query looks only at the 3 x 3 columns around it.
+/// A guard's cost no longer grows with the guards of the whole world (a k-d tree rebuilt as guards
+/// were added, plus a scan of the newest: up to half of them per sample). The same guards, in the
+/// same order, as any exact radius query.
 class GuardIndex {
  public:
+  GuardIndex(const Aabb& bounds, double radius) : origin_(bounds.min.head<2>()) {
+    const Vec2 size = (bounds.max - bounds.min).head<2>();
+    // At most kMaxColumns a side: a radius small against the world costs only a wider column.
+    const double cell = std::max({radius, size.x() / kMaxColumns, size.y() / kMaxColumns, 1e-9});
+    inv_cell_ = 1.0 / cell;
+    nx_ = std::max(1, static_cast<int>(std::ceil(size.x() * inv_cell_)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(size.y() * inv_cell_)));
+    columns_.resize(static_cast<std::size_t>(nx_) * ny_);
+  }
   void add(const Vec3& p) {
-    cloud_.points.push_back(p);
-    const std::size_t recent = cloud_.points.size() - indexed_;
-    if (recent > std::max<std::size_t>(16, indexed_ / 2)) rebuild();
+    const auto i = static_cast<std::uint32_t>(points_.size());
+    points_.push_back(p);
+    columns_[static_cast<std::size_t>(row(p.y())) * nx_ + column(p.x())].push_back(i);
   }
   /// found := (guard, squared distance) within radius r, nearest first, ties by guard number.
+  /// @pre r is at most the radius the index was made for.
   void within(const Vec3& q, double r, std::vector<std::pair<std::uint32_t, double>>& found) const {
     found.clear();
-    if (tree_) {
-      nanoflann::RadiusResultSet<double, std::uint32_t> result(r * r, found);
-      tree_->findNeighbors(result, q.data(), nanoflann::SearchParams());
-    }
-    for (std::size_t i = indexed_; i < cloud_.points.size(); ++i) {
-      const double d2 = (cloud_.points[i] - q).squaredNorm();
-      if (d2 <= r * r) found.emplace_back(static_cast<std::uint32_t>(i), d2);
-    }
-    std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
-      return x.second != y.second ? x.second < y.second : x.first < y.first;
+    const int cx = column(q.x()), cy = row(q.y());
+    for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
+        for (std::uint32_t i : columns_[static_cast<std::size_t>(y) * nx_ + x]) {
+          const double d2 = (points_[i] - q).squaredNorm();
+          if (d2 <= r * r) found.emplace_back(i, d2);
+        }
+    std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+      return a.second != b.second ? a.second < b.second : a.first < b.first;
     });
   }
 
  private:
-  void rebuild() {
-    indexed_ = cloud_.points.size();
-    tree_ = std::make_unique<KdTree>(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    tree_->buildIndex();
+  static constexpr int kMaxColumns = 2048;
+  int column(double x) const {
+    const double c = std::floor((x - origin_.x()) * inv_cell_);
+    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nx_ - 1)));
   }
-  GuardCloud cloud_;
-  std::unique_ptr<KdTree> tree_;
-  std::size_t indexed_ = 0;
+  int row(double y) const {
+    const double c = std::floor((y - origin_.y()) * inv_cell_);
+    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(ny_ - 1)));
+  }
+  Vec2 origin_;
+  double inv_cell_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<Vec3> points_;
+  std::vector<std::vector<std::uint32_t>> columns_;
 };
 
 /// Connected components of the roadmap (guards joined through bridges), by union-find.
@@ -110,7 +113,9 @@ struct BridgeRecord {
 class RoadmapBuilder {
  public:
   RoadmapBuilder(const ModeVisibility& visibility, const RoadmapSettings& settings)
-      : visibility_(visibility), settings_(settings) {}
+      : visibility_(visibility),
+        settings_(settings),
+        index_(visibility.world().bounds(), settings.visibility_radius) {}
 
   void addGuard(const Vec3& position, SurfaceId label) {
     guards_.push_back(addNode(position, label, NodeKind::kGuard));
