@@ -10,6 +10,7 @@
 
 #include "rolling_test_worlds.hpp"
 #include "tensegrone/rolling/collision.hpp"
+#include "tensegrone/rolling/reference_search.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::rolling {
@@ -210,6 +211,40 @@ TEST(RollingPlanner, GuideFallbackThroughAGap) {
   const RollResult off = RollingPlanner(w, t, ts, settings).plan(req, rng, Termination());
   EXPECT_FALSE(off.ok());
   EXPECT_EQ(off.reason, "goal enclosed");
+}
+
+// A guide through a far gap (the roadmap's cheapest may go round the way): the plan takes the near
+// gap, within 1.3 x the fewest rolls the straight line allows; with the replacement off it
+// follows the guide through the far gap.
+TEST(RollingPlanner, LeavesADetouringGuideForTheGeodesic) {
+  const world::World w(testing::twoGapWorld());
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  RollRequest req;
+  req.start = t.restingPose(kGround, 0.0, {0, 4, 8}, Vec2(3, 4), 0.0);
+  req.goal = Vec2(9, 4);
+  req.guide = {Vec3(5.0, 10.8, 0), Vec3(7.0, 10.8, 0)};
+  const RollBound bound(t, PrimitiveLibrary::geometric(t));
+  const int fewest = bound.rolls((req.goal - req.start.center.head<2>()).norm() - req.tolerance);
+  const auto maxY = [](const RollResult& r) {
+    double y = 0.0;
+    for (const RolledStep& st : r.steps) y = std::max(y, st.pose.center.y());
+    return y;
+  };
+  Rng rng(5);
+  const RollResult r = RollingPlanner(w, t, ts, RollingSettings()).plan(req, rng, Termination());
+  ASSERT_TRUE(r.ok()) << r.reason;
+  expectValidSteps(w, t, r, ts.clearance);
+  EXPECT_LE((r.steps.back().pose.center.head<2>() - req.goal).norm(), req.tolerance);
+  EXPECT_LT(maxY(r), 6.5);
+  EXPECT_LE(r.rolls, 1.3 * fewest);
+  RollingSettings follow;
+  follow.geodesic_guide = false;
+  Rng rng2(5);
+  const RollResult f = RollingPlanner(w, t, ts, follow).plan(req, rng2, Termination());
+  ASSERT_TRUE(f.ok()) << f.reason;
+  EXPECT_GT(maxY(f), 9.0);
+  EXPECT_GT(f.rolls, r.rolls);
 }
 
 TEST(RollingPlanner, LastResortThroughAGapWithoutGuide) {

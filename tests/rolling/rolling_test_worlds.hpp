@@ -55,6 +55,17 @@ inline WorldSpec gapWorld() {
   return spec;
 }
 
+/// A 12 x 14 m world with a wall of posts along x = 6 and two 2.4 m gaps: y in 3.2..5.6 (on the
+/// way from (3, 4) to (9, 4)) and y in 9.6..12.0 (a detour).
+inline WorldSpec twoGapWorld() {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(12, 14, 4)};
+  for (double y = 0.4; y < 14.0; y += 0.8)
+    if ((y < 3.2 || y > 5.6) && (y < 9.6 || y > 12.0))
+      spec.obstacles.push_back(cylinder(6.0, y, 0.4));
+  return spec;
+}
+
 /// Fewest rolls to the goal over all sequences of at most max_depth rolls (-1 if none).
 inline int exhaustive(const RollSpace& space, const PlanarState& s, const RollGoal& goal,
                       int max_depth) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "rolled_paths.hpp"
 #include "rolling_test_worlds.hpp"
 
@@ -121,6 +123,43 @@ TEST(Stages, FallbacksSolveWhatStage1Leaves) {
   EXPECT_FALSE(lastResort(c, start, &fields, none).ran);
   const StageContext late{leg.space, leg.bound, goal, testing::expired()};
   EXPECT_FALSE(lastResort(late, start, &fields, o.last_resort).ran);
+}
+
+/// Where the polyline crosses x = 6 (the wall of twoGapWorld), or NaN when it does not.
+double crossingY(const std::vector<Vec2>& p) {
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if ((p[i - 1].x() - 6.0) * (p[i].x() - 6.0) <= 0.0)
+      return p[i - 1].y() +
+             (p[i].y() - p[i - 1].y()) * (6.0 - p[i - 1].x()) / (p[i].x() - p[i - 1].x() + 1e-300);
+  return std::nan("");
+}
+
+// A request guide through the far gap (~15.6 m where ~6.3 m do) gives way to the body's geodesic
+// path through the near gap; one through the near gap, or the ratio 0, keeps the request's.
+TEST(Stages, Stage1GuideReplacesADetourByTheGeodesic) {
+  const Leg leg(testing::twoGapWorld());
+  const PlanarState start = leg.resting(Vec2(3, 4));
+  const RollGoal goal = leg.onTakeoffFace(Vec2(9, 4));
+  LegFields fields(leg.w, leg.t, leg.ts.clearance, kGround, 0.1, goal);
+  const std::vector<Vec3> far{Vec3(5, 10.8, 0), Vec3(7, 10.8, 0)};
+  const std::vector<Vec2> g = stage1Guide(start, 0.0, far, goal, &fields, 0.9);
+  ASSERT_GE(g.size(), 2u);
+  EXPECT_EQ(g.front(), start.xy);
+  EXPECT_EQ(g.back(), goal.xy);
+  const double y = crossingY(g);
+  EXPECT_GT(y, 3.2);
+  EXPECT_LT(y, 5.6);
+  // Ratio 0 (off) or no fields: the request's guide, as given.
+  for (const std::vector<Vec2>& kept : {stage1Guide(start, 0.0, far, goal, &fields, 0.0),
+                                        stage1Guide(start, 0.0, far, goal, nullptr, 0.9)}) {
+    ASSERT_EQ(kept.size(), 4u);
+    EXPECT_EQ(kept[1], Vec2(5, 10.8));
+  }
+  // A guide within the ratio of the straight segment is kept without building anything.
+  const std::vector<Vec3> near{Vec3(6, 4.4, 0)};
+  const std::vector<Vec2> k = stage1Guide(start, 0.0, near, goal, &fields, 0.9);
+  ASSERT_EQ(k.size(), 3u);
+  EXPECT_EQ(k[1], Vec2(6, 4.4));
 }
 
 TEST(Stages, LastResortProvesAnEnclosedGoalAtOnce) {

@@ -122,8 +122,9 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   }
 
   // 1. Stage 1 (Alg. 7-9): SST into the region around the goal.
-  const std::vector<Vec2> guide = stage1Guide(start, req.start.center.z(), req.guide, goal,
-                                              o.geodesic_guide ? &fields : nullptr);
+  const std::vector<Vec2> guide =
+      stage1Guide(start, req.start.center.z(), req.guide, goal,
+                  o.geodesic_guide ? &fields : nullptr, o.guide_detour_ratio);
   const world::Surface* surf = m.world.surface(req.surface);
   Aabb box = surf != nullptr ? surf->box : m.world.bounds();
   if (req.region) {  // the leg's region, never empty: the start lies in it

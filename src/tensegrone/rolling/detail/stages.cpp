@@ -100,16 +100,34 @@ RollGoal stage1Region(const RollGoal& goal, double stage2_radius) {
   return region;
 }
 
+namespace {
+
+double length(const std::vector<Vec2>& polyline) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) l += (polyline[i] - polyline[i - 1]).norm();
+  return l;
+}
+
+}  // namespace
+
 std::vector<Vec2> stage1Guide(const PlanarState& start, double start_z,
                               const std::vector<Vec3>& request_guide, const RollGoal& goal,
-                              LegFields* fields) {
+                              LegFields* fields, double detour_ratio) {
   std::vector<Vec2> guide{start.xy};
   for (const Vec3& p : request_guide) guide.push_back(p.head<2>());
-  // Without a guide, the body's geodesic path (an addition to Alg. 7: the straight segment into a
-  // city block's dead end starved SST).
-  if (request_guide.empty() && fields != nullptr)
-    for (const Vec2& p : fields->guide(start.xy, start_z)) guide.push_back(p);
   guide.push_back(goal.xy);
+  if (fields == nullptr) return guide;
+  // Without a guide, the body's geodesic path (an addition to Alg. 7: the straight segment into a
+  // city block's dead end starved SST). With one that runs `detour_ratio` times longer than the
+  // straight segment, that path too when it is shorter by that ratio: the roadmap's guides may all
+  // go round the way a narrow street it never sampled cuts short, and shortening keeps their class.
+  const double straight = (goal.xy - start.xy).norm();
+  if (!request_guide.empty() && !(detour_ratio > 0.0 && length(guide) * detour_ratio > straight))
+    return guide;
+  std::vector<Vec2> geodesic{start.xy};
+  for (const Vec2& p : fields->guide(start.xy, start_z)) geodesic.push_back(p);
+  geodesic.push_back(goal.xy);
+  if (request_guide.empty() || length(geodesic) < detour_ratio * length(guide)) return geodesic;
   return guide;
 }
 

@@ -46,6 +46,9 @@ struct StageOptions {
   SearchOptions reference;     ///< `planner: reference`: the exact search alone
   double geodesic_cell = 0.1;  ///< the flood fills' cells (0 = no field)
   bool geodesic_guide = true;  ///< stage 1 without a guide follows the body field's path
+  /// Stage 1 follows the body field's path instead of a request guide it beats by this ratio
+  /// (stage1Guide); 0 = always the request's.
+  double guide_detour_ratio = 0.9;
   double stage2_radius = 1.5;  ///< stage 1's region around the goal when a face is required
   SstOptions stage1;           ///< Alg. 7-9
   GuideWindowOptions guide_windows;
@@ -110,10 +113,12 @@ struct StageOutcome {
 RollGoal stage1Region(const RollGoal& goal, double stage2_radius);
 
 /// Stage 1's guide polyline: the start, the request's guide (else, with `fields`, the body's
-/// geodesic path), the goal.
+/// geodesic path), the goal. With `fields` and a request guide longer than the straight segment
+/// over `detour_ratio` (in (0, 1]; 0 = never), the body's geodesic path instead when it is shorter
+/// than `detour_ratio` times the request's.
 std::vector<Vec2> stage1Guide(const PlanarState& start, double start_z,
                               const std::vector<Vec3>& request_guide, const RollGoal& goal,
-                              LegFields* fields);
+                              LegFields* fields, double detour_ratio = 0.0);
 
 /// 1a. Runs only with spacing > 0 and a guide with a point between the start and the goal.
 StageOutcome guideWindows(const StageContext& c, const PlanarState& start,
