@@ -118,6 +118,17 @@ std::vector<std::size_t> guideOrder(const Scenario& sc, const PrimitiveLibrary& 
   return order;
 }
 
+/// Whether two guide paths would be followed alike: the same legs (mode, surface, polyline). The
+/// joint graph's cheapest path often only rolls and is then the ground graph's cheapest too.
+bool sameLegs(const GuidePath& a, const GuidePath& b) {
+  if (a.legs.size() != b.legs.size()) return false;
+  for (std::size_t i = 0; i < a.legs.size(); ++i)
+    if (a.legs[i].mode != b.legs[i].mode || a.legs[i].surface != b.legs[i].surface ||
+        a.legs[i].polyline != b.legs[i].polyline)
+      return false;
+  return true;
+}
+
 }  // namespace
 
 /// Anytime search over the guide paths (cheapest roadmap cost first): the first plan found, then
@@ -147,8 +158,19 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
   std::vector<bool> deferred;
   const std::vector<std::size_t> order =
       guideOrder(sc, impl_->rolling.library(), out.roadmap.guide_paths, &deferred);
+  std::vector<std::size_t> followed;
   for (const std::size_t g : order) {
     const GuidePath& guide = out.roadmap.guide_paths[g];
+    // A path with the legs of one already followed adds only another seed: skipped.
+    const auto twin = std::find_if(followed.begin(), followed.end(), [&](std::size_t f) {
+      return sameLegs(out.roadmap.guide_paths[f], guide);
+    });
+    if (twin != followed.end()) {
+      attempts.push_back("skipped guide path " + std::to_string(g) + ": the legs of guide path " +
+                         std::to_string(*twin));
+      continue;
+    }
+    followed.push_back(g);
     if (out.solved() && deferred[g]) {
       attempts.push_back("stopped before guide path " + std::to_string(g) +
                          ": its estimated rolling exceeds max_roll_s");

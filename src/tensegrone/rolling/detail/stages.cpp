@@ -1,6 +1,7 @@
 #include "tensegrone/rolling/detail/stages.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tensegrone/world/world.hpp"
 
@@ -61,11 +62,13 @@ const GeodesicField* LegFields::cover() { return get(innerRadius(t_), &cover_); 
 
 const GeodesicField* LegFields::body() { return get(t_.boundingRadius(), &body_); }
 
-std::vector<Vec2> LegFields::guide(const Vec2& from, double z) {
+std::vector<Vec2> LegFields::guide(const Vec2& from, double z, bool strict) {
   if (cell_ <= 0.0 || straightClear(from, z)) return {};
   // Cells twice as large as the fields': the guide need not be exact, and the A* is 4x cheaper.
-  const GeodesicField coarse(w_, t_.boundingRadius() + clearance_, t_.boundingRadius(), 2.0 * cell_,
-                             goal_.xy, goal_.tolerance, t_.boundingRadius(),
+  // Strict: the radius grown by the half diagonal, so a free cell's centre keeps the body's.
+  const double grow = strict ? std::sqrt(2.0) * cell_ : 0.0;
+  const GeodesicField coarse(w_, t_.boundingRadius() + clearance_ + grow, t_.boundingRadius(),
+                             2.0 * cell_, goal_.xy, goal_.tolerance, t_.boundingRadius(),
                              window_ ? &*window_ : nullptr);
   std::vector<Vec2> path = coarse.searchPath(from);
   return path.empty() ? cover()->searchPath(from) : path;
@@ -125,7 +128,8 @@ std::vector<Vec2> stage1Guide(const PlanarState& start, double start_z,
   if (!request_guide.empty() && !(detour_ratio > 0.0 && length(guide) * detour_ratio > straight))
     return guide;
   std::vector<Vec2> geodesic{start.xy};
-  for (const Vec2& p : fields->guide(start.xy, start_z)) geodesic.push_back(p);
+  for (const Vec2& p : fields->guide(start.xy, start_z, !request_guide.empty()))
+    geodesic.push_back(p);
   geodesic.push_back(goal.xy);
   if (request_guide.empty() || length(geodesic) < detour_ratio * length(guide)) return geodesic;
   return guide;

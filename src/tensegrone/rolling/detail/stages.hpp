@@ -75,7 +75,9 @@ class LegFields {
   const GeodesicField* body();
   /// The body's geodesic path from `from` (the cover's when the body's does not connect); none
   /// when the straight segment keeps the body clear (sampled every 5 cm at the centre's height).
-  std::vector<Vec2> guide(const Vec2& from, double z);
+  /// `strict`: through cells whose centres keep the body clear (narrow gaps the coarse cells
+  /// would pass are closed).
+  std::vector<Vec2> guide(const Vec2& from, double z, bool strict = false);
 
  private:
   bool straightClear(const Vec2& from, double z) const;
