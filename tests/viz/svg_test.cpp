@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "fixture.hpp"
 #include "tensegrone/io/plan_json.hpp"
@@ -45,6 +48,50 @@ TEST(Svg, CountsMatchTheScenarioPlanAndRoadmap) {
   // Every <g> is closed, and the file has no reference to anything outside it.
   EXPECT_EQ(count(svg, "<g[ >]"), count(svg, "</g>"));
   EXPECT_EQ(count(svg, "href"), 0);
+}
+
+/// The points of the first polyline of `kind` (empty when there is none).
+std::vector<std::string> pointsOf(const std::string& svg, const std::string& k) {
+  std::smatch m;
+  if (!std::regex_search(svg, m,
+                         std::regex("<polyline data-kind=\"" + k + "\"[^>]* points=\"([^\"]*)\"")))
+    return {};
+  std::vector<std::string> out;
+  std::istringstream in(m[1].str());
+  for (std::string p; in >> p;) out.push_back(p);
+  return out;
+}
+
+// The cheapest guide path is drawn twice, as in the page: pulled tight (solid) and, dashed, as
+// the roadmap found it (its legs' roadmap_polyline); a path whose shortening changed nothing
+// (the fixture's) draws no second line.
+TEST(Svg, DrawsTheShortenedGuideAndTheRoadmapsOwn) {
+  const Fixture f;
+  const RoadmapDrawing plain = parseRoadmapDrawing(f.roadmap_text, "roadmap.json");
+  const std::string before = svgTopDown(f.scenario, f.world, f.robot, nullptr, &plain);
+  EXPECT_EQ(kind(before, "guide-path"), 1);
+  EXPECT_EQ(kind(before, "roadmap-guide"), 0);
+
+  // The first leg as the roadmap found it: a detour through one more point, 3 m aside.
+  nlohmann::json j = f.roadmap;
+  nlohmann::json& leg = j["guide_paths"][0]["legs"][0];
+  const nlohmann::json a = leg["polyline"].front(), b = leg["polyline"].back();
+  nlohmann::json aside = a;
+  aside[0] = 0.5 * (a[0].get<double>() + b[0].get<double>());
+  aside[1] = 0.5 * (a[1].get<double>() + b[1].get<double>()) + 3.0;
+  leg["roadmap_polyline"] = nlohmann::json::array({a, aside, b});
+  const RoadmapDrawing shortened = parseRoadmapDrawing(j.dump(), "roadmap.json");
+  const std::string svg = svgTopDown(f.scenario, f.world, f.robot, nullptr, &shortened);
+  EXPECT_EQ(kind(svg, "guide-path"), 1);
+  EXPECT_EQ(kind(svg, "roadmap-guide"), 1);
+  EXPECT_EQ(count(svg, "stroke-dasharray"), count(before, "stroke-dasharray") + 1);
+  // The solid line is the shortened one, as before; the dashed one has the extra point.
+  const std::vector<std::string> solid = pointsOf(svg, "guide-path");
+  const std::vector<std::string> dashed = pointsOf(svg, "roadmap-guide");
+  EXPECT_EQ(solid, pointsOf(before, "guide-path"));
+  ASSERT_EQ(dashed.size(), solid.size() + 1 - (leg["polyline"].size() - 2));
+  EXPECT_EQ(dashed.front(), solid.front());
+  EXPECT_EQ(dashed.back(), solid.back());
 }
 
 TEST(Svg, WithoutPlanOrRoadmapDrawsTheWorldOnly) {

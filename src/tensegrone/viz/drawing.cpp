@@ -66,20 +66,36 @@ class RoadmapReader {
   }
 
   void guidePath(const Json& j, const std::string& path, RoadmapDrawing& out) {
+    std::vector<Vec3> line = joinedLegs(j, path, "polyline");
+    std::vector<Vec3> roadmap = joinedLegs(j, path, "roadmap_polyline");
+    const bool same =
+        roadmap.size() == line.size() &&
+        std::equal(line.begin(), line.end(), roadmap.begin(),
+                   [](const Vec3& a, const Vec3& b) { return (a - b).norm() <= 1e-9; });
+    out.guide_paths.push_back(std::move(line));
+    out.roadmap_guide_paths.push_back(same ? std::vector<Vec3>{} : std::move(roadmap));
+  }
+
+  /// The legs' `key` polylines joined (a leg without `key` gives its `polyline`), repeated points
+  /// kept once.
+  std::vector<Vec3> joinedLegs(const Json& j, const std::string& path, const char* key) {
     std::vector<Vec3> line;
     const Json legs = j.is_object() ? j.value("legs", Json::array()) : Json::array();
     for (std::size_t l = 0; l < legs.size(); ++l) {
-      const Json pts = legs[l].is_object() ? legs[l].value("polyline", Json::array()) : Json();
+      if (!legs[l].is_object()) continue;
+      const char* used = legs[l].contains(key) ? key : "polyline";
+      const Json pts = legs[l].value(used, Json::array());
       for (std::size_t k = 0; k < pts.size(); ++k) {
         Vec3 p;
-        if (!point(pts[k],
-                   path + ".legs[" + std::to_string(l) + "].polyline[" + std::to_string(k) + "]",
-                   p))
+        if (!point(
+                pts[k],
+                path + ".legs[" + std::to_string(l) + "]." + used + "[" + std::to_string(k) + "]",
+                p))
           continue;
         if (line.empty() || (line.back() - p).norm() > 1e-9) line.push_back(p);
       }
     }
-    out.guide_paths.push_back(std::move(line));
+    return line;
   }
 
   template <class F>

@@ -39,6 +39,9 @@ struct RoadmapDrawing {
   std::vector<RoadmapNodeDrawing> nodes;
   std::vector<std::array<int, 2>> edges;
   std::vector<std::vector<Vec3>> guide_paths;  ///< each path's legs joined into one polyline
+  /// The same paths as the roadmap found them (each leg's `roadmap_polyline`, else its
+  /// `polyline`), empty for a path whose shortening changed nothing.
+  std::vector<std::vector<Vec3>> roadmap_guide_paths;
   int guards() const;
   int bridges() const;
 };

@@ -129,13 +129,20 @@ void drawRoadmap(std::ostream& out, const Canvas& cv, const RoadmapDrawing& r) {
     out << (n.bridge ? diamond(cv, n.position, 5, "data-kind=\"bridge\" " + attrs)
                      : circle(cv, n.position, 3.5, "data-kind=\"guard\" " + attrs));
   }
-  for (const auto& path : r.guide_paths) {
+  // The cheapest only, as in the page: pulled tight, and dashed beside it as the roadmap found it
+  // (docs/roadmap.md; nothing when the shortening changed no leg).
+  const auto line = [&](const std::vector<Vec3>& path, const std::string& attrs) {
     std::vector<Vec2> pts;
     for (const auto& p : path) pts.push_back(p.head<2>());
-    out << "<polyline data-kind=\"guide-path\" points=\"" << cv.points(pts)
-        << "\" fill=\"none\" stroke=\"#ffb000\" stroke-width=\"2\" stroke-opacity=\"0.7\"/>\n";
-    break;  // the cheapest only, as in the page
-  }
+    out << "<polyline " << attrs << " points=\"" << cv.points(pts) << "\" fill=\"none\"/>\n";
+  };
+  if (!r.guide_paths.empty())
+    line(r.guide_paths[0],
+         "data-kind=\"guide-path\" stroke=\"#ffb000\" stroke-width=\"2\" stroke-opacity=\"0.7\"");
+  if (!r.roadmap_guide_paths.empty() && !r.roadmap_guide_paths[0].empty())
+    line(r.roadmap_guide_paths[0],
+         "data-kind=\"roadmap-guide\" stroke=\"#7b5800\" stroke-width=\"1.5\" "
+         "stroke-dasharray=\"6 4\"");
   out << "</g>\n";
 }
 
@@ -208,6 +215,10 @@ void drawLegend(std::ostream& out, const Canvas& cv, const world::World& world) 
   legendRow(out, x, y, "<rect y=\"4\" width=\"12\" height=\"3\" fill=\"#e4572e\"/>", "flight");
   legendRow(out, x, y, "<circle cx=\"6\" cy=\"5\" r=\"2.2\" fill=\"#222\"/>", "control point");
   legendRow(out, x, y, "<rect y=\"4\" width=\"12\" height=\"3\" fill=\"#ffb000\"/>", "guide path");
+  legendRow(out, x, y,
+            "<line x1=\"0\" y1=\"5\" x2=\"12\" y2=\"5\" stroke=\"#7b5800\" stroke-width=\"1.5\" "
+            "stroke-dasharray=\"3 2\"/>",
+            "roadmap guide, before shortening");
   out << "</g>\n";
 }
 
