@@ -122,9 +122,8 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
   }
 
   // 1. Stage 1 (Alg. 7-9): SST into the region around the goal.
-  const std::vector<Vec2> guide =
-      stage1Guide(start, req.start.center.z(), req.guide, goal,
-                  o.geodesic_guide ? &fields : nullptr, o.guide_detour_ratio);
+  std::vector<Vec2> guide = stage1Guide(start, req.start.center.z(), req.guide, goal,
+                                        o.geodesic_guide ? &fields : nullptr, o.guide_detour_ratio);
   const world::Surface* surf = m.world.surface(req.surface);
   Aabb box = surf != nullptr ? surf->box : m.world.bounds();
   if (req.region) {  // the leg's region, never empty: the start lies in it
@@ -132,9 +131,21 @@ RollResult RollingPlanner::plan(const RollRequest& req, Rng& rng,
     box.max.head<2>() =
         box.max.head<2>().cwiseMin(req.region->max.head<2>()).cwiseMax(box.min.head<2>());
   }
-  const SstResult s1 = sst(space, start, stage1Region(goal, o.stage2_radius), guide, box, o.stage1,
-                           rng, termination);
+  SstResult s1 = sst(space, start, stage1Region(goal, o.stage2_radius), guide, box, o.stage1, rng,
+                     termination);
   r.stage1_iterations = s1.iterations;
+  if (!s1.ok && s1.stopped_by == StopReason::kBudget && !req.guide.empty()) {
+    // The body field's path that replaced the request's guide may pass where the sphere fits but
+    // the rolls do not (docs/rolling.md): stage 1 again along the request's guide, whose
+    // fallbacks then follow it (along the replaced guide they ran to the time limit).
+    std::vector<Vec2> own = stage1Guide(start, req.start.center.z(), req.guide, goal, nullptr);
+    if (own != guide) {
+      guide = std::move(own);
+      s1 = sst(space, start, stage1Region(goal, o.stage2_radius), guide, box, o.stage1, rng,
+               termination);
+      r.stage1_iterations += s1.iterations;
+    }
+  }
   if (!s1.ok) {
     // 1a, 1b: only when stage 1 spent its budget (not its time).
     if (s1.stopped_by == StopReason::kBudget &&
