@@ -352,8 +352,8 @@ const bool registered = registerCommand(
                       "Anytime: further guide paths tried after the first plan (default 3)")
            ->check(CLI::NonNegativeNumber);
        sub.add_option("--region-margin", args->region_margin,
-                      "The roadmap's query region: metres beyond the trip (0: the whole world)")
-           ->check(CLI::NonNegativeNumber);
+                      "The roadmap's query region: the corridor's half width round the trip, m (0: "
+                      "automatic, 20 m for a trip local to its world; < 0: the whole world)");
        sub.add_option("--roadmap-time", args->roadmap_time,
                       "The roadmap's wall-clock net, s (planner.roadmap.max_time_s; default 0.5)")
            ->check(CLI::PositiveNumber);

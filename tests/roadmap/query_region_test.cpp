@@ -1,5 +1,6 @@
-// The query region (docs/roadmap.md, Query region): sampling and guards in an ellipse around start
-// and goal, grown until they are joined; the whole world's roadmap where the region covers it.
+// The query region (docs/roadmap.md, Query region): sampling and guards in a corridor around the
+// segment from start to goal, grown until they are joined; the whole world's roadmap where the
+// region covers it; on by default only for a trip local to its world.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,10 +26,13 @@ Roadmap build(const world::World& world, const RoadmapQuery& query, double margi
   return buildRoadmap(world, query, s, rng, Termination{});
 }
 
-/// Sum of the distances to the foci, against the ellipse's 2 a: an oracle apart from
+/// Distance from p to the segment f1 f2, by sampling the segment finely: an oracle apart from
 /// RoadmapRegion::contains.
-double excess(const Vec2& p, const Vec2& f1, const Vec2& f2, double semi_major) {
-  return (p - f1).norm() + (p - f2).norm() - 2.0 * semi_major;
+double toSegment(const Vec2& p, const Vec2& f1, const Vec2& f2) {
+  double best = 1e300;
+  for (int i = 0; i <= 20000; ++i)
+    best = std::min(best, (f1 + (f2 - f1) * (i / 20000.0) - p).norm());
+  return best;
 }
 
 // An open 200 x 200 m ground with a few pillars: a 20 m trip needs none of the far corners.
@@ -39,31 +43,48 @@ class OpenField : public ::testing::Test {
   RoadmapQuery query = makeQuery(Vec2(20, 100), Vec2(40, 100));
 };
 
-TEST_F(OpenField, AShortTripSamplesOnlyItsEllipse) {
-  const Roadmap whole = build(world, query, 0.0);
+TEST_F(OpenField, AShortTripSamplesOnlyItsCorridor) {
+  const Roadmap whole = build(world, query, -1.0);
   const Roadmap local = build(world, query, 5.0);
   ASSERT_FALSE(local.region.whole_world);
   EXPECT_EQ(local.region.rounds, 1);
-  EXPECT_DOUBLE_EQ(local.region.semi_major, 15.0);  // 20 / 2 + 5
-  EXPECT_NEAR(local.region.semi_minor, std::sqrt(15.0 * 15.0 - 100.0), 1e-12);
+  EXPECT_DOUBLE_EQ(local.region.half_width, 5.0);
   ASSERT_FALSE(local.guide_paths.empty());
-  // Every node within the ellipse, surface samples up to theta_local (1 m) outside.
+  // Every node within the corridor, surface samples up to theta_local (1 m) outside.
   const Vec2 f1(20, 100), f2(40, 100);
   for (const RoadmapNode& n : local.nodes)
-    EXPECT_LE(excess(n.position.head<2>(), f1, f2, 15.0 + 1.0), 0.0) << n.position.transpose();
-  // Its budget is the ellipse's: pi * 15 * 11.18 m^2 * 8 m * 0.12 < min_samples, against 38400.
+    EXPECT_LE(toSegment(n.position.head<2>(), f1, f2), 5.0 + 1.0 + 1e-3) << n.position.transpose();
+  // Its area is 2 * 5 * 20 + pi * 25 = 278.5 m^2: 278.5 * 8 m * 0.12 < min_samples, against 38400.
+  EXPECT_NEAR(regionArea(world.bounds(), local.region), 200.0 + kPi * 25.0, 2.0);
   EXPECT_EQ(sampleBudget(RoadmapSettings{}, world.bounds(), local.region), 600);
   EXPECT_LE(local.samples, 600);
   EXPECT_LT(local.samples, whole.samples / 5);
   EXPECT_TRUE(whole.region.whole_world);
   const std::string file = io::writeRoadmapJson(local, "open", 1);
-  EXPECT_NE(file.find("\"shape\": \"ellipse\""), std::string::npos);
-  EXPECT_NE(file.find("\"semi_major\": 15.0"), std::string::npos);
+  EXPECT_NE(file.find("\"shape\": \"corridor\""), std::string::npos);
+  EXPECT_NE(file.find("\"half_width\": 5.0"), std::string::npos);
 }
 
-// A margin whose ellipse holds the bounds is the whole world's roadmap, draw for draw.
+// By default (margin 0) the region is on only where its 20 m corridor covers at most half of the
+// bounds: here 2 * 20 * 20 + pi * 400 = 2057 m^2 of 40000; on a 40 x 40 m world the same trip's
+// corridor holds more than half of its 1600 m^2, so that roadmap is the whole world's.
+TEST_F(OpenField, TheRegionIsOnByDefaultOnlyForALocalTrip) {
+  EXPECT_DOUBLE_EQ(firstMargin(RoadmapSettings{}, world.bounds(), query), kAutoRegionMargin);
+  const Roadmap byDefault = build(world, query, 0.0);
+  ASSERT_FALSE(byDefault.region.whole_world);
+  EXPECT_DOUBLE_EQ(byDefault.region.half_width, 20.0);
+  const world::World small = makeWorld(Vec3(40, 40, 8), {testing::pillar(20, 23, 1.0, 4.0)});
+  const RoadmapQuery across = makeQuery(Vec2(10, 20), Vec2(30, 20));
+  EXPECT_DOUBLE_EQ(firstMargin(RoadmapSettings{}, small.bounds(), across), 0.0);
+  EXPECT_TRUE(build(small, across, 0.0).region.whole_world);
+  RoadmapSettings none;
+  none.region_margin_m = -1.0;
+  EXPECT_LT(firstMargin(none, world.bounds(), query), 0.0);
+}
+
+// A margin whose corridor holds the bounds is the whole world's roadmap, draw for draw.
 TEST_F(OpenField, ARegionCoveringTheWorldIsTheWholeWorldsRoadmap) {
-  const Roadmap whole = build(world, query, 0.0);
+  const Roadmap whole = build(world, query, -1.0);
   const Roadmap covering = build(world, query, 1000.0);
   EXPECT_TRUE(covering.region.whole_world);
   EXPECT_EQ(covering.samples, whole.samples);
@@ -77,9 +98,9 @@ TEST_F(OpenField, ARegionCoveringTheWorldIsTheWholeWorldsRoadmap) {
 }
 
 // Top view: a wall W from y = 0 to y = 50 of a 100 x 60 m world; the only roll from S to G goes
-// round its end at y = 50..60. A rolling robot's first ellipse (margin 2 m) cannot join them; the
-// region grows until it holds the detour: a point at (50, 51) is 2 sqrt(10^2 + 41^2) = 84.4 m of
-// foci distance, so the semi-major axis must reach 42.2 m.
+// round its end at y = 50..60. A rolling robot's first corridor (margin 2 m) cannot join them; the
+// region grows until it holds the detour: a point at (50, 51) is 41 m from the segment S G, so the
+// half width must reach 41 m.
 //
 //   y=60 +-----------+-----------+
 //        |           |           |
@@ -93,7 +114,7 @@ TEST(QueryRegion, GrowsUntilStartAndGoalAreJoined) {
   const Roadmap r = build(world, query, 2.0);
   EXPECT_GT(r.region.rounds, 1);
   if (!r.region.whole_world) {
-    EXPECT_GE(r.region.semi_major, 42.2);
+    EXPECT_GE(r.region.half_width, 41.0);
   }
   ASSERT_FALSE(r.guide_paths.empty());
   EXPECT_EQ(r.guide_paths.front().graph, "ground");

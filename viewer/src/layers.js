@@ -117,15 +117,17 @@ export function buildRoadmap(roadmap, radius, groundZ = 0) {
     region_points: region.points } };
 }
 
-/// The query region the roadmap sampled (docs/roadmap.md, Query region): an ellipse with foci at
-/// start and goal drawn on the ground as a closed line of 96 points; nothing for the whole world.
+/// The query region the roadmap sampled (docs/roadmap.md, Query region): a corridor round the
+/// segment from start to goal (or an older file's ellipse with foci at start and goal) drawn on the
+/// ground as a closed line of 96 points; nothing for the whole world.
 const REGION_POINTS = 96;
 function regionOutline(region, z) {
   const group = new THREE.Group();
-  if (!region || region.shape !== 'ellipse' || !Array.isArray(region.foci) || region.foci.length !== 2) {
+  const ends = region && (region.shape === 'corridor' ? region.ends : region.foci);
+  if (!region || !['corridor', 'ellipse'].includes(region.shape) || !Array.isArray(ends) || ends.length !== 2) {
     return { group, points: 0 };
   }
-  const [f1, f2] = region.foci;
+  const [f1, f2] = ends;
   const cx = (f1[0] + f2[0]) / 2;
   const cy = (f1[1] + f2[1]) / 2;
   const len = Math.hypot(f2[0] - f1[0], f2[1] - f1[1]);
@@ -134,8 +136,17 @@ function regionOutline(region, z) {
   const pts = [];
   for (let i = 0; i < REGION_POINTS; ++i) {
     const t = (2 * Math.PI * i) / REGION_POINTS;
-    const a = region.semi_major * Math.cos(t);
-    const b = region.semi_minor * Math.sin(t);
+    let a;
+    let b;
+    if (region.shape === 'corridor') {
+      // Half a circle round each end, joined by the two sides.
+      const w = region.half_width;
+      a = w * Math.cos(t) + (Math.cos(t) >= 0 ? len / 2 : -len / 2);
+      b = w * Math.sin(t);
+    } else {
+      a = region.semi_major * Math.cos(t);
+      b = region.semi_minor * Math.sin(t);
+    }
     pts.push(new THREE.Vector3(cx + a * ux - b * uy, cy + a * uy + b * ux, z));
   }
   group.add(new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(pts),

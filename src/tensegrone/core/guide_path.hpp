@@ -1,5 +1,6 @@
 #pragma once
 // What the roadmap hands the planner: guide paths as legs with a mode each (paper Sec. 3).
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -45,18 +46,23 @@ struct RoadmapEdge {
   Mode mode = Mode::kRoll;    ///< kFly for air-air, takeoff and landing links
   std::vector<Vec3> polyline;  ///< from a to b (a takeoff link climbs vertically first)
 };
-/// Where the roadmap sampled: the whole bounds, or the horizontal ellipse with foci `a` and `b`
-/// (start and goal) and these semi-axes (the bounds' full height), after `rounds` growths.
+/// Where the roadmap sampled: the whole bounds, or the horizontal corridor of the points within
+/// `half_width` of the segment from `a` to `b` (start and goal, x y; the bounds' full height),
+/// after `rounds` growths.
 struct RoadmapRegion {
   bool whole_world = true;
   Vec2 a = Vec2::Zero();
   Vec2 b = Vec2::Zero();
-  double semi_major = 0.0;
-  double semi_minor = 0.0;
+  double half_width = 0.0;
   int rounds = 1;  ///< regions sampled, the last one included
-  bool contains(const Vec2& p) const {
-    return whole_world || (p - a).norm() + (p - b).norm() <= 2.0 * semi_major;
+  /// Distance in the plane from p to the segment ab.
+  double distanceToAxis(const Vec2& p) const {
+    const Vec2 d = b - a;
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * d)).norm();
   }
+  bool contains(const Vec2& p) const { return whole_world || distanceToAxis(p) <= half_width; }
 };
 struct Roadmap {
   std::vector<RoadmapNode> nodes;  ///< node 0 is the start, node 1 the goal

@@ -30,9 +30,10 @@ struct RoadmapSettings {
   double uvd_delta_t = 0.1;         ///< UVD: step along the normalized paths
   double uvd_delta_c = 0.1;         ///< UVD: step along each check line
   int k_paths = 4;                  ///< guide paths kept per mode graph
-  /// > 0: sample only an ellipse around start and goal (foci), this far beyond the trip, its margin
-  /// grown by region_growth until start and goal are joined or it covers the bounds
-  /// (docs/roadmap.md, Query region); 0: the whole bounds.
+  /// > 0: sample only the corridor of this half width round the segment from start to goal, grown
+  /// by region_growth until start and goal are joined or it covers the bounds (docs/roadmap.md,
+  /// Query region); < 0: the whole bounds; 0: automatic (20 m where that corridor covers at most
+  /// half of the bounds, else the whole bounds).
   double region_margin_m = 0.0;
   double region_growth = 2.0;
   template <class F>

@@ -62,10 +62,9 @@ Json pathJson(const GuidePath& g) {
 /// Where sampling ran (docs/roadmap.md, Query region).
 Json regionJson(const RoadmapRegion& r) {
   if (r.whole_world) return {{"shape", "world"}, {"rounds", r.rounds}};
-  return {{"shape", "ellipse"},
-          {"foci", Json::array({Json::array({r.a.x(), r.a.y()}), Json::array({r.b.x(), r.b.y()})})},
-          {"semi_major", r.semi_major},
-          {"semi_minor", r.semi_minor},
+  return {{"shape", "corridor"},
+          {"ends", Json::array({Json::array({r.a.x(), r.a.y()}), Json::array({r.b.x(), r.b.y()})})},
+          {"half_width", r.half_width},
           {"rounds", r.rounds}};
 }
 

@@ -65,20 +65,22 @@ void LabeledSampler::draw(Rng& rng, std::vector<LabeledSample>& out,
                           const RoadmapRegion& region) const {
   if (region.whole_world) return draw(rng, out);
   const Aabb& b = visibility_.world().bounds();
-  // The ellipse's bounding box: half-widths from its axes (u along a -> b, v across).
-  const Vec2 c = 0.5 * (region.a + region.b);
+  // Uniform in the corridor: (s, t) uniform in the rectangle [-w, L + w] x [-w, w] along and
+  // across the axis, kept when inside the corridor (its round ends) and the bounds.
   const Vec2 d = region.b - region.a;
-  const Vec2 u = d.norm() > 0.0 ? Vec2(d / d.norm()) : Vec2(1.0, 0.0);
-  const double hx = std::hypot(region.semi_major * u.x(), region.semi_minor * u.y());
-  const double hy = std::hypot(region.semi_major * u.y(), region.semi_minor * u.x());
-  const double x0 = std::max(b.min.x(), c.x() - hx), x1 = std::min(b.max.x(), c.x() + hx);
-  const double y0 = std::max(b.min.y(), c.y() - hy), y1 = std::min(b.max.y(), c.y() + hy);
+  const double length = d.norm();
+  const Vec2 u = length > 0.0 ? Vec2(d / length) : Vec2(1.0, 0.0);
+  const Vec2 v(-u.y(), u.x());
+  const double w = region.half_width;
   for (int i = 0; i < kRegionTries; ++i) {
-    const double x = rng.uniform(x0, x1);
-    const double y = rng.uniform(y0, y1);
-    if (!region.contains(Vec2(x, y))) continue;
+    const double t = rng.uniform(-w, w);
+    const double s = rng.uniform(-w, length + w);
+    const Vec2 xy = region.a + s * u + t * v;
+    if (xy.x() < b.min.x() || xy.x() > b.max.x() || xy.y() < b.min.y() || xy.y() > b.max.y() ||
+        !region.contains(xy))
+      continue;
     const auto [z_lo, z_hi] = heights();
-    label(rng, Vec3(x, y, rng.uniform(z_lo, z_hi)), out);
+    label(rng, Vec3(xy.x(), xy.y(), rng.uniform(z_lo, z_hi)), out);
     return;
   }
 }

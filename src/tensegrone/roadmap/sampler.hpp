@@ -33,8 +33,9 @@ class LabeledSampler {
   /// Appends 0, 1 or more samples to `out`.
   void draw(Rng& rng, std::vector<LabeledSample>& out) const;
   /// The same with the point's (x, y) drawn uniformly in `region` within the bounds (by rejection
-  /// from the part of the region's bounding box inside the bounds; after kRegionTries misses the
-  /// draw gives nothing). A region of the whole world is the draw above, draw for draw.
+  /// from the rectangle round the corridor's axis, its round ends and the bounds; after
+  /// kRegionTries misses the draw gives nothing). A region of the whole world is the draw above,
+  /// draw for draw.
   void draw(Rng& rng, std::vector<LabeledSample>& out, const RoadmapRegion& region) const;
   static constexpr int kRegionTries = 64;
 

@@ -360,11 +360,29 @@ int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds) {
   return budgetOfVolume(settings, (bounds.max - bounds.min).prod());
 }
 
+double regionArea(const Aabb& bounds, const RoadmapRegion& region) {
+  const Vec3 size = bounds.max - bounds.min;
+  const double rectangle = size.x() * size.y();
+  if (region.whole_world) return rectangle;
+  // The corridor's part inside the bounds, counted on a lattice of kAreaLattice x kAreaLattice
+  // points over its bounding box (exact enough for a budget; the same on every build).
+  const double w = region.half_width;
+  const Vec2 lo = region.a.cwiseMin(region.b) - Vec2(w, w);
+  const Vec2 hi = region.a.cwiseMax(region.b) + Vec2(w, w);
+  const Vec2 step = (hi - lo) / kAreaLattice;
+  int inside = 0;
+  for (int j = 0; j < kAreaLattice; ++j)
+    for (int i = 0; i < kAreaLattice; ++i) {
+      const Vec2 p = lo + Vec2((i + 0.5) * step.x(), (j + 0.5) * step.y());
+      inside += p.x() >= bounds.min.x() && p.x() <= bounds.max.x() && p.y() >= bounds.min.y() &&
+                p.y() <= bounds.max.y() && region.contains(p);
+    }
+  return std::min(rectangle, inside * step.x() * step.y());
+}
+
 int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds, const RoadmapRegion& region) {
   if (region.whole_world) return sampleBudget(settings, bounds);
-  const Vec3 size = bounds.max - bounds.min;
-  const double ellipse = kPi * region.semi_major * region.semi_minor;
-  return budgetOfVolume(settings, std::min(ellipse, size.x() * size.y()) * size.z());
+  return budgetOfVolume(settings, regionArea(bounds, region) * (bounds.max - bounds.min).z());
 }
 
 RoadmapRegion queryRegion(const Aabb& bounds, const RoadmapQuery& query, double margin) {
@@ -373,14 +391,21 @@ RoadmapRegion queryRegion(const Aabb& bounds, const RoadmapQuery& query, double 
   r.whole_world = false;
   r.a = query.start.head<2>();
   r.b = query.goal.head<2>();
-  const double half = 0.5 * (r.b - r.a).norm();
-  r.semi_major = half + margin;
-  r.semi_minor = std::sqrt(r.semi_major * r.semi_major - half * half);
+  r.half_width = margin;
   // A convex region holds the rectangle when it holds its four corners.
   for (const Vec2& c : {Vec2(bounds.min.x(), bounds.min.y()), Vec2(bounds.max.x(), bounds.min.y()),
                         Vec2(bounds.min.x(), bounds.max.y()), Vec2(bounds.max.x(), bounds.max.y())})
     if (!r.contains(c)) return r;
   return RoadmapRegion{};
+}
+
+double firstMargin(const RoadmapSettings& settings, const Aabb& bounds, const RoadmapQuery& query) {
+  if (settings.region_margin_m != 0.0) return settings.region_margin_m;  // < 0: none
+  const RoadmapRegion r = queryRegion(bounds, query, kAutoRegionMargin);
+  const Vec3 size = bounds.max - bounds.min;
+  const bool local =
+      !r.whole_world && regionArea(bounds, r) <= kAutoRegionShare * size.x() * size.y();
+  return local ? kAutoRegionMargin : 0.0;
 }
 
 // Alg. 5 (probabilistic roadmap), sampling by Alg. 1.
@@ -394,7 +419,7 @@ Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSe
   const LabeledSampler sampler(visibility, settings.theta_local);
   const Aabb& bounds = visibility.world().bounds();
   const bool waits = waitsForTerrestrialJoin(visibility.world(), query);
-  double margin = settings.region_margin_m;
+  double margin = firstMargin(settings, bounds, query);
   RoadmapRegion region = queryRegion(bounds, query, margin);
   std::vector<LabeledSample> samples;
   int total = 0;

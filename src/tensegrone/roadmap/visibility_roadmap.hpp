@@ -23,13 +23,22 @@ namespace tensegrone::roadmap {
 /// so this keeps the density of samples over every feasible space the same in any world), at least
 /// min_samples, at most max_samples (the explicit cap N_max).
 int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds);
-/// The same for a query region: its area within the bounds (at most the ellipse's, at most the
-/// bounds') times the bounds' height.
+/// The same for a query region: its area within the bounds times the bounds' height.
 int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds, const RoadmapRegion& region);
+/// A region's area within the bounds' rectangle (m^2; a corridor's counted on a lattice).
+double regionArea(const Aabb& bounds, const RoadmapRegion& region);
+constexpr int kAreaLattice = 128;
 
-/// The ellipse with foci at the start and goal (x, y) whose semi-major axis is half the trip plus
-/// `margin`; the whole world when the ellipse covers the bounds' rectangle or margin is not > 0.
+/// The corridor of the points within `margin` of the segment from start to goal (x, y); the whole
+/// world when it covers the bounds' rectangle or margin is not > 0.
 RoadmapRegion queryRegion(const Aabb& bounds, const RoadmapQuery& query, double margin);
+
+/// The first region's margin: settings.region_margin_m when it is not 0 (< 0: the whole world);
+/// at 0 (the default) kAutoRegionMargin when that corridor covers at most kAutoRegionShare of the
+/// bounds' area (a trip local to its world), else the whole world.
+double firstMargin(const RoadmapSettings& settings, const Aabb& bounds, const RoadmapQuery& query);
+constexpr double kAutoRegionMargin = 20.0;
+constexpr double kAutoRegionShare = 0.5;
 
 /// Whether the stopping rule waits 4 M fruitless draws instead of M while the terrestrial
 /// graph (roll links only) does not join start and goal: for a rolling robot whose start and goal
