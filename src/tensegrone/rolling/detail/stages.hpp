@@ -46,6 +46,9 @@ struct StageOptions {
   SearchOptions reference;     ///< `planner: reference`: the exact search alone
   double geodesic_cell = 0.1;  ///< the flood fills' cells (0 = no field)
   bool geodesic_guide = true;  ///< stage 1 without a guide follows the body field's path
+  /// Stage 1 follows the body field's path instead of a request guide it beats by this ratio
+  /// (stage1Guide); 0 = always the request's.
+  double guide_detour_ratio = 0.9;
   double stage2_radius = 1.5;  ///< stage 1's region around the goal when a face is required
   SstOptions stage1;           ///< Alg. 7-9
   GuideWindowOptions guide_windows;
@@ -72,7 +75,9 @@ class LegFields {
   const GeodesicField* body();
   /// The body's geodesic path from `from` (the cover's when the body's does not connect); none
   /// when the straight segment keeps the body clear (sampled every 5 cm at the centre's height).
-  std::vector<Vec2> guide(const Vec2& from, double z);
+  /// `strict`: through cells whose centres keep the body clear (narrow gaps the coarse cells
+  /// would pass are closed).
+  std::vector<Vec2> guide(const Vec2& from, double z, bool strict = false);
 
  private:
   bool straightClear(const Vec2& from, double z) const;
@@ -110,10 +115,12 @@ struct StageOutcome {
 RollGoal stage1Region(const RollGoal& goal, double stage2_radius);
 
 /// Stage 1's guide polyline: the start, the request's guide (else, with `fields`, the body's
-/// geodesic path), the goal.
+/// geodesic path), the goal. With `fields` and a request guide longer than the straight segment
+/// over `detour_ratio` (in (0, 1]; 0 = never), the body's geodesic path instead when it is shorter
+/// than `detour_ratio` times the request's.
 std::vector<Vec2> stage1Guide(const PlanarState& start, double start_z,
                               const std::vector<Vec3>& request_guide, const RollGoal& goal,
-                              LegFields* fields);
+                              LegFields* fields, double detour_ratio = 0.0);
 
 /// 1a. Runs only with spacing > 0 and a guide with a point between the start and the goal.
 StageOutcome guideWindows(const StageContext& c, const PlanarState& start,
