@@ -7,6 +7,7 @@
 #include "scenario_loading.hpp"
 #include "sim_inputs.hpp"
 #include "tensegrone/core/error.hpp"
+#include "tensegrone/execute/faults.hpp"
 #include "tensegrone/io/calibration_json.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/io/gait_json.hpp"
@@ -16,7 +17,7 @@ namespace tensegrone::cli {
 namespace {
 
 struct CalibrateArgs {
-  std::string scenario, output, perturb, gait;
+  std::string scenario, output, perturb, gait, faults;
   int samples = 5;
   int format = 2;
   std::uint64_t seed = 1;
@@ -28,6 +29,16 @@ int runCalibrate(const CalibrateArgs& args) {
   cs.perturb = sim::parsePerturb(args.perturb);
   cs.samples = args.samples;
   cs.seed = args.seed;
+  std::string fault_text;
+  for (const execute::InjectedFault& f : execute::parseBodyFaults(args.faults)) {
+    (f.kind == execute::FaultKind::kCableBreak ? cs.faults.broken : cs.faults.stuck)
+        .push_back(f.cable);
+    fault_text += (fault_text.empty() ? "" : ",") + execute::toString(f);
+  }
+  if (!cs.faults.empty() && args.format != 2) {
+    throw InputError({Fault{"--format", 0, 0, "format",
+                            "--faults needs --format 2 (the lost rolls are a /2 key)"}});
+  }
   const SimInputs in = loadSimInputs(args.scenario, args.gait, args.seed, "calibrate");
   ProgressBar bar("roll samples");
   cs.progress = [&bar](int done, int total) { bar(done, total); };
@@ -39,13 +50,22 @@ int runCalibrate(const CalibrateArgs& args) {
   c.perturb = cs.perturb.text;
   c.seed = args.seed;
   c.samples = args.samples;
+  c.faults = fault_text;
+  if (!cs.faults.empty()) {
+    for (const io::CalibratedRoll& r : c.rolls)
+      if (!sim::keptWithFaults(r)) c.lost.emplace_back(r.from, r.to);
+  }
   io::writeFileAtomically(args.output, io::writeCalibrationJson(c, args.format));
   int landed = 0;
   for (const io::CalibratedRoll& r : c.rolls) landed += r.landed > 0;
   std::cout << args.output << ": " << landed << " of " << c.rolls.size()
             << " rolls calibrated from " << args.samples << " samples each";
-  if (landed < static_cast<int>(c.rolls.size()))
+  if (!cs.faults.empty()) {
+    std::cout << " with " << fault_text << "; " << c.lost.size()
+              << " lost (not landed in every sample)";
+  } else if (landed < static_cast<int>(c.rolls.size())) {
     std::cout << " (the others keep the geometric outcome)";
+  }
   std::cout << '\n';
   return kExitOk;
 }
@@ -64,6 +84,9 @@ const bool registered = registerCommand(
        sub.add_option("--perturb", args->perturb,
                       "name=low:high,... or default (docs/sim.md lists the names)");
        sub.add_option("--gait", args->gait, "Gait table (tensegrone-gait/1); else searched first");
+       sub.add_option("--faults", args->faults,
+                      "cable_break:C,cable_stuck:C,... : calibrate the damaged body (no @roll/@t: "
+                      "from the start); rolls not landed in every sample are written as lost");
        sub.add_option("--format", args->format,
                       "2 (default: means, spread, provenance) or 1 (means only)")
            ->check(CLI::IsMember({1, 2}));

@@ -6,6 +6,7 @@
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/execute/detail/repair.hpp"
 #include "tensegrone/execute/executive.hpp"
+#include "tensegrone/sim/bspline.hpp"
 #include "tensegrone/sim/simulator.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
 
@@ -250,6 +251,42 @@ TEST_F(OneRoll, AGustThatPushesTheBodyOffIsNoticedFromTheMeasuredPose) {
   }
 }
 
+// A plan that takes off at once (a damaged body's oracle plan can: docs/execute.md) and hops onto a
+// box's rollable top: the body starts at the scenario's start, and touching down on the top the
+// next leg rolls on is the landing the plan asks for, no unexpected contact (docs/execute.md,
+// Unexpected contacts). The body ends resting on the top: it did touch the box.
+TEST(Touchdown, AFlightsLandingOnItsTopIsNoContact) {
+  const Tensegrity body(kL, 45.0);
+  Scenario sc = flatScenario(Vec2(1.2, 0.0));
+  Obstacle box;
+  box.type = ShapeType::kBox;
+  box.center = Vec3(1.2, 0.0, 0.15);
+  box.size = Vec3(1.2, 1.2, 0.3);
+  box.top_rollable = true;
+  sc.world.obstacles = {box};
+  sc.start.position = Vec2(-0.8, 0.0);
+  sc.start.face = {0, 9, 10};
+  sc.goal.on = 0;
+  const Pose p0 = body.restingPose(kGround, 0.0, {0, 9, 10}, sc.start.position, 0.0);
+  const Pose p1 = body.restingPose(0, 0.3, {0, 9, 10}, Vec2(1.2, 0.0), 0.0);
+  FlySegment fly;
+  fly.knot_interval_s = 0.5;
+  const Vec3 a = p0.center, b = p1.center, up(0, 0, 0.8);
+  fly.control_points = {a, a, a, a + up, 0.5 * (a + b) + up, b + up, b, b, b};
+  RollSegment land;
+  land.on = 0;
+  land.steps = {stepOf(p1, "landing")};
+  land.steps[0].t = sim::flightDuration(fly);
+  Plan plan;
+  plan.segments = {fly, land};
+  const ClosedLoopRun r = runClosedLoop(sc, plan, GaitTable{}, nominal(), ExecuteSettings{});
+  ASSERT_EQ(r.trace.flights.size(), 1u);
+  EXPECT_GT(r.trace.flights[0].landed.center.z(), 0.3 + 0.05);  // resting on the box's top
+  EXPECT_LT((r.trace.flights[0].landed.center - b).head<2>().norm(), 0.1);
+  EXPECT_TRUE(r.trace.unexpected_contacts.empty());
+  EXPECT_EQ(r.trace.verdict, Verdict::kReached) << r.trace.reason;
+}
+
 TEST(Faults, ParsesEveryKindAndNamesAFaultyItem) {
   const auto f = parseFaults(
       "cable_break:3@roll:2,cable_stuck:23@t:1.5,gust:1:-2:0.5@t:4:0.5,"
@@ -274,6 +311,31 @@ TEST(Faults, ParsesEveryKindAndNamesAFaultyItem) {
       ADD_FAILURE() << bad << " was accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
+// calibrate --faults: a body's faults hold from the start, so a time is refused, saying why.
+TEST(Faults, ABodysFaultsHaveNoTime) {
+  const auto f = parseBodyFaults("cable_break:3,cable_stuck:23");
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].kind, FaultKind::kCableBreak);
+  EXPECT_EQ(f[0].cable, 3);
+  EXPECT_EQ(f[1].kind, FaultKind::kCableStuck);
+  EXPECT_EQ(f[1].cable, 23);
+  EXPECT_EQ(toString(f[0]), "cable_break:3");
+  const std::pair<const char*, const char*> bad[] = {
+      {"cable_break:3@roll:2", "from the start: drop '@roll:2'"},
+      {"cable_stuck:1@t:0", "drop '@t:0'"},
+      {"gust:1:2:3", "cable_break:C or cable_stuck:C"},
+      {"roll_fail", "cable_break:C or cable_stuck:C"},
+      {"cable_break:24", "0..23"}};
+  for (const auto& [spec, why] : bad) {
+    try {
+      parseBodyFaults(spec);
+      ADD_FAILURE() << spec << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
     }
   }
 }

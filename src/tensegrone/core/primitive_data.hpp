@@ -42,9 +42,19 @@ struct PrimitiveRollData {
   FileMark to_mark{0, 0};
 };
 
+/// A roll the damaged body cannot make (tensegrone-primitives/2, `lost[i]`).
+struct PrimitiveLostRoll {
+  FaceNodes from{};
+  FaceNodes to{};
+  FileMark mark{0, 0};
+  FileMark from_mark{0, 0};
+  FileMark to_mark{0, 0};
+};
+
 /// Where a calibrated library came from (tensegrone-primitives/2, `provenance`).
 struct PrimitiveProvenance {
   std::string scenario_sha256, robot_sha256, gait_sha256, perturb;
+  std::string faults;  ///< the body's faults during calibration ("" for an intact body)
   std::uint64_t seed = 0;
   int samples = 0;
 };
@@ -58,6 +68,7 @@ struct PrimitiveData {
   std::optional<std::vector<std::string>> primitives;  ///< names such as "DLD", checked lexically
   std::vector<PrimitiveRollData> rolls;
   std::optional<PrimitiveProvenance> provenance;  ///< /2 only
+  std::vector<PrimitiveLostRoll> lost;            ///< /2 only: refused by hasRoll
 };
 
 }  // namespace tensegrone

@@ -59,10 +59,17 @@ class Executive {
 
   void run() {
     try {
-      if (todo_.empty() || todo_.front().mode() != Mode::kRoll ||
-          todo_.front().roll().steps.empty())
+      if (todo_.empty() ||
+          (todo_.front().mode() == Mode::kRoll && todo_.front().roll().steps.empty()))
         throw InputError("the plan does not start with a roll segment's start pose");
-      robot_.place(poseOf(todo_.front().roll().steps.front(), todo_.front().roll().on));
+      // A plan may take off at once (a damaged body's plan that rolls nowhere): the body then
+      // starts at rest at the scenario's start, where the flight's curve begins.
+      const auto& st = sc_.start;
+      robot_.place(todo_.front().mode() == Mode::kRoll
+                       ? poseOf(todo_.front().roll().steps.front(), todo_.front().roll().on)
+                       : body_.restingPose(st.on, repair_.world().surfaceHeight(st.on),
+                                           canonicalFace(st.face), st.position,
+                                           deg2rad(st.yaw_deg)));
       robot_.settle(3.0);
       for (si_ = 0; si_ < todo_.size() && !stop_; ++si_) {
         if (todo_[si_].mode() == Mode::kRoll)

@@ -33,6 +33,15 @@ bool integer(const std::string& s, int lo, int hi, int& out) {
   return true;
 }
 
+/// `cable_break:C` or `cable_stuck:C` into f; false for another fault, `bad` for a bad cable.
+template <typename Bad>
+bool cableFault(const std::vector<std::string>& what, InjectedFault& f, const Bad& bad) {
+  if (what.empty() || (what[0] != "cable_break" && what[0] != "cable_stuck")) return false;
+  f.kind = what[0] == "cable_break" ? FaultKind::kCableBreak : FaultKind::kCableStuck;
+  if (what.size() != 2 || !integer(what[1], 0, 23, f.cable)) bad("the cable must be 0..23");
+  return true;
+}
+
 }  // namespace
 
 std::vector<InjectedFault> parseFaults(const std::string& spec, const std::string& source) {
@@ -48,9 +57,8 @@ std::vector<InjectedFault> parseFaults(const std::string& spec, const std::strin
     const std::vector<std::string> when = split(item.substr(at + 1), ':');
     if (what.empty() || when.empty()) bad("expected WHAT@WHEN");
     InjectedFault f;
-    if (what[0] == "cable_break" || what[0] == "cable_stuck") {
-      f.kind = what[0] == "cable_break" ? FaultKind::kCableBreak : FaultKind::kCableStuck;
-      if (what.size() != 2 || !integer(what[1], 0, 23, f.cable)) bad("the cable must be 0..23");
+    if (cableFault(what, f, bad)) {
+      // cable_break:C, cable_stuck:C: the cable is read
     } else if (what[0] == "gust") {
       f.kind = FaultKind::kGust;
       if (what.size() != 4 || !number(what[1], f.force.x()) || !number(what[2], f.force.y()) ||
@@ -79,6 +87,24 @@ std::vector<InjectedFault> parseFaults(const std::string& spec, const std::strin
   return faults;
 }
 
+std::vector<InjectedFault> parseBodyFaults(const std::string& spec, const std::string& source) {
+  std::vector<InjectedFault> faults;
+  if (spec.empty()) return faults;
+  for (const std::string& item : split(spec, ',')) {
+    const auto bad = [&](const std::string& why) {
+      throw InputError({tensegrone::Fault{source, 0, 0, "faults", "'" + item + "': " + why}});
+    };
+    const auto at = item.find('@');
+    if (at != std::string::npos)
+      bad("a calibrated body has its faults from the start: drop '" + item.substr(at) + "'");
+    InjectedFault f;
+    if (!cableFault(split(item, ':'), f, bad))
+      bad("a body's fault is cable_break:C or cable_stuck:C");
+    faults.push_back(f);
+  }
+  return faults;
+}
+
 std::string toString(const InjectedFault& f) {
   std::ostringstream s;
   switch (f.kind) {
@@ -97,7 +123,7 @@ std::string toString(const InjectedFault& f) {
   }
   if (f.at_roll > 0)
     s << "@roll:" << f.at_roll;
-  else
+  else if (f.at_t >= 0.0)
     s << "@t:" << f.at_t << (f.kind == FaultKind::kGust ? ":" + std::to_string(f.duration_s) : "");
   return s.str();
 }

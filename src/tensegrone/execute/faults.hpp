@@ -24,6 +24,12 @@ struct InjectedFault {
 std::vector<InjectedFault> parseFaults(const std::string& spec,
                                        const std::string& source = "--faults");
 
+/// The faults of a body calibrated damaged (`tensegrone calibrate --faults`): `cable_break:C`,
+/// `cable_stuck:C`, comma separated, in place from the start, so `@roll:K` and `@t:T` are refused,
+/// and so are gusts and roll_fail (events, not a body). @throws InputError as parseFaults.
+std::vector<InjectedFault> parseBodyFaults(const std::string& spec,
+                                           const std::string& source = "--faults");
+
 std::string toString(const InjectedFault& f);
 
 }  // namespace tensegrone::execute

@@ -34,6 +34,14 @@ std::string writeCalibrationJson(const Calibration& c, int version) {
                        {"seed", c.seed},
                        {"samples", c.samples},
                        {"perturb", c.perturb}};
+    // Only a damaged body's library has these: an intact one keeps its bytes.
+    if (!c.faults.empty()) j["provenance"]["faults"] = c.faults;
+    if (!c.faults.empty() || !c.lost.empty()) {
+      Json lost = Json::array();
+      for (const auto& [from, to] : c.lost)
+        lost.push_back({{"from", {from[0], from[1], from[2]}}, {"to", {to[0], to[1], to[2]}}});
+      j["lost"] = lost;
+    }
   }
   return j.dump(1, ' ') + "\n";
 }

@@ -5,6 +5,7 @@
 // writes the same means alone.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tensegrone/core/math.hpp"
@@ -26,6 +27,8 @@ struct Calibration {
   std::string scenario_sha256, robot_sha256, gait_sha256, perturb;
   std::uint64_t seed = 1;
   int samples = 0;
+  std::string faults;  ///< the body's faults ("": intact; /2 provenance)
+  std::vector<std::pair<FaceNodes, FaceNodes>> lost;  ///< rolls the damaged body cannot make (/2)
 };
 
 /// The library as JSON: `version` 2 (spread, counts, provenance; io::parsePrimitives reads it) or

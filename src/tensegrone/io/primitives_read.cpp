@@ -50,7 +50,7 @@ class LibraryReader {
     }
     v2_ = out.version == 2;
     std::set<std::string> keys{"format", "geometric_apex_deg", "roll_s", "primitives", "rolls"};
-    if (v2_) keys.insert("provenance");
+    if (v2_) keys.insert({"provenance", "lost"});
     object(doc, "", keys);
     if (const JNode* v = doc.find("roll_s")) {
       double x = 0.0;
@@ -67,6 +67,7 @@ class LibraryReader {
     if (const JNode* v = doc.find("primitives")) readPrimitives(*v, out);
     if (const JNode* v = doc.find("rolls")) readRolls(*v, out);
     if (const JNode* v = doc.find("provenance"); v && v2_) readProvenance(*v, out);
+    if (const JNode* v = doc.find("lost"); v && v2_) readLost(*v, out);
   }
 
  private:
@@ -140,6 +141,19 @@ class LibraryReader {
     }
     return ok;
   }
+  /// A roll entry's `from` and `to` with where they and the entry stand.
+  template <typename Entry>
+  void ends(const JNode& e, const std::string& path, Entry& r) {
+    r.mark = {e.line, e.column};
+    if (const JNode* f = member(e, path, "from")) {
+      face(*f, path + ".from", r.from);
+      r.from_mark = {f->line, f->column};
+    }
+    if (const JNode* t = member(e, path, "to")) {
+      face(*t, path + ".to", r.to);
+      r.to_mark = {t->line, t->column};
+    }
+  }
   void readPrimitives(const JNode& v, PrimitiveData& out) {
     if (v.kind != Kind::kArray || v.items.empty()) {
       fault(v, "primitives", "must be a non-empty list");
@@ -168,15 +182,7 @@ class LibraryReader {
       if (v2_) keys.insert({"spread", "samples", "landed"});
       if (!object(e, path, keys)) continue;
       PrimitiveRollData r;
-      r.mark = {e.line, e.column};
-      if (const JNode* f = member(e, path, "from")) {
-        face(*f, path + ".from", r.from);
-        r.from_mark = {f->line, f->column};
-      }
-      if (const JNode* t = member(e, path, "to")) {
-        face(*t, path + ".to", r.to);
-        r.to_mark = {t->line, t->column};
-      }
+      ends(e, path, r);
       required(e, path, "dx", r.dx);
       required(e, path, "dy", r.dy);
       required(e, path, "dyaw_deg", r.dyaw_deg);
@@ -222,17 +228,34 @@ class LibraryReader {
       if (r.samples && landed > samples) fault(*n, path + ".landed", "must be <= samples");
     }
   }
+  /// A damaged body's lost rolls: {from, to} node triples (docs/primitives.md, Version 2).
+  void readLost(const JNode& v, PrimitiveData& out) {
+    if (v.kind != Kind::kArray) {
+      fault(v, "lost", "must be a list");
+      return;
+    }
+    for (std::size_t i = 0; i < v.items.size(); ++i) {
+      const JNode& e = v.items[i];
+      const std::string path = "lost[" + std::to_string(i) + "]";
+      if (!object(e, path, {"from", "to"})) continue;
+      PrimitiveLostRoll r;
+      ends(e, path, r);
+      out.lost.push_back(r);
+    }
+  }
   void readProvenance(const JNode& v, PrimitiveData& out) {
     const std::string path = "provenance";
     if (!object(v, path,
-                {"scenario_sha256", "robot_sha256", "gait_sha256", "seed", "samples", "perturb"})) {
+                {"scenario_sha256", "robot_sha256", "gait_sha256", "seed", "samples", "perturb",
+                 "faults"})) {
       return;
     }
     PrimitiveProvenance p;
     const std::pair<const char*, std::string*> texts[] = {{"scenario_sha256", &p.scenario_sha256},
                                                           {"robot_sha256", &p.robot_sha256},
                                                           {"gait_sha256", &p.gait_sha256},
-                                                          {"perturb", &p.perturb}};
+                                                          {"perturb", &p.perturb},
+                                                          {"faults", &p.faults}};
     for (const auto& [key, value] : texts)
       if (const JNode* n = v.find(key)) text(*n, path + "." + key, *value);
     if (const JNode* n = v.find("seed")) {  // a 64-bit count: read exactly, not as a double

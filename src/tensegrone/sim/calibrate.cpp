@@ -42,12 +42,15 @@ const GaitRoll* arrivalFor(const GaitTable& gait, const GaitRoll& roll) {
 }
 
 RollSample sampleRoll(const Scenario& scenario, const GaitRoll& roll, const RunSettings& s,
-                      const GaitRoll* arrive) {
+                      const GaitRoll* arrive, const BodyFaults& faults) {
   const Tensegrity body(scenario.robot.tensegrity);
   WorldSpec flat;
   flat.bounds = Aabb{Vec3(-50, -50, 0), Vec3(50, 50, 10)};
   const world::World world(flat);
   SimBody sim(flat, body, s.physics, s.ground_tilt_deg, s.actuator_delay_s);
+  // Before the first place(): a stuck cable then holds the rest shape's length (place sets it).
+  for (int c : faults.broken) sim.breakCable(c);
+  for (int c : faults.stuck) sim.jamCable(c);
   const BodyObserver obs(body, world, s.physics.rod_radius_m, kFaceEpsilon * body.rodLength());
   const FaceNodes from = canonicalFace(roll.from);
   RollSample out;
@@ -133,12 +136,16 @@ std::vector<CalibratedRoll> calibrate(const Scenario& scenario, const GaitTable&
     for (int j = 0; j < s.samples; ++j) {
       const int run = 60 * j + static_cast<int>(r) + 1;
       samples.push_back(sample(scenario, gait.rolls[r], drawRun(nominal, s.perturb, s.seed, run),
-                               arrivalFor(gait, gait.rolls[r])));
+                               arrivalFor(gait, gait.rolls[r]), s.faults));
       if (s.progress) s.progress(++done, total);
     }
     out.push_back(aggregate(gait.rolls[r], samples));
   }
   return out;
+}
+
+bool keptWithFaults(const CalibratedRoll& roll) {
+  return roll.samples > 0 && roll.landed == roll.samples;
 }
 
 }  // namespace tensegrone::sim

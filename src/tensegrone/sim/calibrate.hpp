@@ -29,8 +29,15 @@ struct RollSample {
 /// and the sample starts from there, still: the state a plan's roll starts from (a body settled
 /// from the rigid pose can rest in another shape). When `arrive` does not land on roll.from, the
 /// sample starts from rest on roll.from placed (RollSample::arrived false).
+/// A damaged body: cables broken (no force) or stuck (rest length held at the rest shape's), in
+/// place from the start of every sample (docs/sim.md, Calibrating a damaged body).
+struct BodyFaults {
+  std::vector<int> broken, stuck;  ///< cable indices 0..23 (docs/tensegrity.md)
+  bool empty() const { return broken.empty() && stuck.empty(); }
+};
+
 RollSample sampleRoll(const Scenario& scenario, const GaitRoll& roll, const RunSettings& settings,
-                      const GaitRoll* arrive = nullptr);
+                      const GaitRoll* arrive = nullptr, const BodyFaults& faults = {});
 
 /// The command `calibrate` arrives by for `roll`: the first verified one in `gait` onto roll.from
 /// that does not start on roll.to; null when there is none.
@@ -42,20 +49,26 @@ using io::CalibratedRoll;
 CalibratedRoll aggregate(const GaitRoll& roll, const std::vector<RollSample>& samples);
 
 using SampleRollFn = std::function<RollSample(const Scenario&, const GaitRoll&, const RunSettings&,
-                                              const GaitRoll* arrive)>;
+                                              const GaitRoll* arrive, const BodyFaults&)>;
 
 struct CalibrationSettings {
   int samples = 5;
   std::uint64_t seed = 1;
   PerturbSpec perturb;
+  BodyFaults faults;  ///< given to every sample
   std::function<void(int done, int total)> progress;
 };
 
 /// Every roll of `gait`, K samples each; sample j (from 0) of roll r (from 0) is run
 /// 60 * j + r + 1 of the seed (sim::drawRun), so adding samples keeps the earlier ones; each
-/// arrives by arrivalFor(gait, roll).
+/// arrives by arrivalFor(gait, roll). With faults, a roll is kept only when it landed in every
+/// sample (keptWithFaults); the others are the damaged body's lost rolls.
 std::vector<CalibratedRoll> calibrate(const Scenario& scenario, const GaitTable& gait,
                                       const PhysicsSpec& nominal, const CalibrationSettings& s,
                                       const SampleRollFn& sample);
+
+/// The damaged body's rule (docs/sim.md): a roll is kept when all its samples landed; one miss in
+/// K makes it lost, since a repair would plan on a roll that fails about once in K.
+bool keptWithFaults(const CalibratedRoll& roll);
 
 }  // namespace tensegrone::sim

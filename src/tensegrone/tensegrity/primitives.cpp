@@ -160,19 +160,25 @@ PrimitiveLibrary PrimitiveLibrary::fromData(const Tensegrity& t, const Primitive
       lib.primitives_.push_back({name, kindsOf(name)});
     }
   }
+  // An entry's (from, to) as face indices, or false with the faults at its marks.
+  const auto roll = [&](const auto& e, const std::string& path, int& from, int& to) {
+    from = t.faceIndex(e.from);
+    to = t.faceIndex(e.to);
+    if (from < 0) fault(e.from_mark, path + ".from", "not a face of the tensegrity");
+    if (to < 0) fault(e.to_mark, path + ".to", "not a face of the tensegrity");
+    if (from < 0 || to < 0) return false;
+    if (t.findRoll(from, to) == nullptr) {
+      fault(e.mark, path, "from and to are not adjacent faces");
+      return false;
+    }
+    return true;
+  };
   std::set<int> seen;
   for (std::size_t i = 0; i < data.rolls.size(); ++i) {
     const PrimitiveRollData& e = data.rolls[i];
     const std::string path = "rolls[" + std::to_string(i) + "]";
-    const int from = t.faceIndex(e.from);
-    const int to = t.faceIndex(e.to);
-    if (from < 0) fault(e.from_mark, path + ".from", "not a face of the tensegrity");
-    if (to < 0) fault(e.to_mark, path + ".to", "not a face of the tensegrity");
-    if (from < 0 || to < 0) continue;
-    if (t.findRoll(from, to) == nullptr) {
-      fault(e.mark, path, "from and to are not adjacent faces");
-      continue;
-    }
+    int from = 0, to = 0;
+    if (!roll(e, path, from, to)) continue;
     const int k = lib.slot(from, to);
     if (!seen.insert(k).second) {
       fault(e.mark, path, "a second entry for the same roll");
@@ -184,9 +190,16 @@ PrimitiveLibrary PrimitiveLibrary::fromData(const Tensegrity& t, const Primitive
     if (e.duration_s) o.duration_s = *e.duration_s;
     if (e.energy) o.energy = *e.energy;
   }
+  std::vector<std::pair<int, int>> lost;
+  for (std::size_t i = 0; i < data.lost.size(); ++i) {
+    int from = 0, to = 0;
+    if (roll(data.lost[i], "lost[" + std::to_string(i) + "]", from, to))
+      lost.emplace_back(from, to);
+  }
   if (!faults.empty()) throw InputError(std::move(faults));
   lib.buildControls(t);
-  return lib;
+  // A damaged body's library (docs/primitives.md, Version 2): its lost rolls are refused.
+  return lost.empty() ? lib : lib.withoutRolls(lost);
 }
 
 PrimitiveLibrary PrimitiveLibrary::fromSpec(const Tensegrity& t, const TensegritySpec& spec) {
