@@ -116,12 +116,15 @@ TEST_F(OneRoll, AStuckCableThatLosesTheOnlyRollStopsAtRestWithTheReason) {
       << r.trace.reason;
   ASSERT_FALSE(r.trace.replans.empty());
   EXPECT_EQ(r.trace.replans.back().scope, "none");
-  // A broken cable tips the body elsewhere: no command from there, it stops at rest.
+  // A broken cable tips the body elsewhere, onto (0, 9, 10), whose centre is within the goal's
+  // tolerance (the goal asks for no face): with the rolls it has no command for planned around,
+  // nothing more is needed, and the run ends there at rest.
   es.faults = parseFaults("cable_break:0@roll:1");
   const ClosedLoopRun b = runClosedLoop(sc, plan, gait, nominal(), es);
   ASSERT_EQ(b.trace.rolls.size(), 1u);
   EXPECT_NE(b.trace.rolls[0].measured.face, (FaceNodes{0, 4, 8}));
-  EXPECT_NE(b.trace.reason.find("no plan reaches the goal"), std::string::npos) << b.trace.reason;
+  EXPECT_LT(b.trace.end_error_m, sc.goal.tolerance);
+  EXPECT_EQ(b.trace.verdict, Verdict::kReached) << b.trace.reason;
 }
 
 TEST_F(OneRoll, AnObstacleSeenWithinTheSensingRangeIsAddedAndTheLegRepaired) {

@@ -60,6 +60,42 @@ TEST(Repairer, ALegRepairNeverCommandsALostRoll) {
   }
 }
 
+// The mission repair plans around the lost rolls too: the joint planner's library lists them as
+// lost. Without that its plan (the same seed, the same plan) would come back with a lost roll.
+TEST(Repairer, AMissionRepairPlansAroundTheLostRolls) {
+  Scenario sc;
+  sc.world.bounds = Aabb{Vec3(-1, -1, 0), Vec3(9, 9, 5)};
+  sc.robot.tensegrity.rod_length = 0.8;
+  sc.robot.can_fly = false;
+  sc.goal.position = Vec3(6, 5, 0);
+  sc.goal.tolerance = 0.3;
+  const Tensegrity body(sc.robot.tensegrity);
+  const GaitTable gait = everyRoll(body);
+  const Pose start = body.restingPose(kGround, 0.0, {0, 4, 10}, Vec2(1, 1), 0.3);
+  Repairer intact(sc, gait, 1, false);
+  const Repair first = intact.mission(start, 0.0);
+  ASSERT_TRUE(first.ok) << first.change;
+  const auto& steps = first.segments.front().roll().steps;
+  std::vector<RollKey> lost;
+  for (std::size_t k = 1; k < steps.size() && lost.size() < 3; ++k)
+    lost.push_back({steps[k - 1].face, steps[k].face});
+  ASSERT_FALSE(lost.empty());
+  Repairer damaged(sc, gait, 1, false);
+  for (const RollKey& k : lost) damaged.loseRoll(k);
+  const Repair r = damaged.mission(start, 0.0);
+  ASSERT_TRUE(r.ok) << r.change;
+  for (const Segment& g : r.segments) {
+    if (g.mode() != Mode::kRoll) continue;
+    const auto& st = g.roll().steps;
+    for (std::size_t k = 1; k < st.size(); ++k) {
+      const RollKey roll{sortedFace(st[k - 1].face), sortedFace(st[k].face)};
+      for (const RollKey& l : lost)
+        EXPECT_FALSE(roll == RollKey(sortedFace(l.first), sortedFace(l.second)))
+            << faceText(roll.first) << "->" << faceText(roll.second) << " was lost";
+    }
+  }
+}
+
 Scenario openFloor() {
   Scenario sc;
   sc.world.bounds = Aabb{Vec3(-1, -1, 0), Vec3(9, 9, 5)};

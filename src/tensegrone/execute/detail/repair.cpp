@@ -261,6 +261,23 @@ Repair Repairer::mission(const Pose& start, double flight_s_left) {
   s.start.yaw_deg = body_.yawOf(start) * 180.0 / M_PI;
   s.robot.aerial.max_flight_s = std::max(0.0, flight_s_left);
   if (flight_s_left <= 0.0) s.robot.can_fly = false;
+  // Plan around the lost rolls (docs/execute.md, Faults): the joint planner's library is the
+  // scenario's with them listed as lost, as a damaged body's calibrated library lists its own.
+  auto& ts = s.robot.tensegrity;
+  if (!lost_.empty()) {
+    PrimitiveData d = ts.primitives_data ? *ts.primitives_data : PrimitiveData{};
+    if (!ts.primitives_data) {
+      d.file = "the executive's lost rolls";
+      ts.primitives = d.file;
+    }
+    for (const RollKey& k : lost_) {
+      PrimitiveLostRoll l;
+      l.from = k.first;
+      l.to = k.second;
+      d.lost.push_back(l);
+    }
+    ts.primitives_data = std::move(d);
+  }
   Repair r;
   const planner::JointPlanner jp(s);
   const planner::PlanOutcome o = jp.plan(Termination::afterSeconds(missionDeadline(sc_)));
