@@ -4,8 +4,14 @@
 # obstacles on the planned path. Prints a markdown table per part. The gait table is searched once
 # per robot (the scenario's robot block) and reused; files already in OUT_DIR are reused. Usage:
 #   scripts/bench-closed-loop.sh BUILD_DIR OUT_DIR [RUNS] [SUITE:SEED ...]
-# Environment: MODES = the parts to run (default "open closed cable unknown"), CABLE = the broken
-# cable (default 0).
+# Environment: MODES = the parts to run (default "open closed cable unknown"; "cable-oracle" also
+# exists), CABLE = the broken cable (default 0), SPHERES = the unknown spheres' plan steps (default
+# "6 10 14").
+# cable-oracle: for each cable of CABLES (default 0..23) the damaged body is calibrated
+# (calibrate --faults cable_break:C, CAL_SAMPLES samples per roll, default 3, once per robot), the
+# oracle plans the mission from the start with that library (the scenario's robot.tensegrity.
+# primitives) and its plan runs closed loop in the damaged world (cable_break:C@t:0); the
+# executive, not told, runs the intact plan with cable_break:C@roll:2. Prints one row per cable.
 set -euo pipefail
 build=${1:?build dir}; out=${2:?output dir}; runs=${3:-3}; shift 3 || shift $#
 cases=("$@"); [ ${#cases[@]} -gt 0 ] || cases=(forest:1 city:1)
@@ -27,13 +33,34 @@ for c in "${cases[@]}"; do
     "$cli" simulate "${common[@]}" --closed-loop --faults "cable_break:${CABLE:-0}@roll:2" \
       -o "$base.cable.json" >/dev/null
   fi
+  if want cable-oracle; then
+    for cable in ${CABLES:-$(seq 0 23)}; do
+      lib="$out/damaged-$robot-$cable.json"
+      [ -f "$lib" ] || "$cli" calibrate "$base.yaml" --gait "$gait" --faults "cable_break:$cable" \
+        --samples "${CAL_SAMPLES:-3}" -o "$lib" >/dev/null
+      dmg="$base.cable-$cable"
+      sed "s|primitives: \"geometric\"|primitives: \"$(basename "$lib")\"|" "$base.yaml" >"$dmg.yaml"
+      if [ ! -f "$dmg.oracle-plan.txt" ]; then
+        if "$cli" plan "$dmg.yaml" -o "$dmg.oracle.plan.json" >"$dmg.oracle-plan.txt" 2>&1; then
+          "$cli" simulate "$dmg.yaml" "$dmg.oracle.plan.json" --gait "$gait" --runs "$runs" \
+            --perturb default --closed-loop --faults "cable_break:$cable@t:0" \
+            -o "$dmg.oracle.json" >/dev/null 2>"$dmg.oracle.err" || true
+        else
+          rm -f "$dmg.oracle.plan.json"
+        fi
+      fi
+      [ -f "$dmg.exec.json" ] || "$cli" simulate "${common[@]}" --closed-loop \
+        --faults "cable_break:$cable@roll:2" -o "$dmg.exec.json" >/dev/null 2>"$dmg.exec.err" || true
+    done
+  fi
   want unknown || continue
   # Unknown obstacles: spheres on the planned rolling path (python3 picks the points).
-  python3 - "$base.plan.json" "$base.unknown.yaml" <<'PY'
+  python3 - "$base.plan.json" "$base.unknown.yaml" "${SPHERES:-6 10 14}" <<'PY'
 import json, sys
 plan = json.load(open(sys.argv[1]))
 steps = [s["center"] for g in plan["segments"] if g["mode"] == "roll" for s in g["steps"]]
-picks = [steps[k] for k in (6, 10, 14) if k < len(steps)]  # early on the path: within reach
+at = [int(k) for k in sys.argv[3].split()]
+picks = [steps[k] for k in at if k < len(steps)]  # early on the path: within reach
 with open(sys.argv[2], "w") as f:
     f.write("obstacles:\n" if picks else "obstacles: []\n")
     for p in picks:
@@ -42,6 +69,51 @@ PY
   "$cli" simulate "${common[@]}" --closed-loop --unknown-obstacles "$base.unknown.yaml" \
     -o "$base.unknown.json" >/dev/null
 done
+if want cable-oracle; then
+  python3 - "$out" "${CABLES:-$(seq 0 23)}" "${cases[@]}" <<'PY'
+import json, os, sys
+out, cables, cases = sys.argv[1], sys.argv[2].split(), sys.argv[3:]
+print("| case | cable | lost rolls | oracle plan | oracle run | executive (not told) | executive's reasons |")
+print("|---|---|---|---|---|---|---|")
+told = reached = 0
+for c in cases:
+    base = f"{out}/{c.replace(':', '-')}"
+    for cable in cables:
+        dmg = f"{base}.cable-{cable}"
+        if not os.path.exists(f"{dmg}.exec.json"): continue  # not run (yet)
+        lib = [l for l in os.listdir(out) if l.startswith("damaged-") and l.endswith(f"-{cable}.json")]
+        lost = len(json.load(open(f"{out}/{lib[0]}")).get("lost", [])) if lib else -1
+        found = os.path.exists(f"{dmg}.oracle.plan.json")
+        if found:
+            plan = json.load(open(f"{dmg}.oracle.plan.json"))
+            lost_set = {(tuple(sorted(r["from"])), tuple(sorted(r["to"])))
+                        for r in json.load(open(f"{out}/{lib[0]}")).get("lost", [])}
+            used = 0
+            for g in plan["segments"]:
+                if g["mode"] != "roll": continue
+                st = g["steps"]
+                used += sum((tuple(sorted(a["face"])), tuple(sorted(b["face"]))) in lost_set
+                            for a, b in zip(st, st[1:]))
+            if os.path.exists(f"{dmg}.oracle.json"):
+                o = json.load(open(f"{dmg}.oracle.json"))["runs"]
+                orun = f'{sum(r["verdict"] == "reached" for r in o)}/{len(o)} reached'
+            else:
+                orun = "failed: " + open(f"{dmg}.oracle.err").read().strip()[:80]
+            oplan = f'{sum(len(g["steps"]) - 1 for g in plan["segments"] if g["mode"] == "roll")} rolls' + (f", {used} lost used" if used else "")
+        else:
+            why = open(f"{dmg}.oracle-plan.txt").read().strip().splitlines()
+            oplan, orun = "none: " + (why[-1][:80] if why else "?"), "–"
+        e = json.load(open(f"{dmg}.exec.json"))["runs"]
+        ok = sum(r["verdict"] == "reached" for r in e)
+        if found:
+            told += len(e); reached += ok
+        reasons = "; ".join(sorted({r["verdict"] + (": " + r.get("reason", "")[:70] if r["verdict"] != "reached" else "") for r in e}))
+        print(f"| {c} | {cable} | {lost} | {oplan} | {orun} | {ok}/{len(e)} reached | {reasons} |")
+print(f"\nexecutive reached in {reached} of the {told} runs whose oracle found a plan")
+PY
+  modes=(${modes[@]/cable-oracle})
+  [ ${#modes[@]} -gt 0 ] || exit 0
+fi
 python3 - "$out" "${modes[*]}" "${cases[@]}" <<'PY'
 import json, os, statistics, sys
 out, modes, cases = sys.argv[1], sys.argv[2].split(), sys.argv[3:]
