@@ -1,5 +1,6 @@
 // tensegrone scan SCENARIO: the simulated scanner of docs/maps.md over the scenario's world; writes
 // the point cloud and/or an OctoMap, and lists the surfaces found in the map beside the scenario's.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -40,6 +41,19 @@ int runScan(ScanArgs a) {
             << " m, dropout " << a.scan.dropout << ", seed " << a.scan.seed << ")\n";
   if (scan.points.empty())
     throw InputError("the scan saw nothing: are the viewpoints inside the bounds and free?");
+  // The origins for world.map: a viewpoint inside an obstacle or outside the bounds saw nothing,
+  // and listed it would be credited with returns it never had.
+  std::vector<bool> saw(a.scan.viewpoints.size(), false);
+  for (int v : scan.viewpoint) saw[static_cast<std::size_t>(v)] = true;
+  std::cout << "sensor_origins: [";
+  bool first = true;
+  for (std::size_t v = 0; v < saw.size(); ++v) {
+    if (!saw[v]) continue;
+    const Vec3& o = a.scan.viewpoints[v];
+    std::cout << (first ? "" : ", ") << "[" << o.x() << ", " << o.y() << ", " << o.z() << "]";
+    first = false;
+  }
+  std::cout << "]\n";
   if (!a.cloud.empty())
     io::writePointCloud(a.cloud, scan.points,
                         a.ascii ? io::CloudEncoding::kAscii : io::CloudEncoding::kBinary);
@@ -51,6 +65,7 @@ int runScan(ScanArgs a) {
   ms.resolution_m = a.resolution;
   ms.sensor_origins = a.scan.viewpoints;
   ms.max_range_m = a.scan.max_range_m;
+  ms.sensor_step_deg = std::min(a.scan.step_deg, 10.0);
   const world::OccupancyMap map = world::OccupancyMap::fromData(d, b, ms, scan.viewpoint);
   std::cout << "map: " << map.dims().x() << " x " << map.dims().y() << " x " << map.dims().z()
             << " cells of " << map.resolution() << " m, " << map.blockedCells()

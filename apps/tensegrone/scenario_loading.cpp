@@ -7,6 +7,7 @@
 #include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/io/scenario_yaml.hpp"
 #include "tensegrone/verify/scenario_check.hpp"
+#include "tensegrone/world/occupancy_map.hpp"
 
 namespace tensegrone::cli {
 
@@ -19,8 +20,16 @@ CheckedScenario loadCheckedScenario(const std::string& path) {
   const Stopwatch watch;
   world::World world(sc.world);
   const double world_ms = watch.ms();
-  std::vector<Fault> faults = verify::checkScenario(sc, world);
+  std::vector<Fault> faults = verify::resolveMapTops(sc, world);
   if (!faults.empty()) throw InputError(std::move(faults));
+  faults = verify::checkScenario(sc, world);
+  if (!faults.empty()) throw InputError(std::move(faults));
+  if (world.map() != nullptr) {  // the map's own error, on top of the robot's margins
+    const double grow =
+        world::mapClearanceGrowth(world.map()->resolution(), sc.world.map->range_noise_m);
+    sc.robot.tensegrity.clearance += grow;
+    sc.robot.aerial.clearance += grow;
+  }
   return {std::move(sc), std::move(world), world_ms};
 }
 

@@ -24,8 +24,9 @@ inline std::string fieldDump(Scenario s) {
     const MapSpec& m = *w.map;
     o << "map " << m.file << " res " << m.resolution_m << " occ " << m.occupied_threshold
       << " free " << m.free_threshold << " unknown_free " << m.unknown_free << " range "
-      << m.max_range_m << " surfaces " << m.step_m << " " << m.max_slope_deg << " "
-      << m.min_radius_m << " origins";
+      << m.max_range_m << " step " << m.sensor_step_deg << " noise " << m.range_noise_m << " sky "
+      << m.no_return_free << " fov " << m.min_elevation_deg << " " << m.max_elevation_deg
+      << " surfaces " << m.step_m << " " << m.max_slope_deg << " " << m.min_radius_m << " origins";
     for (const Vec3& v : m.sensor_origins) o << " " << v.transpose();
     o << "\n";
   }

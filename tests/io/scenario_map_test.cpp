@@ -51,6 +51,11 @@ TEST(ScenarioMap, DefaultsAndTheFileReadOnce) {
   EXPECT_FALSE(m.unknown_free);
   EXPECT_TRUE(m.sensor_origins.empty());
   EXPECT_EQ(m.max_range_m, 0.0);
+  EXPECT_EQ(m.sensor_step_deg, 1.0);
+  EXPECT_EQ(m.range_noise_m, 0.02);
+  EXPECT_FALSE(m.no_return_free);
+  EXPECT_EQ(m.min_elevation_deg, -90.0);
+  EXPECT_EQ(m.max_elevation_deg, 90.0);
   EXPECT_EQ(m.step_m, 0.06);
   EXPECT_EQ(m.max_slope_deg, 5.0);
   EXPECT_EQ(m.min_radius_m, 0.3);
@@ -74,6 +79,8 @@ TEST(ScenarioMap, EveryKeyIsRead) {
       scenarioWithMap("    file: two_cells.bt\n    resolution_m: 0.2\n    occupied_threshold: 0.7\n"
                       "    free_threshold: 0.2\n    unknown: free\n"
                       "    sensor_origins: [[1, 2, 3], [4, 5, 6]]\n    max_range_m: 12\n"
+                      "    sensor_step_deg: 0.5\n    range_noise_m: 0.03\n"
+                      "    no_return: free\n    elevation_deg: [-30, 15]\n"
                       "    surfaces: {step_m: 0.04, max_slope_deg: 3, min_radius_m: 0.5}\n"),
       "t.yaml", kMaps);
   const MapSpec& m = *s.world.map;
@@ -84,6 +91,11 @@ TEST(ScenarioMap, EveryKeyIsRead) {
   ASSERT_EQ(m.sensor_origins.size(), 2u);
   EXPECT_EQ(m.sensor_origins[1], Vec3(4, 5, 6));
   EXPECT_EQ(m.max_range_m, 12.0);
+  EXPECT_EQ(m.sensor_step_deg, 0.5);
+  EXPECT_EQ(m.range_noise_m, 0.03);
+  EXPECT_TRUE(m.no_return_free);
+  EXPECT_EQ(m.min_elevation_deg, -30.0);
+  EXPECT_EQ(m.max_elevation_deg, 15.0);
   EXPECT_EQ(m.step_m, 0.04);
   EXPECT_EQ(m.max_slope_deg, 3.0);
   EXPECT_EQ(m.min_radius_m, 0.5);
@@ -92,6 +104,32 @@ TEST(ScenarioMap, EveryKeyIsRead) {
   const Scenario back = parseScenario(writeScenario(s), "back.yaml", kMaps);
   EXPECT_EQ(testing::fieldDump(back), testing::fieldDump(s));
   EXPECT_EQ(back.world.map->sha256, m.sha256);
+}
+
+// `on: map` names the map's top under the position (resolved once the world is built); without a
+// map it is a fault, and the writer writes it back as `map`.
+TEST(ScenarioMap, OnMapNamesTheMapsTopByPosition) {
+  const std::string text =
+      "format: tensegrone-scenario/1\nname: m\nworld:\n  bounds: {min: [0, 0, 0], max: [10, 10, "
+      "4]}\n  map:\n    file: cloud.xyz\nstart: {position: [1, 1], on: map}\ngoal: {position: "
+      "[8, 8], on: map}\n";
+  const Scenario s = parseScenario(text, "t.yaml", kMaps);
+  EXPECT_EQ(s.start.on, kMapTopUnder);
+  EXPECT_EQ(s.goal.on, kMapTopUnder);
+  const Scenario back = parseScenario(writeScenario(s), "back.yaml", kMaps);
+  EXPECT_EQ(back.start.on, kMapTopUnder);
+  EXPECT_EQ(back.goal.on, kMapTopUnder);
+  Scenario resolved = s;  // a resolved top is written as `map` too: its label is the map's
+  resolved.start.on = kMapSurfaceBase + 2;
+  EXPECT_EQ(parseScenario(writeScenario(resolved), "back.yaml", kMaps).start.on, kMapTopUnder);
+  const std::string no_map =
+      "format: tensegrone-scenario/1\nname: m\nworld:\n  bounds: {min: [0, 0, 0], max: [10, 10, "
+      "4]}\nstart: {position: [1, 1], on: map}\ngoal: {position: [8, 8]}\n";
+  const std::string f = faultsOf(no_map);
+  EXPECT_NE(f.find("t.yaml:5:31: start.on: on: map names the map's top under the position, but "
+                   "the world has no map"),
+            std::string::npos)
+      << f;
 }
 
 TEST(ScenarioMap, FaultsNameTheFileLineAndColumn) {
@@ -112,6 +150,16 @@ TEST(ScenarioMap, FaultsNameTheFileLineAndColumn) {
   has("    file: cloud.xyz\n    surfaces: {max_slope_deg: 90}\n",
       "world.map.surfaces.max_slope_deg: must be in (0, 90) degrees, got 90");
   has("    file: cloud.xyz\n    surfaces: {slope: 3}\n", "world.map.surfaces.slope");
+  has("    file: cloud.xyz\n    sensor_step_deg: 12\n",
+      "t.yaml:7:22: world.map.sensor_step_deg: must be in (0, 10] degrees, got 12");
+  has("    file: cloud.xyz\n    sensor_step_deg: 0\n", "t.yaml:7:22: world.map.sensor_step_deg");
+  has("    file: cloud.xyz\n    range_noise_m: 2\n",
+      "t.yaml:7:20: world.map.range_noise_m: must be in [0, 1] m, got 2");
+  has("    file: cloud.xyz\n    no_return: free\n",
+      "t.yaml:7:16: world.map.no_return: no_return: free needs max_range_m");
+  has("    file: cloud.xyz\n    no_return: maybe\n", "t.yaml:7:16: world.map.no_return");
+  has("    file: cloud.xyz\n    elevation_deg: [10, -10]\n",
+      "t.yaml:7:20: world.map.elevation_deg: must be [lowest, highest]");
   // A faulty map file: the scenario's fault, then the map file's own.
   has("    file: empty.xyz\n", "t.yaml:6:11: world.map.file: names a faulty map file: ");
   has("    file: empty.xyz\n", "empty.xyz");
@@ -155,6 +203,11 @@ TEST(ScenarioMap, DocsListEveryKeyWithItsDefault) {
   EXPECT_EQ(documentedDefault(doc, "world.map.unknown"), m.unknown_free ? "free" : "occupied");
   EXPECT_EQ(documentedDefault(doc, "world.map.sensor_origins"), "[]");
   EXPECT_EQ(documentedDefault(doc, "world.map.max_range_m"), g(m.max_range_m));
+  EXPECT_EQ(documentedDefault(doc, "world.map.sensor_step_deg"), g(m.sensor_step_deg));
+  EXPECT_EQ(documentedDefault(doc, "world.map.range_noise_m"), g(m.range_noise_m));
+  EXPECT_EQ(documentedDefault(doc, "world.map.no_return"), m.no_return_free ? "free" : "unknown");
+  EXPECT_EQ(documentedDefault(doc, "world.map.elevation_deg"),
+            "[" + g(m.min_elevation_deg) + ",");  // the cell up to its first space
   EXPECT_EQ(documentedDefault(doc, "world.map.surfaces.step_m"), g(m.step_m));
   EXPECT_EQ(documentedDefault(doc, "world.map.surfaces.max_slope_deg"), g(m.max_slope_deg));
   EXPECT_EQ(documentedDefault(doc, "world.map.surfaces.min_radius_m"), g(m.min_radius_m));

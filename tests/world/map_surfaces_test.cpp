@@ -32,6 +32,7 @@ std::vector<MapSurface> scanSurfaces(const World& w, const std::vector<Vec3>& vi
   ms.resolution_m = res;
   ms.sensor_origins = views;
   ms.max_range_m = st.max_range_m;
+  ms.sensor_step_deg = st.step_deg;
   OccupancyMap m = OccupancyMap::fromData(d, w.bounds(), ms, scan.viewpoint);
   return findSurfaces(m, MapSurfaceSettings{});
 }

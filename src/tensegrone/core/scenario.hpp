@@ -19,6 +19,12 @@ namespace tensegrone {
 using SurfaceId = int;
 inline constexpr SurfaceId kGround = -1;
 inline constexpr SurfaceId kAir = -2;
+/// `on: map` as read: the map's rollable top under the position (docs/scenario.md), replaced by
+/// that top's surface once the world is built (verify::resolveMapTops).
+inline constexpr SurfaceId kMapTopUnder = -3;
+/// A top found in a map (docs/maps.md) is surface kMapSurfaceBase + its label: above every obstacle
+/// index, so that analytic obstacles listed beside a map keep theirs.
+inline constexpr SurfaceId kMapSurfaceBase = 1 << 20;
 
 enum class ShapeType { kBox, kCylinder, kPrism, kSphere };
 const char* toString(ShapeType t);
@@ -46,10 +52,15 @@ struct MapSpec {
   bool unknown_free = false;         ///< unknown air: an obstacle unless set (`unknown: free`)
   std::vector<Vec3> sensor_origins;  ///< clouds: free space is ray cast from these
   double max_range_m = 0.0;          ///< clouds: free space cleared this far along a ray (0: all)
-  double step_m = 0.06;              ///< surfaces: the height step between neighbouring cells
-  double max_slope_deg = 5.0;        ///< surfaces: the steepest rollable top
-  double min_radius_m = 0.3;         ///< surfaces: the widest disk a rollable top must hold
-  std::string sha256;                ///< of the file's bytes when read (docs/plan.md)
+  double sensor_step_deg = 1.0;      ///< clouds with origins: the angle between the sensor's rays
+  double range_noise_m = 0.02;       ///< the sensor's range error (1 sigma): clearances grow by it
+  bool no_return_free = false;  ///< `no_return: free`: a direction without a return saw no obstacle
+  double min_elevation_deg = -90.0;  ///< the sensor's field of view, for no_return (elevation_deg)
+  double max_elevation_deg = 90.0;
+  double step_m = 0.06;                 ///< surfaces: the height step between neighbouring cells
+  double max_slope_deg = 5.0;           ///< surfaces: the steepest rollable top
+  double min_radius_m = 0.3;            ///< surfaces: the widest disk a rollable top must hold
+  std::string sha256;                   ///< of the file's bytes when read (docs/plan.md)
   std::shared_ptr<const MapData> data;  ///< the file as read, shared by copies of the scenario
 };
 

@@ -47,6 +47,7 @@ std::string quoted(const std::string& s) {
 std::string surface(SurfaceId on) {
   if (on == kGround) return "ground";
   if (on == kAir) return "air";
+  if (on == kMapTopUnder || on >= kMapSurfaceBase) return "map";  // named again by position
   return std::to_string(on);
 }
 
@@ -111,6 +112,15 @@ void writeWorld(std::ostream& o, const WorldSpec& w) {
       o << "    sensor_origins: [" << origins << "]\n";
     }
     if (m.max_range_m > 0.0) o << "    max_range_m: " << num(m.max_range_m) << "\n";
+    if (m.sensor_step_deg != MapSpec{}.sensor_step_deg)
+      o << "    sensor_step_deg: " << num(m.sensor_step_deg) << "\n";
+    if (m.range_noise_m != MapSpec{}.range_noise_m)
+      o << "    range_noise_m: " << num(m.range_noise_m) << "\n";
+    if (m.no_return_free) o << "    no_return: free\n";
+    if (m.min_elevation_deg != MapSpec{}.min_elevation_deg ||
+        m.max_elevation_deg != MapSpec{}.max_elevation_deg)
+      o << "    elevation_deg: [" << num(m.min_elevation_deg) << ", " << num(m.max_elevation_deg)
+        << "]\n";
     o << "    surfaces: {step_m: " << num(m.step_m) << ", max_slope_deg: " << num(m.max_slope_deg)
       << ", min_radius_m: " << num(m.min_radius_m) << "}\n";
   }

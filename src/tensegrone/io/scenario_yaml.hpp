@@ -29,7 +29,8 @@ Scenario parseScenario(const std::string& text, const std::string& file_label,
 std::vector<Obstacle> readObstacleFile(const std::string& path, const Aabb& bounds);
 
 /// The scenario as YAML, every field written out (defaults included), numbers in their shortest
-/// form that reads back exactly. parseScenario(writeScenario(s)) gives s back.
+/// form that reads back exactly. parseScenario(writeScenario(s)) gives s back (a map top named
+/// by its label comes back as `on: map`, named again by position).
 std::string writeScenario(const Scenario& s);
 
 }  // namespace tensegrone::io

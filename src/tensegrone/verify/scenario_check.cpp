@@ -1,6 +1,7 @@
 #include "tensegrone/verify/scenario_check.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/tensegrity/primitives.hpp"
@@ -35,12 +36,13 @@ class Checker {
     faults_.push_back(Fault{s_.source.file, line, column, path, message});
   }
   static std::string surfaceName(SurfaceId on) {
+    if (on >= kMapSurfaceBase) return "the map's top " + std::to_string(on - kMapSurfaceBase);
     return on == kGround ? "the ground" : "the top of obstacle " + std::to_string(on);
   }
   // The surface component and its height for an `on` value of the file (ground or obstacle index).
   std::pair<SurfaceId, double> surfaceOf(SurfaceId on) const {
     if (on == kGround) return {kGround, w_.groundHeight()};
-    const SurfaceId id = w_.surfaceOfObstacle(on);
+    const SurfaceId id = on >= kMapSurfaceBase ? on : w_.surfaceOfObstacle(on);
     const world::Surface* surf = w_.surface(id);
     return {id, surf ? surf->height : w_.groundHeight()};
   }
@@ -160,7 +162,8 @@ std::vector<Fault> fieldFaults(const Scenario& s) {
   };
   const auto& obstacles = s.world.obstacles;
   const auto on = [&](const std::string& path, SurfaceId id) {
-    if (id < 0) return;  // the ground or the air
+    if (id < 0) return;                 // the ground or the air
+    if (id >= kMapSurfaceBase) return;  // a map top, resolved by position (resolveMapTops)
     const std::string name = std::to_string(id);
     if (static_cast<std::size_t>(id) >= obstacles.size()) {
       fault(path, "names obstacle " + name + ", but the world has " +
@@ -267,7 +270,38 @@ std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& w
                                  const Tensegrity& tensegrity) {
   std::vector<Fault> faults = shapeFaults(scenario, tensegrity);
   if (!faults.empty()) return faults;
+  if (scenario.start.on == kMapTopUnder || scenario.goal.on == kMapTopUnder) {
+    Scenario resolved = scenario;  // a Scenario built in code, its map tops named by position
+    std::vector<Fault> faults = resolveMapTops(resolved, world);
+    if (!faults.empty()) return faults;
+    return Checker(resolved, world, tensegrity).run();
+  }
   return Checker(scenario, world, tensegrity).run();
+}
+
+std::vector<Fault> resolveMapTops(Scenario& s, const world::World& w) {
+  std::vector<Fault> faults;
+  const auto resolve = [&](const std::string& path, SurfaceId& on, const Vec2& xy) {
+    if (on != kMapTopUnder) return;
+    const world::Surface* best = nullptr;
+    for (const world::Surface& surf : w.surfaces()) {
+      if (surf.id < kMapSurfaceBase || !w.onSurface(surf.id, xy)) continue;
+      if (best == nullptr || surf.height > best->height) best = &surf;
+    }
+    if (best != nullptr) {
+      on = best->id;
+      return;
+    }
+    const auto [line, column] = s.source.find(path);
+    char where[64];
+    std::snprintf(where, sizeof where, "(%.3f, %.3f)", xy.x(), xy.y());
+    faults.push_back(Fault{s.source.file, line, column, path,
+                           std::string("on: map, but no rollable top was found in the map under ") +
+                               where + " (tensegrone info lists the tops found)"});
+  };
+  resolve("start.on", s.start.on, s.start.position);
+  resolve("goal.on", s.goal.on, s.goal.position.head<2>());
+  return faults;
 }
 
 std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world) {
@@ -279,7 +313,7 @@ std::vector<Fault> checkScenario(const Scenario& scenario) {
   const Tensegrity t(scenario.robot.tensegrity);
   std::vector<Fault> faults = shapeFaults(scenario, t);
   if (!faults.empty()) return faults;  // the world is built only from sound shapes
-  return Checker(scenario, world::World(scenario.world), t).run();
+  return checkScenario(scenario, world::World(scenario.world), t);
 }
 
 std::vector<Fault> checkShapes(const Scenario& scenario) {

@@ -32,6 +32,12 @@ namespace tensegrone::verify {
 std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world,
                                  const Tensegrity& tensegrity);
 
+/// Replaces each `on: map` (kMapTopUnder) of the start and the goal by the map's rollable top under
+/// its position, the highest when several are (docs/scenario.md); a fault at start.on / goal.on
+/// for one with no top found under it. The planner needs the surfaces resolved: callers that load
+/// a scenario call this once the World is built, before planning.
+std::vector<Fault> resolveMapTops(Scenario& scenario, const world::World& world);
+
 /// The same with the Tensegrity built from scenario.robot.tensegrity.
 std::vector<Fault> checkScenario(const Scenario& scenario, const world::World& world);
 

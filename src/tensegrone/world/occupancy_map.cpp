@@ -27,10 +27,107 @@ double boxDistance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
 }
 
-// A cloud's known cells at the resolution, through OctoMap's ray casting when origins are known.
-std::vector<MapCell> cloudCells(const std::vector<Vec3>& pts,
-                                const std::vector<int>& origin_of_point, const MapSettings& s,
-                                const std::string& file) {
+// One origin's depth image (docs/maps.md, The seen volume): a bin per ray direction of a spinning
+// LiDAR's pattern (azimuth from +x, elevation from straight down, `step` radians apart, bins
+// centred on the step's multiples), each holding the nearest return's range.
+class DepthImage {
+ public:
+  DepthImage(const Vec3& origin, double step)
+      : o_(origin),
+        step_(step),
+        n_az_(std::max(1, static_cast<int>(std::lround(2.0 * kPi / step)))),
+        n_el_(static_cast<int>(std::lround(kPi / step)) + 1),
+        d_(static_cast<std::size_t>(n_az_) * static_cast<std::size_t>(n_el_), kEmpty) {}
+  static constexpr float kEmpty = std::numeric_limits<float>::infinity();
+  static constexpr double kPi = 3.14159265358979323846;
+  /// The bin p looks through from the origin, and p's range; false at the origin itself.
+  bool locate(const Vec3& p, int& ia, int& ie, double& r) const {
+    const Vec3 v = p - o_;
+    r = v.norm();
+    if (!(r > 0.0)) return false;
+    const double el = std::asin(std::clamp(v.z() / r, -1.0, 1.0));
+    double az = std::atan2(v.y(), v.x());
+    if (az < 0.0) az += 2.0 * kPi;
+    ia = static_cast<int>(std::lround(az / step_)) % n_az_;
+    ie = std::clamp(static_cast<int>(std::lround((el + 0.5 * kPi) / step_)), 0, n_el_ - 1);
+    return true;
+  }
+  void add(const Vec3& p) {
+    int ia = 0, ie = 0;
+    double r = 0.0;
+    if (!locate(p, ia, ie, r)) return;
+    float& d = d_[index(ia, ie)];
+    d = std::min(d, static_cast<float>(r));
+  }
+  float at(int ia, int ie) const {
+    if (ie < 0 || ie >= n_el_) return kEmpty;
+    return d_[index((ia + n_az_) % n_az_, ie)];
+  }
+  /// The bin's nearest return, or its eight neighbours' nearest when it has none (a lost return).
+  double depth(int ia, int ie) const {
+    double d = at(ia, ie);
+    if (d != kEmpty) return d;
+    for (int de = -1; de <= 1; ++de)
+      for (int da = -1; da <= 1; ++da) d = std::min(d, static_cast<double>(at(ia + da, ie + de)));
+    return d;
+  }
+  double elevation(int ie) const { return ie * step_ - 0.5 * kPi; }
+
+ private:
+  std::size_t index(int ia, int ie) const {
+    return static_cast<std::size_t>(ie) * static_cast<std::size_t>(n_az_) +
+           static_cast<std::size_t>(ia);
+  }
+  Vec3 o_;
+  double step_;
+  int n_az_, n_el_;
+  std::vector<float> d_;
+};
+
+// A return this far behind the nearest one of its bin, seen from an origin, is hidden from it.
+constexpr double kHiddenMargin = 0.5;  // m: beyond a bin's spread over the ground at grazing angles
+
+// Which origin saw each point: the file's when it says; else the nearest origin from which the
+// point is not hidden behind another return (every point's range from every origin goes into that
+// origin's depth image: what an origin saw is at or before the nearest of them), the nearest
+// origin when it is hidden from all. Nearest alone gives a point seen past a post by one origin
+// to another behind the post, whose rays then clear the post and leave the first one's view empty.
+std::vector<int> pointOrigins(const std::vector<Vec3>& pts, const std::vector<int>& origin_of_point,
+                              const std::vector<Vec3>& origins, double step) {
+  if (origins.empty()) return {};
+  if (!origin_of_point.empty()) return origin_of_point;
+  std::vector<DepthImage> images;
+  if (origins.size() > 1) {
+    for (const Vec3& o : origins) {
+      images.emplace_back(o, step);
+      for (const Vec3& p : pts) images.back().add(p);
+    }
+  }
+  std::vector<int> out(pts.size(), 0);
+  std::vector<std::pair<double, std::size_t>> order(origins.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    for (std::size_t k = 0; k < origins.size(); ++k)
+      order[k] = {(pts[i] - origins[k]).squaredNorm(), k};
+    std::sort(order.begin(), order.end());
+    out[i] = static_cast<int>(order[0].second);
+    for (const auto& [d2, k] : order) {
+      if (images.empty()) break;
+      int ia = 0, ie = 0;
+      double r = 0.0;
+      if (!images[k].locate(pts[i], ia, ie, r)) continue;
+      if (r <= images[k].at(ia, ie) + kHiddenMargin) {
+        out[i] = static_cast<int>(k);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// A cloud's known cells at the resolution, through OctoMap's ray casting when origins are known
+// (point i from origin `origin_of[i]`).
+std::vector<MapCell> cloudCells(const std::vector<Vec3>& pts, const std::vector<int>& origin_of,
+                                const MapSettings& s, const std::string& file) {
   std::vector<MapCell> cells;
 #ifdef TENSEGRONE_HAVE_OCTOMAP
   octomap::OcTree tree(s.resolution_m);
@@ -43,25 +140,15 @@ std::vector<MapCell> cloudCells(const std::vector<Vec3>& pts,
     tree.updateInnerOccupancy();
   } else {
     std::vector<octomap::Pointcloud> clouds(s.sensor_origins.size());
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      std::size_t o = 0;
-      if (!origin_of_point.empty()) {
-        o = static_cast<std::size_t>(origin_of_point[i]);
-      } else {
-        for (std::size_t k = 1; k < s.sensor_origins.size(); ++k)
-          if ((pts[i] - s.sensor_origins[k]).squaredNorm() <
-              (pts[i] - s.sensor_origins[o]).squaredNorm())
-            o = k;
-      }
-      clouds[o].push_back(p3(pts[i]));
-    }
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      clouds[static_cast<std::size_t>(origin_of[i])].push_back(p3(pts[i]));
     for (std::size_t o = 0; o < clouds.size(); ++o)
       tree.insertPointCloud(clouds[o], p3(s.sensor_origins[o]), s.max_range_m, false, true);
   }
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
     cells.push_back({Vec3(it.getX(), it.getY(), it.getZ()), it.getSize(), it->getOccupancy()});
 #else
-  (void)origin_of_point;
+  (void)origin_of;
   if (!s.sensor_origins.empty())
     fail(file, "sensor origins need OctoMap (liboctomap-dev), not in this build");
   std::map<std::array<long, 3>, int> seen;  // ordered: the cells come out in a defined order
@@ -129,8 +216,10 @@ OccupancyMap OccupancyMap::fromData(const MapData& data, const Aabb& bounds, con
   }
   if (data.isCloud() && inside.empty())
     fail(data.file, "no point of the cloud lies inside the world's bounds");
+  const std::vector<int> seen_by =
+      pointOrigins(inside, origins, s.sensor_origins, s.sensor_step_deg * DepthImage::kPi / 180.0);
   std::vector<MapCell> cells =
-      data.isCloud() ? cloudCells(inside, origins, s, data.file) : data.cells;
+      data.isCloud() ? cloudCells(inside, seen_by, s, data.file) : data.cells;
   for (const MapCell& c : cells) {
     CellState st = c.occupancy > s.occupied_threshold ? CellState::kOccupied
                    : c.occupancy <= s.free_threshold  ? CellState::kFree
@@ -158,9 +247,66 @@ OccupancyMap OccupancyMap::fromData(const MapData& data, const Aabb& bounds, con
   if (!data.isCloud() && std::all_of(m.state_.begin(), m.state_.end(),
                                      [](CellState c) { return c == CellState::kUnknown; }))
     fail(data.file, "no known cell of the octree lies inside the world's bounds");
+  if (data.isCloud() && !s.sensor_origins.empty()) m.carveSeenVolume(inside, seen_by, s);
   m.points_ = std::move(inside);
   m.finish(s.unknown_is_free);
   return m;
+}
+
+// The seen volume (docs/maps.md, Unknown space): OctoMap clears only the cells its rays cross, and
+// far from a sensor its rays are farther apart than a cell (at 0.5 deg and 15 m, 13 cm across and,
+// on the ground, 1.3 m along), which leaves the air between them unknown. Per origin, a depth image
+// with one bin per ray direction (bins of sensor_step_deg centred on its multiples, a spinning
+// LiDAR's pattern) keeps the nearest return per bin; an unknown cell is free when its farthest
+// point lies a cell (the margin for range noise up to res / 3) nearer than the return of the bin
+// its centre looks through (an empty bin: the nearest of its eight neighbours; none: no ray went
+// there, the cell stays unknown, unless `no_return: free` says such a direction of the field of
+// view saw nothing within max_range_m).
+void OccupancyMap::carveSeenVolume(const std::vector<Vec3>& pts, const std::vector<int>& seen_by,
+                                   const MapSettings& s) {
+  const double pi = DepthImage::kPi, step = s.sensor_step_deg * pi / 180.0;
+  const double reach = res_ * (std::sqrt(3.0) / 2.0 + 1.0);  // the cell's far corner + margin
+  const double el_lo = s.min_elevation_deg * pi / 180.0, el_hi = s.max_elevation_deg * pi / 180.0;
+  for (std::size_t o = 0; o < s.sensor_origins.size(); ++o) {
+    const Vec3& org = s.sensor_origins[o];
+    DepthImage image(org, step);
+    double farthest = 0.0;
+    // Every return lies on a surface, so from any origin the nearest return in a bin bounds what
+    // that origin's ray saw: all of them go into every origin's image (an origin's own returns
+    // alone would leave its far field to the origins nearer to it).
+    bool saw = false;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      image.add(pts[i]);
+      farthest = std::max(farthest, (pts[i] - org).norm());
+      saw = saw || static_cast<std::size_t>(seen_by[i]) == o;
+    }
+    if (!saw) continue;  // an origin that saw nothing tells nothing
+    const bool sky = s.no_return_free && s.max_range_m > 0.0;
+    if (sky) farthest = s.max_range_m;
+    if (s.max_range_m > 0.0) farthest = std::min(farthest, s.max_range_m);
+    // Only cells that could lie in front of a return: within `farthest` of the origin.
+    Eigen::Vector3i lo = cellOf(org - Vec3::Constant(farthest)).cwiseMax(0),
+                    hi = (cellOf(org + Vec3::Constant(farthest)) + Eigen::Vector3i::Ones())
+                             .cwiseMin(dims_);
+    for (int k = lo.z(); k < hi.z(); ++k)
+      for (int j = lo.y(); j < hi.y(); ++j)
+        for (int i = lo.x(); i < hi.x(); ++i) {
+          CellState& st = state_[index(i, j, k)];
+          if (st != CellState::kUnknown) continue;
+          const Aabb box = cellBox(i, j, k);
+          int ia = 0, ie = 0;
+          double r = 0.0;
+          if (!image.locate(0.5 * (box.min + box.max), ia, ie, r)) continue;
+          if (r + reach > farthest || r < res_) continue;
+          double d = image.depth(ia, ie);
+          // no_return: free: a direction of the field of view that returned nothing, nor did
+          // its neighbours, saw nothing within the range.
+          const double el = image.elevation(ie);
+          if (d == DepthImage::kEmpty && sky && el >= el_lo - 1e-9 && el <= el_hi + 1e-9)
+            d = farthest;
+          if (d != DepthImage::kEmpty && r + reach <= d) st = CellState::kFree;
+        }
+  }
 }
 
 std::size_t OccupancyMap::index(int i, int j, int k) const {

@@ -19,9 +19,21 @@ struct MapSettings {
   double free_threshold = 0.5;      ///< ...and free at or below this one; between the two: unknown
   bool unknown_is_free = false;     ///< air policy: unknown cells are obstacles unless this is set
   std::vector<Vec3>
-      sensor_origins;         ///< clouds: free space is ray cast from these (none: all unknown)
-  double max_range_m = -1.0;  ///< clouds: rays longer than this clear free space only this far
+      sensor_origins;            ///< clouds: free space is ray cast from these (none: all unknown)
+  double max_range_m = -1.0;     ///< clouds: rays longer than this clear free space only this far
+  double sensor_step_deg = 1.0;  ///< clouds with origins: the angle between the sensor's rays
+  bool no_return_free = false;   ///< a direction of the field of view without a return is free
+  double min_elevation_deg = -90.0;  ///< the field of view (no_return_free)
+  double max_elevation_deg = 90.0;
 };
+
+/// How far an obstacle's true surface may reach out of a map's blocked cells (docs/maps.md,
+/// Clearance): a cell, where a ray grazing a cell cleared all of it though an obstacle fills the
+/// rest, and three standard deviations of range noise where a return landed behind the surface it
+/// hit. Clearances grow by this in a world from a map.
+inline double mapClearanceGrowth(double resolution_m, double range_noise_m) {
+  return resolution_m + 3.0 * range_noise_m;
+}
 
 enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 
@@ -73,6 +85,8 @@ class OccupancyMap {
   OccupancyMap() = default;
   void fill(const std::vector<MapCell>& cells);
   void finish(bool unknown_is_free);
+  void carveSeenVolume(const std::vector<Vec3>& pts, const std::vector<int>& seen_by,
+                       const MapSettings& s);
   std::size_t index(int i, int j, int k) const;
   double nearest(const Vec3& p, bool blocked_target, double best, int floor) const;
 

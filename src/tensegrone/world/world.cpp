@@ -95,6 +95,10 @@ MapSettings mapSettingsOf(const MapSpec& m) {
   s.unknown_is_free = m.unknown_free;
   s.sensor_origins = m.sensor_origins;
   s.max_range_m = m.max_range_m > 0.0 ? m.max_range_m : -1.0;
+  s.sensor_step_deg = m.sensor_step_deg;
+  s.no_return_free = m.no_return_free;
+  s.min_elevation_deg = m.min_elevation_deg;
+  s.max_elevation_deg = m.max_elevation_deg;
   return s;
 }
 

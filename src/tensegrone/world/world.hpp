@@ -18,9 +18,7 @@ namespace tensegrone::world {
 class OccupancyMap;
 struct MapSurface;
 
-/// A top found in a map (docs/maps.md) is surface kMapSurfaceBase + its label: above every obstacle
-/// index, so that analytic obstacles listed beside a map keep theirs.
-inline constexpr SurfaceId kMapSurfaceBase = 1 << 20;
+using tensegrone::kMapSurfaceBase;  // core/scenario.hpp: a map top's surface id
 
 /// A rollable surface: the ground, or a component of rollable tops at one height whose footprints
 /// touch or overlap (labeled by the smallest obstacle index, docs/scenario.md).

@@ -27,11 +27,18 @@ bool ScenarioReader::readOn(const YNode& n, bool allow_air, SurfaceId& out) {
   if (allow_air && n.kind == Kind::kScalar && !n.quoted && n.value == "air") {
     return out = kAir, true;
   }
+  if (n.kind == Kind::kScalar && !n.quoted && n.value == "map") {
+    if (!s_.world.map) {
+      r_.fault(n, "on: map names the map's top under the position, but the world has no map");
+      return false;
+    }
+    return out = kMapTopUnder, true;
+  }
   const bool integral = n.kind == Kind::kScalar && !n.quoted && !n.value.empty() &&
                         n.value.find_first_not_of("0123456789") == std::string::npos;
   if (!integral) {
     r_.fault(n, std::string("must be ground") + (allow_air ? ", air" : "") +
-                    " or an obstacle index, got " + describe(n));
+                    ", map or an obstacle index, got " + describe(n));
     return false;
   }
   // Which obstacle it names, and whether that one has a rollable top, is verify's rule.

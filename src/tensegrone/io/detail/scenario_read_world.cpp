@@ -57,6 +57,32 @@ void ScenarioReader::readMap(const YNode& n) {
     }
   }
   if (const YNode* v = f.get("max_range_m")) r_.positive(*v, m.max_range_m);
+  if (const YNode* v = f.get("sensor_step_deg");
+      v && r_.positive(*v, m.sensor_step_deg) && m.sensor_step_deg > 10.0)
+    r_.fault(*v, "must be in (0, 10] degrees, got " + describe(*v));
+  if (const YNode* v = f.get("range_noise_m");
+      v && r_.number(*v, m.range_noise_m) && !(m.range_noise_m >= 0.0 && m.range_noise_m <= 1.0))
+    r_.fault(*v, "must be in [0, 1] m, got " + describe(*v));
+  const YNode* no_return = f.get("no_return");
+  if (no_return != nullptr) {
+    std::string v;
+    if (r_.choice(*no_return, {"unknown", "free"}, v)) m.no_return_free = v == "free";
+  }
+  if (const YNode* v = f.get("elevation_deg")) {
+    Vec2 e(m.min_elevation_deg, m.max_elevation_deg);
+    if (r_.vec2(*v, e)) {
+      if (!(e.x() >= -90.0 && e.x() < e.y() && e.y() <= 90.0)) {
+        r_.fault(*v, "must be [lowest, highest] with -90 <= lowest < highest <= 90 degrees");
+      } else {
+        m.min_elevation_deg = e.x();
+        m.max_elevation_deg = e.y();
+      }
+    }
+  }
+  if (m.no_return_free && !(m.max_range_m > 0.0))
+    r_.fault(*no_return,
+             "no_return: free needs max_range_m (a direction with no return saw nothing "
+             "that far)");
   if (const YNode* s = f.get("surfaces")) {
     readNumbers(*s, {{"step_m", &m.step_m, Rule::kPositive},
                      {"max_slope_deg", &m.max_slope_deg, Rule::kPositive},
