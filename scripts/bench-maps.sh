@@ -92,8 +92,9 @@ EOF
       w_map=$(field "$m.plan.json" "'%.0f' % p['timing_ms']['world']")
       t_map=$(field "$m.plan.json" "'%.0f' % (p['timing_ms']['total'] - p['timing_ms']['world'])")
       t_ana=$(field "$d/analytic.plan.json" "'%.0f' % (p['timing_ms']['total'] - p['timing_ms']['world'])")
-      read -r rss_m u_m s_m <"$m.plan.log.time"
-      read -r rss_a u_a s_a <"$d/analytic.log.time"
+      # GNU time says "Command exited with non-zero status" first when the plan fails.
+      read -r rss_m u_m s_m < <(tail -n 1 "$m.plan.log.time")
+      read -r rss_a u_a s_a < <(tail -n 1 "$d/analytic.log.time")
       echo "| $fam $seed | $res | $points | $w_map | $plan | $truth | $e_map / $e_ana | $t_map / $t_ana | $(echo "$u_m + $s_m" | bc) / $(echo "$u_a + $s_a" | bc) | $((rss_m / 1024)) / $((rss_a / 1024)) |"
     done
   done
