@@ -5,8 +5,6 @@
 #include <cstdint>
 #include <limits>
 #include <map>
-#include <memory>
-#include <nanoflann.hpp>
 #include <optional>
 #include <set>
 #include <utility>
@@ -19,53 +17,58 @@
 namespace tensegrone::roadmap {
 namespace {
 
-/// Guard positions as a nanoflann dataset (1.4 API).
-struct GuardCloud {
-  std::vector<Vec3> points;
-  std::size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][dim]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, GuardCloud>,
-                                                   GuardCloud, 3, std::uint32_t>;
-
-/// Radius queries over a growing set of guards: a nanoflann tree over the first guards, rebuilt
-/// when the guards added since outnumber half of it, plus a scan of those recent guards.
+/// Radius queries over a growing set of guards: a grid of square columns (x, y) at least the
+/// visibility radius wide over the bounds, so a query looks only at the 3 x 3 columns around it.
+/// A guard's cost no longer grows with the guards of the whole world (a k-d tree rebuilt as guards
+/// were added, plus a scan of the newest: up to half of them per sample). The same guards, in the
+/// same order, as any exact radius query.
 class GuardIndex {
  public:
+  GuardIndex(const Aabb& bounds, double radius) : origin_(bounds.min.head<2>()) {
+    const Vec2 size = (bounds.max - bounds.min).head<2>();
+    // At most kMaxColumns a side: a radius small against the world costs only a wider column.
+    const double cell = std::max({radius, size.x() / kMaxColumns, size.y() / kMaxColumns, 1e-9});
+    inv_cell_ = 1.0 / cell;
+    nx_ = std::max(1, static_cast<int>(std::ceil(size.x() * inv_cell_)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(size.y() * inv_cell_)));
+    columns_.resize(static_cast<std::size_t>(nx_) * ny_);
+  }
   void add(const Vec3& p) {
-    cloud_.points.push_back(p);
-    const std::size_t recent = cloud_.points.size() - indexed_;
-    if (recent > std::max<std::size_t>(16, indexed_ / 2)) rebuild();
+    const auto i = static_cast<std::uint32_t>(points_.size());
+    points_.push_back(p);
+    columns_[static_cast<std::size_t>(row(p.y())) * nx_ + column(p.x())].push_back(i);
   }
   /// found := (guard, squared distance) within radius r, nearest first, ties by guard number.
+  /// @pre r is at most the radius the index was made for.
   void within(const Vec3& q, double r, std::vector<std::pair<std::uint32_t, double>>& found) const {
     found.clear();
-    if (tree_) {
-      nanoflann::RadiusResultSet<double, std::uint32_t> result(r * r, found);
-      tree_->findNeighbors(result, q.data(), nanoflann::SearchParams());
-    }
-    for (std::size_t i = indexed_; i < cloud_.points.size(); ++i) {
-      const double d2 = (cloud_.points[i] - q).squaredNorm();
-      if (d2 <= r * r) found.emplace_back(static_cast<std::uint32_t>(i), d2);
-    }
-    std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
-      return x.second != y.second ? x.second < y.second : x.first < y.first;
+    const int cx = column(q.x()), cy = row(q.y());
+    for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
+        for (std::uint32_t i : columns_[static_cast<std::size_t>(y) * nx_ + x]) {
+          const double d2 = (points_[i] - q).squaredNorm();
+          if (d2 <= r * r) found.emplace_back(i, d2);
+        }
+    std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+      return a.second != b.second ? a.second < b.second : a.first < b.first;
     });
   }
 
  private:
-  void rebuild() {
-    indexed_ = cloud_.points.size();
-    tree_ = std::make_unique<KdTree>(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    tree_->buildIndex();
+  static constexpr int kMaxColumns = 2048;
+  int column(double x) const {
+    const double c = std::floor((x - origin_.x()) * inv_cell_);
+    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nx_ - 1)));
   }
-  GuardCloud cloud_;
-  std::unique_ptr<KdTree> tree_;
-  std::size_t indexed_ = 0;
+  int row(double y) const {
+    const double c = std::floor((y - origin_.y()) * inv_cell_);
+    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(ny_ - 1)));
+  }
+  Vec2 origin_;
+  double inv_cell_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<Vec3> points_;
+  std::vector<std::vector<std::uint32_t>> columns_;
 };
 
 /// Connected components of the roadmap (guards joined through bridges), by union-find.
@@ -110,7 +113,9 @@ struct BridgeRecord {
 class RoadmapBuilder {
  public:
   RoadmapBuilder(const ModeVisibility& visibility, const RoadmapSettings& settings)
-      : visibility_(visibility), settings_(settings) {}
+      : visibility_(visibility),
+        settings_(settings),
+        index_(visibility.world().bounds(), settings.visibility_radius) {}
 
   void addGuard(const Vec3& position, SurfaceId label) {
     guards_.push_back(addNode(position, label, NodeKind::kGuard));
@@ -355,11 +360,29 @@ int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds) {
   return budgetOfVolume(settings, (bounds.max - bounds.min).prod());
 }
 
+double regionArea(const Aabb& bounds, const RoadmapRegion& region) {
+  const Vec3 size = bounds.max - bounds.min;
+  const double rectangle = size.x() * size.y();
+  if (region.whole_world) return rectangle;
+  // The corridor's part inside the bounds, counted on a lattice of kAreaLattice x kAreaLattice
+  // points over its bounding box (exact enough for a budget; the same on every build).
+  const double w = region.half_width;
+  const Vec2 lo = region.a.cwiseMin(region.b) - Vec2(w, w);
+  const Vec2 hi = region.a.cwiseMax(region.b) + Vec2(w, w);
+  const Vec2 step = (hi - lo) / kAreaLattice;
+  int inside = 0;
+  for (int j = 0; j < kAreaLattice; ++j)
+    for (int i = 0; i < kAreaLattice; ++i) {
+      const Vec2 p = lo + Vec2((i + 0.5) * step.x(), (j + 0.5) * step.y());
+      inside += p.x() >= bounds.min.x() && p.x() <= bounds.max.x() && p.y() >= bounds.min.y() &&
+                p.y() <= bounds.max.y() && region.contains(p);
+    }
+  return std::min(rectangle, inside * step.x() * step.y());
+}
+
 int sampleBudget(const RoadmapSettings& settings, const Aabb& bounds, const RoadmapRegion& region) {
   if (region.whole_world) return sampleBudget(settings, bounds);
-  const Vec3 size = bounds.max - bounds.min;
-  const double ellipse = kPi * region.semi_major * region.semi_minor;
-  return budgetOfVolume(settings, std::min(ellipse, size.x() * size.y()) * size.z());
+  return budgetOfVolume(settings, regionArea(bounds, region) * (bounds.max - bounds.min).z());
 }
 
 RoadmapRegion queryRegion(const Aabb& bounds, const RoadmapQuery& query, double margin) {
@@ -368,14 +391,21 @@ RoadmapRegion queryRegion(const Aabb& bounds, const RoadmapQuery& query, double 
   r.whole_world = false;
   r.a = query.start.head<2>();
   r.b = query.goal.head<2>();
-  const double half = 0.5 * (r.b - r.a).norm();
-  r.semi_major = half + margin;
-  r.semi_minor = std::sqrt(r.semi_major * r.semi_major - half * half);
+  r.half_width = margin;
   // A convex region holds the rectangle when it holds its four corners.
   for (const Vec2& c : {Vec2(bounds.min.x(), bounds.min.y()), Vec2(bounds.max.x(), bounds.min.y()),
                         Vec2(bounds.min.x(), bounds.max.y()), Vec2(bounds.max.x(), bounds.max.y())})
     if (!r.contains(c)) return r;
   return RoadmapRegion{};
+}
+
+double firstMargin(const RoadmapSettings& settings, const Aabb& bounds, const RoadmapQuery& query) {
+  if (settings.region_margin_m != 0.0) return settings.region_margin_m;  // < 0: none
+  const RoadmapRegion r = queryRegion(bounds, query, kAutoRegionMargin);
+  const Vec3 size = bounds.max - bounds.min;
+  const bool local =
+      !r.whole_world && regionArea(bounds, r) <= kAutoRegionShare * size.x() * size.y();
+  return local ? kAutoRegionMargin : 0.0;
 }
 
 // Alg. 5 (probabilistic roadmap), sampling by Alg. 1.
@@ -389,7 +419,7 @@ Roadmap buildVisibilityRoadmap(const ModeVisibility& visibility, const RoadmapSe
   const LabeledSampler sampler(visibility, settings.theta_local);
   const Aabb& bounds = visibility.world().bounds();
   const bool waits = waitsForTerrestrialJoin(visibility.world(), query);
-  double margin = settings.region_margin_m;
+  double margin = firstMargin(settings, bounds, query);
   RoadmapRegion region = queryRegion(bounds, query, margin);
   std::vector<LabeledSample> samples;
   int total = 0;

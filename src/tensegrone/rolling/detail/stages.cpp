@@ -1,6 +1,7 @@
 #include "tensegrone/rolling/detail/stages.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tensegrone/world/world.hpp"
 
@@ -61,11 +62,13 @@ const GeodesicField* LegFields::cover() { return get(innerRadius(t_), &cover_); 
 
 const GeodesicField* LegFields::body() { return get(t_.boundingRadius(), &body_); }
 
-std::vector<Vec2> LegFields::guide(const Vec2& from, double z) {
+std::vector<Vec2> LegFields::guide(const Vec2& from, double z, bool strict) {
   if (cell_ <= 0.0 || straightClear(from, z)) return {};
   // Cells twice as large as the fields': the guide need not be exact, and the A* is 4x cheaper.
-  const GeodesicField coarse(w_, t_.boundingRadius() + clearance_, t_.boundingRadius(), 2.0 * cell_,
-                             goal_.xy, goal_.tolerance, t_.boundingRadius(),
+  // Strict: the radius grown by the half diagonal, so a free cell's centre keeps the body's.
+  const double grow = strict ? std::sqrt(2.0) * cell_ : 0.0;
+  const GeodesicField coarse(w_, t_.boundingRadius() + clearance_ + grow, t_.boundingRadius(),
+                             2.0 * cell_, goal_.xy, goal_.tolerance, t_.boundingRadius(),
                              window_ ? &*window_ : nullptr);
   std::vector<Vec2> path = coarse.searchPath(from);
   return path.empty() ? cover()->searchPath(from) : path;
@@ -100,16 +103,35 @@ RollGoal stage1Region(const RollGoal& goal, double stage2_radius) {
   return region;
 }
 
+namespace {
+
+double length(const std::vector<Vec2>& polyline) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) l += (polyline[i] - polyline[i - 1]).norm();
+  return l;
+}
+
+}  // namespace
+
 std::vector<Vec2> stage1Guide(const PlanarState& start, double start_z,
                               const std::vector<Vec3>& request_guide, const RollGoal& goal,
-                              LegFields* fields) {
+                              LegFields* fields, double detour_ratio) {
   std::vector<Vec2> guide{start.xy};
   for (const Vec3& p : request_guide) guide.push_back(p.head<2>());
-  // Without a guide, the body's geodesic path (an addition to Alg. 7: the straight segment into a
-  // city block's dead end starved SST).
-  if (request_guide.empty() && fields != nullptr)
-    for (const Vec2& p : fields->guide(start.xy, start_z)) guide.push_back(p);
   guide.push_back(goal.xy);
+  if (fields == nullptr) return guide;
+  // Without a guide, the body's geodesic path (an addition to Alg. 7: the straight segment into a
+  // city block's dead end starved SST). With one that runs `detour_ratio` times longer than the
+  // straight segment, that path too when it is shorter by that ratio: the roadmap's guides may all
+  // go round the way a narrow street it never sampled cuts short, and shortening keeps their class.
+  const double straight = (goal.xy - start.xy).norm();
+  if (!request_guide.empty() && !(detour_ratio > 0.0 && length(guide) * detour_ratio > straight))
+    return guide;
+  std::vector<Vec2> geodesic{start.xy};
+  for (const Vec2& p : fields->guide(start.xy, start_z, !request_guide.empty()))
+    geodesic.push_back(p);
+  geodesic.push_back(goal.xy);
+  if (request_guide.empty() || length(geodesic) < detour_ratio * length(guide)) return geodesic;
   return guide;
 }
 
