@@ -55,5 +55,20 @@ TEST(BodyFigures, CentreHeightsOfTheStartAndGoalFaces) {
   EXPECT_NEAR(b.goal_centre_height, height(open), 1e-12);
 }
 
+TEST(LegRegion, FollowsTheRoadmapsCorridorUnlessAMarginIsGiven) {
+  Scenario sc;
+  Roadmap r;
+  r.region.whole_world = false;
+  r.region.half_width = 40.0;  // the default corridor after a second round
+  EXPECT_EQ(legRegionMargin(sc, r), 40.0);
+  sc.planner.roadmap.region_margin_m = 7.0;  // a stated margin is the leg's too
+  EXPECT_EQ(legRegionMargin(sc, r), 7.0);
+  sc.planner.roadmap.region_margin_m = -1.0;  // the whole world asked for
+  EXPECT_EQ(legRegionMargin(sc, r), 0.0);
+  sc.planner.roadmap.region_margin_m = 0.0;
+  r.region.whole_world = true;  // a trip across its world: the whole surface
+  EXPECT_EQ(legRegionMargin(sc, r), 0.0);
+}
+
 }  // namespace
 }  // namespace tensegrone::planner

@@ -147,6 +147,7 @@ PlanOutcome JointPlanner::plan(const Termination& termination) const {
   const Stopwatch roadmap_watch;
   out.roadmap = roadmapWithGuidePaths(start, termination);
   const double roadmap_ms = roadmap_watch.ms();
+  ctx.leg_margin = legRegionMargin(sc, out.roadmap);
 
   PlanTiming timing;
   timing.world = impl_->world_ms;

@@ -117,11 +117,11 @@ class LegRunner {
     }
   }
 
-  /// With the roadmap's query region on (planner.roadmap.region_margin_m > 0), a roll leg's
-  /// fields and sampling stay in the box of its start, target and guide grown by that margin: its
-  /// cost follows the leg, not the world (docs/roadmap.md, Query region). Off: the whole surface.
+  /// With the roadmap's query region on (legRegionMargin > 0), a roll leg's fields and sampling
+  /// stay in the box of its start, target and guide grown by that margin: its cost follows the
+  /// leg, not the world (docs/roadmap.md, Query region). Off: the whole surface.
   std::optional<Aabb> legRegion(const Vec2& target, const std::vector<Vec3>& guide) const {
-    const double margin = ctx_.scenario.planner.roadmap.region_margin_m;
+    const double margin = ctx_.leg_margin;
     if (!(margin > 0.0)) return std::nullopt;
     Aabb box{pose_.center, pose_.center};
     const auto grow = [&box](const Vec3& p) {
@@ -367,6 +367,13 @@ double estimatedRollingTime(const PrimitiveLibrary& library, const Scenario& sce
       metres += (leg.polyline[i] - leg.polyline[i - 1]).head<2>().norm();
   }
   return metres / library.maxRollTravel() * scenario.robot.tensegrity.roll_s;
+}
+
+double legRegionMargin(const Scenario& scenario, const Roadmap& roadmap) {
+  const double margin = scenario.planner.roadmap.region_margin_m;
+  if (margin > 0.0) return margin;
+  if (margin < 0.0 || roadmap.region.whole_world) return 0.0;
+  return roadmap.region.half_width;
 }
 
 Pose startPose(const LegContext& ctx) {

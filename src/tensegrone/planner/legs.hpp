@@ -30,6 +30,9 @@ struct LegContext {
   const Tensegrity& geometry;
   const rolling::RollingPlanner& rolling;  ///< one per plan: it holds the primitive library
   const Termination& termination;
+  /// A roll leg's fields and sampling stay within this margin of its start, target and guide
+  /// (legRegionMargin); 0: the whole surface.
+  double leg_margin = 0.0;
 };
 
 /// The outcome of following one guide path.
@@ -60,6 +63,12 @@ double footprintRadius(const Tensegrity& geometry);
 /// the centre heights on `start_face` and on the goal face (the start face's when any will do).
 roadmap::BodyFigures bodyFigures(const Tensegrity& geometry, const Scenario& scenario,
                                  const FaceNodes& start_face);
+
+/// The margin of a roll leg's region: planner.roadmap.region_margin_m when it is > 0, else the
+/// half width of the query corridor the roadmap ended in when that was not the whole world (the
+/// default corridor of a local trip, docs/roadmap.md), else 0 (the whole surface): with the
+/// roadmap's region on, a leg's cost follows the leg, not the world.
+double legRegionMargin(const Scenario& scenario, const Roadmap& roadmap);
 
 Pose startPose(const LegContext& ctx);
 Attempt followGuidePath(const LegContext& ctx, const GuidePath& guide, const Pose& start, Rng& rng);
