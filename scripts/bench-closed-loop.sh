@@ -8,10 +8,12 @@
 # exists), CABLE = the broken cable (default 0), SPHERES = the unknown spheres' plan steps (default
 # "6 10 14").
 # cable-oracle: for each cable of CABLES (default 0..23) the damaged body is calibrated
-# (calibrate --faults cable_break:C, CAL_SAMPLES samples per roll, default 3, once per robot), the
-# oracle plans the mission from the start with that library (the scenario's robot.tensegrity.
-# primitives) and its plan runs closed loop in the damaged world (cable_break:C@t:0); the
-# executive, not told, runs the intact plan with cable_break:C@roll:2. Prints one row per cable.
+# (scripts/make-fault-libraries.sh: calibrate --faults cable_break:C, CAL_SAMPLES samples per roll,
+# default 3, once per robot, in OUT_DIR/faults-ROBOT/), the oracle plans the mission from the start
+# with that library (the scenario's robot.tensegrity.primitives) and its plan runs closed loop in
+# the damaged world (cable_break:C@t:0); the executive, not told, runs the intact plan with
+# cable_break:C@roll:2 and --fault-libraries OUT_DIR/faults-ROBOT (EXEC_LIBRARIES=0: without, as
+# before the executive could switch; its runs are then .exec-nolib.json). One row per cable.
 set -euo pipefail
 build=${1:?build dir}; out=${2:?output dir}; runs=${3:-3}; shift 3 || shift $#
 cases=("$@"); [ ${#cases[@]} -gt 0 ] || cases=(forest:1 city:1)
@@ -34,12 +36,15 @@ for c in "${cases[@]}"; do
       -o "$base.cable.json" >/dev/null
   fi
   if want cable-oracle; then
+    libs="$out/faults-$robot"
+    CABLES="${CABLES:-$(seq 0 23)}" "$(dirname "$0")/make-fault-libraries.sh" "$build" \
+      "$base.yaml" "$gait" "$libs" "${CAL_SAMPLES:-3}"
+    if [ "${EXEC_LIBRARIES:-1}" = 0 ]; then exec_with=(); exec_out=exec-nolib; else
+      exec_with=(--fault-libraries "$libs"); exec_out=exec; fi
     for cable in ${CABLES:-$(seq 0 23)}; do
-      lib="$out/damaged-$robot-$cable.json"
-      [ -f "$lib" ] || "$cli" calibrate "$base.yaml" --gait "$gait" --faults "cable_break:$cable" \
-        --samples "${CAL_SAMPLES:-3}" -o "$lib" >/dev/null
       dmg="$base.cable-$cable"
-      sed "s|primitives: \"geometric\"|primitives: \"$(basename "$lib")\"|" "$base.yaml" >"$dmg.yaml"
+      sed "s|primitives: \"geometric\"|primitives: \"faults-$robot/cable_break-$cable.json\"|" \
+        "$base.yaml" >"$dmg.yaml"
       if [ ! -f "$dmg.oracle-plan.txt" ]; then
         if "$cli" plan "$dmg.yaml" -o "$dmg.oracle.plan.json" >"$dmg.oracle-plan.txt" 2>&1; then
           "$cli" simulate "$dmg.yaml" "$dmg.oracle.plan.json" --gait "$gait" --runs "$runs" \
@@ -49,8 +54,9 @@ for c in "${cases[@]}"; do
           rm -f "$dmg.oracle.plan.json"
         fi
       fi
-      [ -f "$dmg.exec.json" ] || "$cli" simulate "${common[@]}" --closed-loop \
-        --faults "cable_break:$cable@roll:2" -o "$dmg.exec.json" >/dev/null 2>"$dmg.exec.err" || true
+      [ -f "$dmg.$exec_out.json" ] || "$cli" simulate "${common[@]}" --closed-loop \
+        --faults "cable_break:$cable@roll:2" "${exec_with[@]}" -o "$dmg.$exec_out.json" \
+        >/dev/null 2>"$dmg.$exec_out.err" || true
     done
   fi
   want unknown || continue
@@ -70,18 +76,18 @@ PY
     -o "$base.unknown.json" >/dev/null
 done
 if want cable-oracle; then
-  python3 - "$out" "${CABLES:-$(seq 0 23)}" "${cases[@]}" <<'PY'
+  python3 - "$out" "${CABLES:-$(seq 0 23)}" "$( [ "${EXEC_LIBRARIES:-1}" = 0 ] && echo exec-nolib || echo exec)" "${cases[@]}" <<'PY'
 import json, os, sys
-out, cables, cases = sys.argv[1], sys.argv[2].split(), sys.argv[3:]
-print("| case | cable | lost rolls | oracle plan | oracle run | executive (not told) | executive's reasons |")
-print("|---|---|---|---|---|---|---|")
+out, cables, ex, cases = sys.argv[1], sys.argv[2].split(), sys.argv[3], sys.argv[4:]
+print("| case | cable | lost rolls | oracle plan | oracle run | executive (not told) | rolls made | switch (suspects named; plan found) | executive's reasons |")
+print("|---|---|---|---|---|---|---|---|---|")
 told = reached = 0
 for c in cases:
     base = f"{out}/{c.replace(':', '-')}"
     for cable in cables:
         dmg = f"{base}.cable-{cable}"
-        if not os.path.exists(f"{dmg}.exec.json"): continue  # not run (yet)
-        lib = [l for l in os.listdir(out) if l.startswith("damaged-") and l.endswith(f"-{cable}.json")]
+        if not os.path.exists(f"{dmg}.{ex}.json"): continue  # not run (yet)
+        lib = [f"{d}/cable_break-{cable}.json" for d in os.listdir(out) if d.startswith("faults-")]
         lost = len(json.load(open(f"{out}/{lib[0]}")).get("lost", [])) if lib else -1
         found = os.path.exists(f"{dmg}.oracle.plan.json")
         if found:
@@ -103,12 +109,19 @@ for c in cases:
         else:
             why = open(f"{dmg}.oracle-plan.txt").read().strip().splitlines()
             oplan, orun = "none: " + (why[-1][:80] if why else "?"), "–"
-        e = json.load(open(f"{dmg}.exec.json"))["runs"]
+        e = json.load(open(f"{dmg}.{ex}.json"))["runs"]
         ok = sum(r["verdict"] == "reached" for r in e)
         if found:
             told += len(e); reached += ok
         reasons = "; ".join(sorted({r["verdict"] + (": " + r.get("reason", "")[:70] if r["verdict"] != "reached" else "") for r in e}))
-        print(f"| {c} | {cable} | {lost} | {oplan} | {orun} | {ok}/{len(e)} reached | {reasons} |")
+        sw = []
+        for r in e:
+            for p in r.get("replans", []):
+                if "single out" in p["why"]:
+                    n = p["why"].split("single out ")[1].count(",") + 1
+                    sw.append(f'after roll {p["why"].split("after roll ")[1].split(":")[0]}, {n} suspect{"s" if n > 1 else ""}, {"yes" if p["ok"] else "no"}')
+        made = "/".join(str(len(r["rolls"])) for r in e)
+        print(f"| {c} | {cable} | {lost} | {oplan} | {orun} | {ok}/{len(e)} reached | {made} | {'; '.join(sw) or '–'} | {reasons} |")
 print(f"\nexecutive reached in {reached} of the {told} runs whose oracle found a plan")
 PY
   modes=(${modes[@]/cable-oracle})

@@ -24,6 +24,7 @@ struct SimulateArgs {
   std::string scenario, plan, output, perturb, gait;
   bool closed_loop = false;                         // docs/execute.md
   std::string executed, faults, unknown_obstacles;  // closed loop only
+  std::string fault_libraries;
   double sensing_range = 0.0;
   double margin = -1.0;  // closed loop: the execution margin (docs/execute.md); < 0 = default
   int runs = 1;
@@ -41,10 +42,12 @@ std::string fixed(double v, int digits) {
 int runSimulate(const SimulateArgs& args) {
   refuseToOverwriteInputs({args.output, args.executed},
                           {args.scenario, args.plan, args.gait, args.unknown_obstacles});
-  if (!args.closed_loop && (!args.executed.empty() || !args.faults.empty() ||
-                            !args.unknown_obstacles.empty() || args.margin >= 0.0))
+  if (!args.closed_loop &&
+      (!args.executed.empty() || !args.faults.empty() || !args.unknown_obstacles.empty() ||
+       args.margin >= 0.0 || !args.fault_libraries.empty()))
     throw InputError(
-        "--executed, --faults, --unknown-obstacles and --execution-margin need --closed-loop");
+        "--executed, --faults, --unknown-obstacles, --execution-margin and --fault-libraries "
+        "need --closed-loop");
   execute::ExecuteSettings es;
   es.faults = execute::parseFaults(args.faults);
   sim::CampaignSettings cs;
@@ -64,6 +67,8 @@ int runSimulate(const SimulateArgs& args) {
   if (!args.unknown_obstacles.empty())
     es.unknown_obstacles = io::readObstacleFile(args.unknown_obstacles, in.scenario.world.bounds);
   if (args.margin >= 0.0) es.execution_margin = args.margin;
+  if (!args.fault_libraries.empty())
+    es.fault_libraries = execute::readFaultLibraries(args.fault_libraries, in.scenario, in.physics);
   es.sensing_range_m =
       args.sensing_range > 0.0 ? args.sensing_range : execute::sensingRange(in.scenario);
   const int keep = args.run > 0 ? args.run : 1;  // the run whose executed plan is written
@@ -135,6 +140,9 @@ const bool registered = registerCommand(
                       "Metres added to the rolling clearance of the closed loop's roll checks and "
                       "repairs (default 0.05)")
            ->check(CLI::NonNegativeNumber);
+       sub.add_option("--fault-libraries", args->fault_libraries,
+                      "Folder of damaged bodies' libraries (cable_break-C.json, calibrate "
+                      "--faults) to switch to once the suspect fault is identified");
        sub.add_option("--max-steps", args->max_steps, "Cap on simulation steps per run")
            ->check(CLI::Range(1L, 2'000'000'000L));
        return [args]() { return runSimulate(*args); };

@@ -6,9 +6,11 @@
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/execute/detail/repair.hpp"
 #include "tensegrone/execute/executive.hpp"
+#include "tensegrone/io/primitives_json.hpp"
 #include "tensegrone/sim/bspline.hpp"
 #include "tensegrone/sim/simulator.hpp"
 #include "tensegrone/tensegrity/geometry.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
 
 namespace tensegrone::execute {
 namespace {
@@ -125,6 +127,50 @@ TEST_F(OneRoll, AStuckCableThatLosesTheOnlyRollStopsAtRestWithTheReason) {
   EXPECT_NE(b.trace.rolls[0].measured.face, (FaceNodes{0, 4, 8}));
   EXPECT_LT(b.trace.end_error_m, sc.goal.tolerance);
   EXPECT_EQ(b.trace.verdict, Verdict::kReached) << b.trace.reason;
+}
+
+// A damaged body's library with the geometric outcomes and `lost` lost (docs/execute.md).
+FaultLibrary faultLibrary(const Tensegrity& body, const std::string& fault,
+                          const std::vector<std::pair<FaceNodes, FaceNodes>>& lost) {
+  FaultLibrary f;
+  f.fault = fault;
+  f.data = io::parsePrimitives(PrimitiveLibrary::geometric(body).toJson(), fault + ".json");
+  f.data.version = 2;
+  for (const auto& [from, to] : lost) {
+    PrimitiveLostRoll l;
+    l.from = from;
+    l.to = to;
+    f.data.lost.push_back(l);
+  }
+  return f;
+}
+
+TEST_F(OneRoll, TheFaultWhoseLibraryExplainsTheMissesIsNamedAndPlannedWith) {
+  // The roll's own cable jams: its command misses twice. The library of cable_stuck:0 lists that
+  // roll as lost (it explains both misses), that of cable_stuck:5 keeps it: the executive names
+  // the first, replans the mission with its library, finds nothing (the only roll is lost), goes
+  // back to the intact body's library and stops at rest naming the suspect.
+  ExecuteSettings es;
+  es.faults = parseFaults("cable_stuck:0@roll:1");
+  es.fault_libraries = {faultLibrary(body, "cable_stuck:0", {{{0, 4, 10}, {0, 4, 8}}}),
+                        faultLibrary(body, "cable_stuck:5", {{{0, 4, 8}, {0, 4, 10}}})};
+  const ClosedLoopRun r = runClosedLoop(sc, plan, gait, nominal(), es);
+  EXPECT_EQ(r.trace.rolls.size(), 2u);
+  int switches = 0;
+  for (const ReplanRecord& p : r.trace.replans) {
+    if (p.why.find("single out") == std::string::npos) continue;
+    ++switches;
+    EXPECT_EQ(p.scope, "mission");
+    EXPECT_NE(p.why.find("after roll 2: the rolls' outcomes single out cable_stuck:0"),
+              std::string::npos)
+        << p.why;
+    EXPECT_EQ(p.why.find("cable_stuck:5"), std::string::npos) << p.why;
+    EXPECT_FALSE(p.ok);
+    EXPECT_NE(p.change.find("back to the intact body's library"), std::string::npos) << p.change;
+  }
+  EXPECT_EQ(switches, 1);
+  EXPECT_NE(r.trace.verdict, Verdict::kReached);
+  EXPECT_NE(r.trace.reason.find("suspects: cable_stuck:0"), std::string::npos) << r.trace.reason;
 }
 
 TEST_F(OneRoll, AnObstacleSeenWithinTheSensingRangeIsAddedAndTheLegRepaired) {

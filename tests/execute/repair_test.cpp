@@ -8,7 +8,9 @@
 
 #include <algorithm>
 
+#include "tensegrone/io/primitives_json.hpp"
 #include "tensegrone/rolling/collision.hpp"
+#include "tensegrone/tensegrity/primitives.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::execute::detail {
@@ -60,20 +62,44 @@ TEST(Repairer, ALegRepairNeverCommandsALostRoll) {
   }
 }
 
-// The mission repair plans around the lost rolls too: the joint planner's library lists them as
-// lost. Without that its plan (the same seed, the same plan) would come back with a lost roll.
-TEST(Repairer, AMissionRepairPlansAroundTheLostRolls) {
+Scenario openFloor() {
   Scenario sc;
   sc.world.bounds = Aabb{Vec3(-1, -1, 0), Vec3(9, 9, 5)};
   sc.robot.tensegrity.rod_length = 0.8;
-  sc.robot.can_fly = false;
-  sc.goal.position = Vec3(6, 5, 0);
-  sc.goal.tolerance = 0.3;
-  const Tensegrity body(sc.robot.tensegrity);
-  const GaitTable gait = everyRoll(body);
-  const Pose start = body.restingPose(kGround, 0.0, {0, 4, 10}, Vec2(1, 1), 0.3);
-  Repairer intact(sc, gait, 1, false);
-  const Repair first = intact.mission(start, 0.0);
+  return sc;
+}
+
+// A rolling mission on the open floor, from (1, 1) on (0, 4, 10) to (6, 5), no flight, and the
+// intact body's plan of it.
+struct RollingMission {
+  Scenario sc;
+  GaitTable gait;
+  Pose start;
+  Repair first;
+};
+
+RollingMission rollingMission() {
+  RollingMission m;
+  m.sc = openFloor();
+  m.sc.robot.can_fly = false;
+  m.sc.goal.position = Vec3(6, 5, 0);
+  m.sc.goal.tolerance = 0.3;
+  const Tensegrity body(m.sc.robot.tensegrity);
+  m.gait = everyRoll(body);
+  m.start = body.restingPose(kGround, 0.0, {0, 4, 10}, Vec2(1, 1), 0.3);
+  Repairer intact(m.sc, m.gait, 1, false);
+  m.first = intact.mission(m.start, 0.0);
+  return m;
+}
+
+// The mission repair plans around the lost rolls too: the joint planner's library lists them as
+// lost. Without that its plan (the same seed, the same plan) would come back with a lost roll.
+TEST(Repairer, AMissionRepairPlansAroundTheLostRolls) {
+  const RollingMission mission = rollingMission();
+  const Scenario& sc = mission.sc;
+  const GaitTable& gait = mission.gait;
+  const Pose& start = mission.start;
+  const Repair& first = mission.first;
   ASSERT_TRUE(first.ok) << first.change;
   const auto& steps = first.segments.front().roll().steps;
   std::vector<RollKey> lost;
@@ -94,13 +120,6 @@ TEST(Repairer, AMissionRepairPlansAroundTheLostRolls) {
             << faceText(roll.first) << "->" << faceText(roll.second) << " was lost";
     }
   }
-}
-
-Scenario openFloor() {
-  Scenario sc;
-  sc.world.bounds = Aabb{Vec3(-1, -1, 0), Vec3(9, 9, 5)};
-  sc.robot.tensegrity.rod_length = 0.8;
-  return sc;
 }
 
 // A leg on the ground from `from` on face (0, 4, 10) to `goal` within 0.3 m.
@@ -184,6 +203,89 @@ TEST(Repairer, RepairsKeepTheExecutionMarginAndTheRollCheckSeesTheMeasuredPose) 
   EXPECT_FALSE(check.rollClear(from, {0, 4, 8}, 0.0));
   const Pose away = body.restingPose(kGround, 0.0, {0, 4, 10}, Vec2(5, 5), 0.3);
   EXPECT_TRUE(check.rollClear(away, {0, 4, 8}, 0.0));
+}
+
+// The identification rule (docs/execute.md, Faults), scores worked by hand: +1 for a miss of a
+// roll a library lists as lost, -1 for a landing of one, -1 for a miss of a roll it keeps, over
+// the rolls since the miss that gives the best score.
+TEST(SuspectFaults, TheLibrariesThatExplainTheMissesBestAreTheSuspects) {
+  const RollKey r0{{0, 4, 10}, {0, 4, 8}}, r1{{0, 4, 8}, {0, 4, 10}}, r2{{0, 4, 8}, {2, 4, 8}},
+      r3{{2, 4, 8}, {0, 4, 8}};
+  const std::vector<std::set<RollKey>> lost{{r1, r2}, {r1, r3}, {r3}};
+  using O = std::vector<std::pair<RollKey, bool>>;
+  // One miss is not evidence enough (A and B score 1).
+  EXPECT_TRUE(suspectFaults(lost, O{{r0, false}, {r1, true}}, 2).empty());
+  // r1 and r2 missed: A scores 2, B 0 (its kept r2 missed), C -2.
+  EXPECT_EQ(suspectFaults(lost, O{{r0, false}, {r1, true}, {r2, true}}, 2),
+            (std::vector<std::size_t>{0}));
+  // r1 missed twice: A and B both score 2, both are suspects.
+  EXPECT_EQ(suspectFaults(lost, O{{r1, true}, {r1, true}}, 2), (std::vector<std::size_t>{0, 1}));
+  // A fault that comes late: r1 landed three times, then r1 and r2 missed. From the first miss on
+  // A scores 2 (the landings before it do not count).
+  EXPECT_EQ(
+      suspectFaults(lost, O{{r1, false}, {r1, false}, {r1, false}, {r1, true}, {r2, true}}, 2),
+      (std::vector<std::size_t>{0}));
+  // An intact body's scatter: a miss of r1, r1 and r0 landing, a miss of r2. A scores
+  // 1 - 1 + 0 + 1 = 1 from the first miss, 1 from the last: below the evidence needed.
+  EXPECT_TRUE(suspectFaults(lost, O{{r1, true}, {r1, false}, {r0, false}, {r2, true}}, 2).empty());
+}
+
+// A damaged body's library (docs/execute.md, A damaged body's library): after useLibrary every
+// repair plans around its lost rolls, and revertLibrary gives back the intact body's plans.
+TEST(Repairer, ADamagedBodysLibraryIsPlannedAroundAndCanBeGivenBack) {
+  const RollingMission mission = rollingMission();
+  const Scenario& sc = mission.sc;
+  const Tensegrity body(sc.robot.tensegrity);
+  const Pose& start = mission.start;
+  const Repair& first = mission.first;
+  ASSERT_TRUE(first.ok) << first.change;
+  // The damaged library: the geometric outcomes, with every roll out of the intact plan's first
+  // three faces lost.
+  PrimitiveData d =
+      io::parsePrimitives(PrimitiveLibrary::geometric(body).toJson(), "cable_break-7.json");
+  d.version = 2;
+  std::set<RollKey> lost;
+  const auto& steps = first.segments.front().roll().steps;
+  for (std::size_t k = 0; k < 3 && k < steps.size(); ++k) {
+    const int f = body.faceIndex(steps[k].face);
+    for (const Neighbour& nb : body.neighbours(f)) {
+      PrimitiveLostRoll l;
+      l.from = sortedFace(body.faces()[f]);
+      l.to = sortedFace(body.faces()[nb.face]);
+      d.lost.push_back(l);
+      lost.insert({l.from, l.to});
+    }
+  }
+  Repairer repair(sc, mission.gait, 1, false);
+  repair.useLibrary(d, lost);
+  EXPECT_TRUE(repair.damaged());
+  const Repair r = repair.mission(start, 0.0);
+  // The start's every roll is lost: no rolling plan leaves it.
+  EXPECT_FALSE(r.ok) << r.change;
+  // A leg from a face whose rolls are kept is found, and never rolls a lost one.
+  FaceNodes other = body.faces()[0];
+  for (const FaceNodes& f : body.faces()) {
+    bool listed = false;
+    for (const RollKey& l : lost) listed = listed || l.first == sortedFace(f);
+    if (!listed) {
+      other = f;
+      break;
+    }
+  }
+  LegRequest q = legTo(body, Vec2(1, 1), 0.3, Vec2(6, 5));
+  q.start = body.restingPose(kGround, 0.0, other, Vec2(1, 1), 0.3);
+  const Repair leg = repair.leg(q, 0.0);
+  ASSERT_TRUE(leg.ok) << leg.change;
+  for (std::size_t k = 1; k < leg.steps.size(); ++k)
+    EXPECT_EQ(lost.count({sortedFace(leg.steps[k - 1].face), sortedFace(leg.steps[k].face)}), 0u)
+        << "roll " << k << " is lost in the damaged library";
+  repair.revertLibrary();
+  EXPECT_FALSE(repair.damaged());
+  const Repair back = repair.mission(start, 0.0);
+  ASSERT_TRUE(back.ok) << back.change;
+  const auto& again = back.segments.front().roll().steps;
+  ASSERT_EQ(again.size(), steps.size());
+  EXPECT_LT((again.back().center - steps.back().center).norm(), 1e-9);
 }
 
 }  // namespace

@@ -44,6 +44,12 @@ class Executive {
         out_(out),
         todo_(plan.segments) {
     for (const GaitRoll& g : gait.rolls) commands_[{g.from, g.to}] = &g;
+    for (const FaultLibrary& f : es.fault_libraries) {
+      std::set<RollKey> lost;
+      for (const PrimitiveLostRoll& l : f.data.lost)
+        lost.insert({sortedFace(l.from), sortedFace(l.to)});
+      library_lost_.push_back(std::move(lost));
+    }
     WorldSpec unknown = sc.world;
     unknown.obstacles = es.unknown_obstacles;
     unknown_world_ = std::make_unique<world::World>(unknown);
@@ -131,6 +137,49 @@ class Executive {
   bool relaxed_ = false;  // the last leg repair was planned without the execution margin
   std::set<std::size_t> touchdowns_;  // robot_.contacts() that were a landing on its top
   std::optional<Stop> stop_;
+  std::vector<std::set<RollKey>> library_lost_;     // each fault library's lost rolls
+  std::vector<std::pair<RollKey, bool>> outcomes_;  // every roll commanded: did it miss?
+  std::set<std::string> tried_;                     // suspect sets a switch was tried with
+  std::string suspects_;                            // the last suspects named
+
+  // After a miss: when the outcomes single out suspect faults not tried yet, the mission is
+  // replanned from `start` with their library (the first suspect's outcomes, every suspect's lost
+  // rolls lost); without a plan the executive goes back to the intact body's library. True when
+  // todo_ was replaced from si_ on.
+  bool switchLibrary(const Pose& start) {
+    if (library_lost_.empty() || repair_.damaged()) return false;
+    const std::vector<std::size_t> s =
+        detail::suspectFaults(library_lost_, outcomes_, es_.min_fault_evidence);
+    if (s.empty()) return false;
+    std::string names;
+    std::set<RollKey> lost;
+    for (std::size_t i : s) {
+      names += (names.empty() ? "" : ", ") + es_.fault_libraries[i].fault;
+      lost.insert(library_lost_[i].begin(), library_lost_[i].end());
+    }
+    suspects_ = names;
+    if (!tried_.insert(names).second ||
+        static_cast<int>(out_.trace.replans.size()) >= es_.max_replans)
+      return false;
+    ReplanRecord& r = record("after roll " + std::to_string(out_.trace.rolls.size()) +
+                                 ": the rolls' outcomes single out " + names,
+                             "mission");
+    const Stopwatch clock;
+    repair_.useLibrary(es_.fault_libraries[s.front()].data, lost);
+    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
+    wait(r, clock, missionWaitSeconds(sc_));
+    r.ok = m.ok;
+    r.change = m.ok ? "the library of " + names + " (" + std::to_string(lost.size()) +
+                          " lost rolls): " + m.change
+                    : m.change + "; back to the intact body's library";
+    if (!m.ok) {
+      repair_.revertLibrary();
+      return false;
+    }
+    todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
+    todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
+    return true;
+  }
 
   // The faces the goal asks for (empty: any).
   std::vector<FaceNodes> goalFaces() const {
@@ -326,7 +375,8 @@ class Executive {
     for (const RollKey& k : repair_.failed())
       lost += " " + faceText(k.first) + "->" + faceText(k.second);
     halt(Verdict::kWrongFace, "stopped at rest: no plan reaches the goal (" + why + ")" +
-                                  (lost.empty() ? "" : "; lost rolls:" + lost));
+                                  (lost.empty() ? "" : "; lost rolls:" + lost) +
+                                  (suspects_.empty() ? "" : "; suspects: " + suspects_));
     return false;
   }
 
@@ -407,9 +457,15 @@ class Executive {
           }
           // A command that keeps missing its face: a cable that no longer pulls or moves (a
           // fault), or a roll this body cannot make here.
-          if (sortedFace(m.face) != sortedFace(to) &&
-              ++failures_[{from, to}] >= es_.max_failures_per_roll)
+          const bool missed = sortedFace(m.face) != sortedFace(to);
+          if (missed && ++failures_[{from, to}] >= es_.max_failures_per_roll)
             repair_.loseRoll({from, to});
+          outcomes_.push_back({{sortedFace(from), sortedFace(to)}, missed});
+          if (missed && switchLibrary(snapped(m, planned.on, surface_z))) {
+            appendExecuted(done);
+            --si_;  // the loop's ++ brings it to the new plan's first segment
+            return;
+          }
           const bool on_plan = onPlan(m, planned.steps[k], planned.on, &why);
           if (!surprised(&why) && on_plan) {
             ++k;

@@ -10,6 +10,7 @@
 #include "tensegrone/core/plan.hpp"
 #include "tensegrone/core/scenario.hpp"
 #include "tensegrone/core/trace.hpp"
+#include "tensegrone/execute/fault_libraries.hpp"
 #include "tensegrone/execute/faults.hpp"
 #include "tensegrone/sim/simulator.hpp"
 
@@ -38,6 +39,10 @@ struct ExecuteSettings {
   double execution_margin = 0.15;
   bool local_repair = true;      ///< rejoin the plan a few rolls ahead before replanning the leg
   int max_final_approaches = 4;  ///< repairs to the goal after the last roll ended outside it
+  /// Damaged bodies' libraries (readFaultLibraries): once the rolls' outcomes single out the
+  /// suspect faults, the mission is replanned with theirs (docs/execute.md, Faults).
+  std::vector<FaultLibrary> fault_libraries;
+  int min_fault_evidence = 2;  ///< the suspects' score (docs/execute.md) before a switch
 };
 
 struct ClosedLoopRun {

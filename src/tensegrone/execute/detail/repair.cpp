@@ -1,6 +1,7 @@
 #include "tensegrone/execute/detail/repair.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <sstream>
 
 #include "tensegrone/core/termination.hpp"
@@ -50,6 +51,28 @@ void moveFlightStart(FlySegment& f, const Vec3& offset) {
   }
 }
 
+std::vector<std::size_t> suspectFaults(const std::vector<std::set<RollKey>>& lost,
+                                       const std::vector<std::pair<RollKey, bool>>& outcomes,
+                                       int min_evidence) {
+  std::vector<int> best(lost.size(), INT_MIN);
+  int top = INT_MIN;
+  for (std::size_t i = 0; i < lost.size(); ++i) {
+    int sum = 0;
+    for (std::size_t j = outcomes.size(); j-- > 0;) {
+      const bool listed = lost[i].count(outcomes[j].first) > 0;
+      const bool missed = outcomes[j].second;
+      sum += listed ? (missed ? 1 : -1) : (missed ? -1 : 0);
+      if (missed) best[i] = std::max(best[i], sum);
+    }
+    top = std::max(top, best[i]);
+  }
+  std::vector<std::size_t> out;
+  if (top < min_evidence) return out;
+  for (std::size_t i = 0; i < best.size(); ++i)
+    if (best[i] == top) out.push_back(i);
+  return out;
+}
+
 double missionDeadline(const Scenario& sc) { return std::max(1.0, sc.planner.time_limit_s); }
 
 Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed,
@@ -84,6 +107,26 @@ void Repairer::rebuild() {
   rolling_ = std::make_unique<rolling::RollingPlanner>(
       *known_, body_, sc_.robot.tensegrity, sc_.planner.rolling, library_.withoutRolls(lost));
   stale_ = false;
+}
+
+void Repairer::useLibrary(const PrimitiveData& data, const std::set<RollKey>& lost) {
+  if (!damaged_) intact_lost_ = lost_;
+  TensegritySpec ts = sc_.robot.tensegrity;
+  ts.primitives = data.file;
+  ts.primitives_data = data;
+  library_ = PrimitiveLibrary::fromSpec(body_, ts);
+  damaged_ = data;
+  lost_.insert(lost.begin(), lost.end());
+  stale_ = true;
+}
+
+void Repairer::revertLibrary() {
+  if (!damaged_) return;
+  library_ = PrimitiveLibrary::fromSpec(body_, sc_.robot.tensegrity);
+  damaged_.reset();
+  lost_ = intact_lost_;
+  lost_.insert(failed_.begin(), failed_.end());
+  stale_ = true;
 }
 
 void Repairer::addObstacle(const Obstacle& o) {
@@ -263,14 +306,22 @@ Repair Repairer::mission(const Pose& start, double flight_s_left) {
   if (flight_s_left <= 0.0) s.robot.can_fly = false;
   // Plan around the lost rolls (docs/execute.md, Faults): the joint planner's library is the
   // scenario's with them listed as lost, as a damaged body's calibrated library lists its own.
+  // After a switch, the damaged body's library is the scenario's (its rolls' outcomes too).
   auto& ts = s.robot.tensegrity;
+  if (damaged_) {
+    ts.primitives = damaged_->file;
+    ts.primitives_data = *damaged_;
+  }
   if (!lost_.empty()) {
     PrimitiveData d = ts.primitives_data ? *ts.primitives_data : PrimitiveData{};
     if (!ts.primitives_data) {
       d.file = "the executive's lost rolls";
       ts.primitives = d.file;
     }
+    std::set<RollKey> listed;
+    for (const PrimitiveLostRoll& l : d.lost) listed.insert({sortedFace(l.from), sortedFace(l.to)});
     for (const RollKey& k : lost_) {
+      if (listed.count(k)) continue;
       PrimitiveLostRoll l;
       l.from = k.first;
       l.to = k.second;

@@ -4,6 +4,7 @@
 // the measured pose, both avoiding the lost rolls.
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -38,6 +39,16 @@ void moveFlightStart(FlySegment& f, const Vec3& offset);
 
 /// The joint planner's deadline for a mission repair, s (also the robot's wait for it).
 double missionDeadline(const Scenario& scenario);
+
+/// The suspect faults (docs/execute.md, Faults): over the rolls commanded since some miss (the
+/// best such start: a fault that comes late is not outweighed by the rolls made before it), each
+/// fault library (its lost rolls, `lost[i]`) scores +1 for a miss of a roll it lists as lost, -1
+/// for a landing of one, and -1 for a miss of a roll it keeps. The suspects are the libraries
+/// with the best score when it reaches `min_evidence`, else none. `outcomes`: every roll
+/// commanded, in order, and whether it missed its face.
+std::vector<std::size_t> suspectFaults(const std::vector<std::set<RollKey>>& lost,
+                                       const std::vector<std::pair<RollKey, bool>>& outcomes,
+                                       int min_evidence);
 
 struct LegRequest {
   SurfaceId on = kGround;
@@ -77,6 +88,12 @@ class Repairer {
     failed_.insert(k);
     stale_ = lost_.insert(k).second || stale_;  // the next repair plans without it
   }
+  /// From now on plans with a damaged body's library (docs/execute.md, A damaged body's library):
+  /// its rolls' outcomes, with `lost` (its lost rolls, sorted faces) lost to every repair too.
+  void useLibrary(const PrimitiveData& data, const std::set<RollKey>& lost);
+  /// Back to the scenario's library (the rolls that failed meanwhile stay lost).
+  void revertLibrary();
+  bool damaged() const { return damaged_.has_value(); }
   /// The rolls lost because their commands kept missing (not the unverified ones).
   const std::set<RollKey>& failed() const { return failed_; }
   /// A roll it has no command for, or one it lost.
@@ -103,6 +120,8 @@ class Repairer {
   const rolling::RollingCollision& collision(SurfaceId on, double margin);
   std::map<std::pair<SurfaceId, double>, std::unique_ptr<rolling::RollingCollision>> collision_;
   std::set<RollKey> commands_, lost_, failed_;
+  std::optional<PrimitiveData> damaged_;  ///< the library useLibrary switched to
+  std::set<RollKey> intact_lost_;         ///< lost_ before it
   std::vector<FaceNodes> takeoff_;
   Rng rng_;
 };
