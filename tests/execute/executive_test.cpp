@@ -146,12 +146,14 @@ FaultLibrary faultLibrary(const Tensegrity& body, const std::string& fault,
 }
 
 TEST_F(OneRoll, TheFaultWhoseLibraryExplainsTheMissesIsNamedAndPlannedWith) {
-  // The roll's own cable jams: its command misses twice. The library of cable_stuck:0 lists that
-  // roll as lost (it explains both misses), that of cable_stuck:5 keeps it: the executive names
-  // the first, replans the mission with its library, finds nothing (the only roll is lost), goes
-  // back to the intact body's library and stops at rest naming the suspect.
+  // The roll's own cable jams: its command misses. The library of cable_stuck:0 lists that roll
+  // as lost (it explains the miss), that of cable_stuck:5 keeps it: the executive names the
+  // first, replans the mission with its library, finds nothing (the only roll is lost), goes back
+  // to the intact body's library and stops at rest naming the suspect. (One roll has no second
+  // roll to miss: the evidence asked for is one miss; the rule's scores: SuspectFaults.)
   ExecuteSettings es;
   es.faults = parseFaults("cable_stuck:0@roll:1");
+  es.min_fault_evidence = 1;
   es.fault_libraries = {faultLibrary(body, "cable_stuck:0", {{{0, 4, 10}, {0, 4, 8}}}),
                         faultLibrary(body, "cable_stuck:5", {{{0, 4, 8}, {0, 4, 10}}})};
   const ClosedLoopRun r = runClosedLoop(sc, plan, gait, nominal(), es);
@@ -161,7 +163,7 @@ TEST_F(OneRoll, TheFaultWhoseLibraryExplainsTheMissesIsNamedAndPlannedWith) {
     if (p.why.find("single out") == std::string::npos) continue;
     ++switches;
     EXPECT_EQ(p.scope, "mission");
-    EXPECT_NE(p.why.find("after roll 2: the rolls' outcomes single out cable_stuck:0"),
+    EXPECT_NE(p.why.find("after roll 1: the rolls' outcomes single out cable_stuck:0"),
               std::string::npos)
         << p.why;
     EXPECT_EQ(p.why.find("cable_stuck:5"), std::string::npos) << p.why;

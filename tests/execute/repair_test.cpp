@@ -205,26 +205,30 @@ TEST(Repairer, RepairsKeepTheExecutionMarginAndTheRollCheckSeesTheMeasuredPose) 
   EXPECT_TRUE(check.rollClear(away, {0, 4, 8}, 0.0));
 }
 
-// The identification rule (docs/execute.md, Faults), scores worked by hand: +1 for a miss of a
-// roll a library lists as lost, -1 for a landing of one, -1 for a miss of a roll it keeps, over
-// the rolls since the miss that gives the best score.
+// The identification rule (docs/execute.md, Faults), scores worked by hand: +1 for a roll a
+// library lists as lost that missed, -1 for a roll it keeps that missed (a roll's misses count
+// once), -1 for a landing of a roll it lists as lost, over the rolls since the miss that gives the
+// best score.
 TEST(SuspectFaults, TheLibrariesThatExplainTheMissesBestAreTheSuspects) {
   const RollKey r0{{0, 4, 10}, {0, 4, 8}}, r1{{0, 4, 8}, {0, 4, 10}}, r2{{0, 4, 8}, {2, 4, 8}},
       r3{{2, 4, 8}, {0, 4, 8}};
-  const std::vector<std::set<RollKey>> lost{{r1, r2}, {r1, r3}, {r3}};
+  const std::vector<std::set<RollKey>> lost{{r1, r2}, {r1, r3}, {r3}, {r1, r2, r3}};
   using O = std::vector<std::pair<RollKey, bool>>;
-  // One miss is not evidence enough (A and B score 1).
+  // One miss is not evidence enough (A, B and D score 1).
   EXPECT_TRUE(suspectFaults(lost, O{{r0, false}, {r1, true}}, 2).empty());
-  // r1 and r2 missed: A scores 2, B 0 (its kept r2 missed), C -2.
+  // Nor is one roll that misses twice: an intact body that cannot make it there.
+  EXPECT_TRUE(suspectFaults(lost, O{{r1, true}, {r1, true}}, 2).empty());
+  // r1 and r2 missed: A and D score 2, B 0 (its kept r2 missed), C -2.
   EXPECT_EQ(suspectFaults(lost, O{{r0, false}, {r1, true}, {r2, true}}, 2),
+            (std::vector<std::size_t>{0, 3}));
+  // Then r3 landed: D, which lists it as lost, falls to 1; A alone is the suspect.
+  EXPECT_EQ(suspectFaults(lost, O{{r1, true}, {r2, true}, {r3, false}}, 2),
             (std::vector<std::size_t>{0}));
-  // r1 missed twice: A and B both score 2, both are suspects.
-  EXPECT_EQ(suspectFaults(lost, O{{r1, true}, {r1, true}}, 2), (std::vector<std::size_t>{0, 1}));
   // A fault that comes late: r1 landed three times, then r1 and r2 missed. From the first miss on
-  // A scores 2 (the landings before it do not count).
+  // A and D score 2 (the landings before it do not count).
   EXPECT_EQ(
       suspectFaults(lost, O{{r1, false}, {r1, false}, {r1, false}, {r1, true}, {r2, true}}, 2),
-      (std::vector<std::size_t>{0}));
+      (std::vector<std::size_t>{0, 3}));
   // An intact body's scatter: a miss of r1, r1 and r0 landing, a miss of r2. A scores
   // 1 - 1 + 0 + 1 = 1 from the first miss, 1 from the last: below the evidence needed.
   EXPECT_TRUE(suspectFaults(lost, O{{r1, true}, {r1, false}, {r0, false}, {r2, true}}, 2).empty());

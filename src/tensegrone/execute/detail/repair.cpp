@@ -58,10 +58,15 @@ std::vector<std::size_t> suspectFaults(const std::vector<std::set<RollKey>>& los
   int top = INT_MIN;
   for (std::size_t i = 0; i < lost.size(); ++i) {
     int sum = 0;
+    std::set<RollKey> missed_once;  // in the suffix: a roll's misses count once
     for (std::size_t j = outcomes.size(); j-- > 0;) {
-      const bool listed = lost[i].count(outcomes[j].first) > 0;
+      const RollKey& key = outcomes[j].first;
+      const bool listed = lost[i].count(key) > 0;
       const bool missed = outcomes[j].second;
-      sum += listed ? (missed ? 1 : -1) : (missed ? -1 : 0);
+      if (!missed)
+        sum -= listed ? 1 : 0;
+      else if (missed_once.insert(key).second)
+        sum += listed ? 1 : -1;
       if (missed) best[i] = std::max(best[i], sum);
     }
     top = std::max(top, best[i]);

@@ -42,10 +42,11 @@ double missionDeadline(const Scenario& scenario);
 
 /// The suspect faults (docs/execute.md, Faults): over the rolls commanded since some miss (the
 /// best such start: a fault that comes late is not outweighed by the rolls made before it), each
-/// fault library (its lost rolls, `lost[i]`) scores +1 for a miss of a roll it lists as lost, -1
-/// for a landing of one, and -1 for a miss of a roll it keeps. The suspects are the libraries
-/// with the best score when it reaches `min_evidence`, else none. `outcomes`: every roll
-/// commanded, in order, and whether it missed its face.
+/// fault library (its lost rolls, `lost[i]`) scores +1 for a roll it lists as lost that missed,
+/// -1 for a roll it keeps that missed (a roll's misses count once: an intact body that cannot make
+/// one roll at one place misses it again), and -1 for every landing of a roll it lists as lost.
+/// The suspects are the libraries with the best score when it reaches `min_evidence`, else none.
+/// `outcomes`: every roll commanded, in order, and whether it missed its face.
 std::vector<std::size_t> suspectFaults(const std::vector<std::set<RollKey>>& lost,
                                        const std::vector<std::pair<RollKey, bool>>& outcomes,
                                        int min_evidence);
