@@ -229,6 +229,10 @@ TEST(SuspectFaults, TheLibrariesThatExplainTheMissesBestAreTheSuspects) {
   EXPECT_EQ(
       suspectFaults(lost, O{{r1, false}, {r1, false}, {r1, false}, {r1, true}, {r2, true}}, 2),
       (std::vector<std::size_t>{0, 3}));
+  // A tie is broken by the landings before the window: r3 landed, then r1 and r2 missed. A and D
+  // score 2 from the first miss; D lists r3, which landed: A alone.
+  EXPECT_EQ(suspectFaults(lost, O{{r3, false}, {r1, true}, {r2, true}}, 2),
+            (std::vector<std::size_t>{0}));
   // An intact body's scatter: a miss of r1, r1 and r0 landing, a miss of r2. A scores
   // 1 - 1 + 0 + 1 = 1 from the first miss, 1 from the last: below the evidence needed.
   EXPECT_TRUE(suspectFaults(lost, O{{r1, true}, {r1, false}, {r0, false}, {r2, true}}, 2).empty());

@@ -73,8 +73,17 @@ std::vector<std::size_t> suspectFaults(const std::vector<std::set<RollKey>>& los
   }
   std::vector<std::size_t> out;
   if (top < min_evidence) return out;
+  // Ties: the fewest landings, over the whole run, of rolls the library lists as lost (the rolls
+  // made between the fault and the first miss are the damaged body's too).
+  std::vector<int> landed(lost.size(), 0);
+  int fewest = INT_MAX;
+  for (std::size_t i = 0; i < best.size(); ++i) {
+    if (best[i] != top) continue;
+    for (const auto& [key, missed] : outcomes) landed[i] += !missed && lost[i].count(key) ? 1 : 0;
+    fewest = std::min(fewest, landed[i]);
+  }
   for (std::size_t i = 0; i < best.size(); ++i)
-    if (best[i] == top) out.push_back(i);
+    if (best[i] == top && landed[i] == fewest) out.push_back(i);
   return out;
 }
 

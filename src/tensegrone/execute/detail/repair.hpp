@@ -45,7 +45,8 @@ double missionDeadline(const Scenario& scenario);
 /// fault library (its lost rolls, `lost[i]`) scores +1 for a roll it lists as lost that missed,
 /// -1 for a roll it keeps that missed (a roll's misses count once: an intact body that cannot make
 /// one roll at one place misses it again), and -1 for every landing of a roll it lists as lost.
-/// The suspects are the libraries with the best score when it reaches `min_evidence`, else none.
+/// The suspects are the libraries with the best score when it reaches `min_evidence`, else none;
+/// of those, the ones with the fewest landings over the whole run of rolls they list as lost.
 /// `outcomes`: every roll commanded, in order, and whether it missed its face.
 std::vector<std::size_t> suspectFaults(const std::vector<std::set<RollKey>>& lost,
                                        const std::vector<std::pair<RollKey, bool>>& outcomes,
