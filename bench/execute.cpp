@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -32,6 +33,19 @@ namespace {
 using execute::detail::LegRequest;
 using execute::detail::Repairer;
 using execute::detail::sortedFace;
+
+// TENSEGRONE_BENCH_SEEDS=A-B: the suites' seeds (default 1-3).
+std::pair<std::uint64_t, std::uint64_t> seeds() {
+  const char* v = std::getenv("TENSEGRONE_BENCH_SEEDS");
+  if (v == nullptr) return {1, 3};
+  const std::string s(v);
+  const std::size_t dash = s.find('-');
+  const auto a = static_cast<std::uint64_t>(std::max(1, std::atoi(s.c_str())));
+  const auto b = dash == std::string::npos
+                     ? a
+                     : static_cast<std::uint64_t>(std::max(1, std::atoi(s.c_str() + dash + 1)));
+  return {a, std::max(a, b)};
+}
 
 int posesPerLeg() {
   const char* v = std::getenv("TENSEGRONE_BENCH_POSES");
@@ -101,7 +115,7 @@ void legRepair(benchmark::State& state, const char* family) {
   int ok = 0, local = 0;
   double rolls = 0.0;
   for (auto _ : state) {
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = seeds().first; seed <= seeds().second; ++seed) {
       state.PauseTiming();
       const Scenario sc = generate::generateScenario(family, seed).scenario;
       const planner::PlanOutcome o =
@@ -115,6 +129,14 @@ void legRepair(benchmark::State& state, const char* family) {
         const Stopwatch clock;
         const execute::detail::Repair r = repair.leg(q, 0.0);
         ms.push_back(clock.cpuMs());
+        if (ms.back() > 20.0) {  // the slow ones, for where the p95 goes (docs/benchmarks.md)
+          std::fprintf(stderr, "%s:%llu slow repair %.1f ms, %d runs: %s", family,
+                       static_cast<unsigned long long>(seed), ms.back(), r.attempts,
+                       r.change.c_str());
+          for (const std::string& f : r.failed) std::fprintf(stderr, " | %s", f.c_str());
+          std::fprintf(stderr, " | %s, %zu ahead", r.stages.c_str(), q.ahead.size());
+          std::fprintf(stderr, "\n");
+        }
         ok += r.ok ? 1 : 0;
         rolls += r.ok ? static_cast<double>(r.steps.size() - 1) : 0.0;
         local += r.ok && r.change.find("rejoining") != std::string::npos ? 1 : 0;

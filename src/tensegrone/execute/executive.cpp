@@ -139,13 +139,13 @@ class Executive {
   std::optional<Stop> stop_;
   std::vector<std::set<RollKey>> library_lost_;     // each fault library's lost rolls
   std::vector<std::pair<RollKey, bool>> outcomes_;  // every roll commanded: did it miss?
-  std::set<std::string> tried_;                     // suspect sets a switch was tried with
+  std::set<std::string> tried_;                     // suspects and faces a switch was tried on
   std::string suspects_;                            // the last suspects named
 
-  // After a miss: when the outcomes single out suspect faults not tried yet, the mission is
-  // replanned from `start` with their library (the first suspect's outcomes, every suspect's lost
-  // rolls lost); without a plan the executive goes back to the intact body's library. True when
-  // todo_ was replaced from si_ on.
+  // After a roll: when the outcomes single out suspect faults not tried yet on this face, the
+  // mission is replanned from `start` with their library (the first suspect's outcomes, every
+  // suspect's lost rolls lost); without a plan the executive goes back to the intact body's
+  // library. True when todo_ was replaced from si_ on.
   bool switchLibrary(const Pose& start) {
     if (library_lost_.empty() || repair_.damaged()) return false;
     const std::vector<std::size_t> s =
@@ -158,7 +158,9 @@ class Executive {
       lost.insert(library_lost_[i].begin(), library_lost_[i].end());
     }
     suspects_ = names;
-    if (!tried_.insert(names).second ||
+    // Once per suspects and face: from another face (a takeoff face the repairs came to) the
+    // same library may give a plan.
+    if (!tried_.insert(names + " on " + faceText(start.face)).second ||
         static_cast<int>(out_.trace.replans.size()) >= es_.max_replans)
       return false;
     ReplanRecord& r = record("after roll " + std::to_string(out_.trace.rolls.size()) +
@@ -461,7 +463,7 @@ class Executive {
           if (missed && ++failures_[{from, to}] >= es_.max_failures_per_roll)
             repair_.loseRoll({from, to});
           outcomes_.push_back({{sortedFace(from), sortedFace(to)}, missed});
-          if (missed && switchLibrary(snapped(m, planned.on, surface_z))) {
+          if (switchLibrary(snapped(m, planned.on, surface_z))) {
             appendExecuted(done);
             --si_;  // the loop's ++ brings it to the new plan's first segment
             return;

@@ -291,13 +291,20 @@ Repair Repairer::leg(const LegRequest& q, double t) {
   for (int attempt = 0; attempt < 4 && !r.ok; ++attempt) {
     req.extra_clearance = attempt < 3 ? q.margin : 0.0;
     const rolling::RollResult res = rolling_->plan(req, rng_, Termination());
+    ++r.attempts;
+    r.stages = "stage 1 " + std::to_string(res.stage1_iterations) + " iterations, stage 2 " +
+               std::to_string(res.stage2_iterations) + ", reference expansions " +
+               std::to_string(res.reference_expansions) +
+               (res.fallback_used ? ", last resort ran" : "");
     if (!res.ok()) {
       r.change = "rolling planner: " + res.reason;
+      r.failed.push_back(r.change);
       continue;
     }
     std::vector<RollStep> steps = stepsOf(res, t);
     if (usesLostRoll(steps)) {
       r.change = "every repair found uses a lost roll";
+      r.failed.push_back(r.change);
       continue;
     }
     r.ok = true;

@@ -69,10 +69,13 @@ struct LegRequest {
 
 struct Repair {
   bool ok = false;
-  std::string change;             ///< what changed, or why there is no repair
-  std::vector<RollStep> steps;    ///< a leg repair: the new steps, step 0 = start
-  std::vector<Segment> segments;  ///< a mission repair: the new rest of the mission
-  bool with_margin = true;        ///< a leg repair planned with the execution margin
+  std::string change;               ///< what changed, or why there is no repair
+  std::vector<RollStep> steps;      ///< a leg repair: the new steps, step 0 = start
+  std::vector<Segment> segments;    ///< a mission repair: the new rest of the mission
+  bool with_margin = true;          ///< a leg repair planned with the execution margin
+  int attempts = 0;                 ///< a whole-leg repair: the rolling planner's runs
+  std::vector<std::string> failed;  ///< why each run before the last gave nothing usable
+  std::string stages;               ///< the last run's stage counters (bench_execute prints them)
 };
 
 class Repairer {
