@@ -281,6 +281,10 @@ Repair Repairer::leg(const LegRequest& q, double t) {
   req.goal = q.goal;
   req.tolerance = q.tolerance;
   req.post_pass = false;
+  // The rest of the old leg guides stage 1 (it kept the clearance from the planned poses): without
+  // it stage 1 can spend its budget where the execution margin narrows a gap the plan passed, and
+  // the last resort then takes a fifth of a second (docs/benchmarks.md, Closed loop).
+  for (const RollStep& s : q.ahead) req.guide.push_back(s.center);
   if (q.takeoff)
     req.final_faces = takeoff_;
   else
