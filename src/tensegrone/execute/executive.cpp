@@ -141,6 +141,8 @@ class Executive {
   std::vector<std::pair<RollKey, bool>> outcomes_;  // every roll commanded: did it miss?
   std::set<std::string> tried_;                     // suspects and faces a switch was tried on
   std::string suspects_;                            // the last suspects named
+  bool seek_takeoff_ = false;  // leg repairs aim at a takeoff face (switchLibrary)
+  bool sought_ = false;        // the leg's last repair was so aimed
 
   // After a roll: when the outcomes single out suspect faults not tried yet on this face, the
   // mission is replanned from `start` with their library (the first suspect's outcomes, every
@@ -176,11 +178,22 @@ class Executive {
                     : m.change + "; back to the intact body's library";
     if (!m.ok) {
       repair_.revertLibrary();
+      // Off a takeoff face, the next repairs seek one nearby, where the same suspects are tried
+      // again: with the rolls the damaged body lost, a flight is what reaches the goal.
+      seek_takeoff_ = sc_.robot.can_fly && flown_s_ < sc_.robot.aerial.max_flight_s &&
+                      !onTakeoffFace(start.face);
       return false;
     }
+    seek_takeoff_ = false;
     todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
     todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
     return true;
+  }
+
+  bool onTakeoffFace(const FaceNodes& face) const {
+    for (const FaceNodes& f : body_.takeoffFaces(sc_.robot.tensegrity))
+      if (sortedFace(f) == sortedFace(face)) return true;
+    return false;
   }
 
   // The faces the goal asks for (empty: any).
@@ -345,6 +358,14 @@ class Executive {
     q.margin = es_.execution_margin;
     if (es_.local_repair && next < planned.steps.size())
       q.ahead.assign(planned.steps.begin() + static_cast<long>(next), planned.steps.end());
+    if (seek_takeoff_ && onTakeoffFace(start.face)) seek_takeoff_ = false;  // found one
+    if (seek_takeoff_) {  // the suspects' library gave no plan from here (switchLibrary)
+      q.takeoff = true;
+      q.goal = start.center.head<2>();
+      q.tolerance = es_.seek_takeoff_m;
+      q.faces.clear();
+      q.ahead.clear();
+    }
     {
       ReplanRecord& r = record(why, "leg");
       const Stopwatch clock;
@@ -354,6 +375,8 @@ class Executive {
       r.change = leg.ok
                      ? std::to_string(planned.steps.size() - 1) + " planned rolls -> " + leg.change
                      : leg.change;
+      if (seek_takeoff_) r.change += " (to a takeoff face, for the suspects' library)";
+      sought_ = leg.ok && seek_takeoff_;
       if (leg.ok) {
         planned.steps = leg.steps;
         relaxed_ = !leg.with_margin;
@@ -372,6 +395,11 @@ class Executive {
       *mission = true;
       return false;
     }
+    stopNoPlan(why);
+    return false;
+  }
+
+  void stopNoPlan(const std::string& why) {
     record("no plan reaches the goal from here", "none");
     std::string lost;
     for (const RollKey& k : repair_.failed())
@@ -379,7 +407,28 @@ class Executive {
     halt(Verdict::kWrongFace, "stopped at rest: no plan reaches the goal (" + why + ")" +
                                   (lost.empty() ? "" : "; lost rolls:" + lost) +
                                   (suspects_.empty() ? "" : "; suspects: " + suspects_));
-    return false;
+  }
+
+  // A leg re-aimed at a takeoff face near the body (switchLibrary) ended there, not at the next
+  // flight's start: the rest of the mission is replanned from here. True when it was.
+  bool replanAfterSeek(const Pose& start) {
+    if (!sought_ || si_ + 1 >= todo_.size() || todo_[si_ + 1].mode() != Mode::kFly) return false;
+    sought_ = seek_takeoff_ = false;
+    const std::string why = "on a takeoff face away from the flight's start";
+    ReplanRecord& r = record(why, "mission");
+    const Stopwatch clock;
+    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
+    wait(r, clock, missionWaitSeconds(sc_));
+    r.ok = m.ok;
+    r.change = m.change;
+    if (!m.ok) {
+      stopNoPlan(why);
+      return true;
+    }
+    todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
+    todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
+    --si_;  // the loop's ++ brings it to the new plan's first segment
+    return true;
   }
 
   void appendExecuted(const RollSegment& done) {
@@ -400,6 +449,7 @@ class Executive {
             .z();
     RollSegment done;
     done.on = planned.on;
+    sought_ = false;
     robot_.expectSupport(planned.on);
     MeasuredPose m = measure();
     if (!m.face_known) {  // still moving (after a landing): give it time
@@ -505,6 +555,7 @@ class Executive {
       k = 1;
     }
     appendExecuted(done);
+    if (replanAfterSeek(snapped(m, planned.on, surface_z))) return;
     const double err = (m.center.head<2>() - planned.steps.back().center.head<2>()).norm();
     out_.trace.legs.push_back(
         {static_cast<int>(out_.executed.segments.size()) - 1,

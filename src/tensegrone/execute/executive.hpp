@@ -43,6 +43,8 @@ struct ExecuteSettings {
   /// suspect faults, the mission is replanned with theirs (docs/execute.md, Faults).
   std::vector<FaultLibrary> fault_libraries;
   int min_fault_evidence = 2;  ///< the suspects' score (docs/execute.md) before a switch
+  /// After a switch found no plan off a takeoff face: leg repairs end on a takeoff face this near.
+  double seek_takeoff_m = 3.0;
 };
 
 struct ClosedLoopRun {
