@@ -66,7 +66,10 @@ import json, sys
 plan = json.load(open(sys.argv[1]))
 steps = [s["center"] for g in plan["segments"] if g["mode"] == "roll" for s in g["steps"]]
 at = [int(k) for k in sys.argv[3].split()]
-picks = [steps[k] for k in at if k < len(steps)]  # early on the path: within reach
+# Early on the path (within reach), but not on the body at the start: a sphere within 1 m of the
+# start's centre (its radius, the body's bounding radius and a margin) would touch it at once.
+picks = [steps[k] for k in at if k < len(steps)
+         and ((steps[k][0] - steps[0][0]) ** 2 + (steps[k][1] - steps[0][1]) ** 2) ** 0.5 > 1.0]
 with open(sys.argv[2], "w") as f:
     f.write("obstacles:\n" if picks else "obstacles: []\n")
     for p in picks:

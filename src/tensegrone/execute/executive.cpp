@@ -409,12 +409,13 @@ class Executive {
                                   (suspects_.empty() ? "" : "; suspects: " + suspects_));
   }
 
-  // A leg re-aimed at a takeoff face near the body (switchLibrary) ended there, not at the next
-  // flight's start: the rest of the mission is replanned from here. True when it was.
+  // A leg re-aimed at a takeoff face near the body (switchLibrary) ended there, not at the leg's
+  // end (the next flight's start, or the goal): the rest of the mission is replanned from here.
+  // True when it was.
   bool replanAfterSeek(const Pose& start) {
-    if (!sought_ || si_ + 1 >= todo_.size() || todo_[si_ + 1].mode() != Mode::kFly) return false;
+    if (!sought_) return false;
     sought_ = seek_takeoff_ = false;
-    const std::string why = "on a takeoff face away from the flight's start";
+    const std::string why = "on a takeoff face away from the leg's end";
     ReplanRecord& r = record(why, "mission");
     const Stopwatch clock;
     const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
@@ -544,7 +545,7 @@ class Executive {
       // The final approach: the last roll's scatter after the last check can leave the body
       // outside the goal's disc or on another face; repair to the goal again, a bounded number of
       // times (docs/execute.md).
-      if (!last_leg || atGoal(m, &why) || approaches_ >= es_.max_final_approaches) break;
+      if (!last_leg || sought_ || atGoal(m, &why) || approaches_ >= es_.max_final_approaches) break;
       ++approaches_;
       if (!repair(planned, snapped(m, planned.on, surface_z), "final approach: " + why, &mission,
                   planned.steps.size())) {
