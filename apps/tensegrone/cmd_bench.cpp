@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "bench_campaign.hpp"
@@ -17,6 +18,7 @@
 #include "tensegrone/core/error.hpp"
 #include "tensegrone/core/stopwatch.hpp"
 #include "tensegrone/generate/generate.hpp"
+#include "tensegrone/io/enum_text.hpp"
 #include "tensegrone/io/files.hpp"
 #include "tensegrone/planner/joint_planner.hpp"
 #include "tensegrone/rolling/quality_bound.hpp"
@@ -48,6 +50,9 @@ struct Row {
   int rolls_bound = -1;
   double energy_bound = 0.0;
   double roll_s = 0.0, flight_s = 0.0;  ///< the plan's time rolling and flying
+  /// What ended the run and its roadmap (docs/plan.md): "budget" (and "stall" for the roadmap)
+  /// when the count budgets did, "deadline" when a wall-clock limit did.
+  std::string stopped_by, roadmap_stopped_by;
 };
 
 /// The paper's prototype on one charge (docs/energy.md, Endurance): about half an hour of rolling
@@ -133,6 +138,8 @@ Row runOne(const std::string& suite, int seed, double time_limit, int improve, d
   row.t = out.plan.timing;
   row.solved = out.solved();
   row.reason = out.reason;
+  row.stopped_by = io::toText(out.plan.stopped_by);
+  row.roadmap_stopped_by = io::toText(out.roadmap.stopped_by);
   if (out.solved()) {
     const auto v = verify::verifyPlan(sc, jp.world(), out.plan);
     row.valid = v.empty();
@@ -182,13 +189,14 @@ std::string csvOf(const std::vector<Row>& rows) {
   s << "seed,solved,valid,world_ms,roadmap_ms,rolling_ms,aerial_ms,total_ms,wall_ms,energy,energy_"
        "lower_bound,"
        "rolls,flights,cpu_ms,rolls_geodesic_bound,energy_obstacle_bound,roll_time_s,flight_time_s,"
-       "peak_heap_mib,reason\n";
+       "peak_heap_mib,stopped_by,roadmap_stopped_by,reason\n";
   for (const Row& r : rows) {
     s << r.seed << ',' << r.solved << ',' << r.valid << ',' << r.t.world << ',' << r.t.roadmap
       << ',' << r.t.rolling << ',' << r.t.aerial << ',' << r.t.total << ',' << r.wall_ms << ','
       << r.energy << ',' << r.lower_bound << ',' << r.rolls << ',' << r.flights << ',' << r.cpu_ms
       << ',' << r.rolls_bound << ',' << r.energy_bound << ',' << r.roll_s << ',' << r.flight_s
-      << ',' << r.heap_mib << ",\"" << r.reason << "\"\n";
+      << ',' << r.heap_mib << ',' << r.stopped_by << ',' << r.roadmap_stopped_by << ",\""
+      << r.reason << "\"\n";
   }
   return s.str();
 }
@@ -240,6 +248,19 @@ std::string markdownOf(const std::string& suite, const std::vector<Row>& rows, d
     << kPaperHoverS / 60 << " min hovering; of " << ok << " valid plans): " << e.roll
     << " roll longer, " << e.flight << " fly longer, " << e.charge
     << " exceed one charge (the two shares summed)\n";
+  // A plan a wall-clock limit ended depends on the machine's speed (docs/plan.md).
+  std::map<std::string, int> plans, roadmaps;
+  for (const Row& r : rows) {
+    ++plans[r.stopped_by];
+    ++roadmaps[r.roadmap_stopped_by];
+  }
+  const auto counts = [](const std::map<std::string, int>& m) {
+    std::string t;
+    for (const auto& [what, n] : m) t += (t.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+    return t;
+  };
+  s << "\nStopped by (of " << rows.size() << " plans): " << counts(plans)
+    << "; their roadmaps: " << counts(roadmaps) << "\n";
   for (const Row& r : rows) {
     if (!r.valid) s << "\n- seed " << r.seed << ": " << (r.reason.empty() ? "failed" : r.reason);
   }
@@ -272,6 +293,8 @@ std::vector<Row> rowsOf(const std::vector<campaign::CsvRecord>& records) {
     r.roll_s = num("roll_time_s");
     r.flight_s = num("flight_time_s");
     r.heap_mib = num("peak_heap_mib");
+    r.stopped_by = c.at("stopped_by");
+    r.roadmap_stopped_by = c.at("roadmap_stopped_by");
     r.reason = c.at("reason");
     rows.push_back(r);
   }

@@ -232,7 +232,7 @@ TEST(PlanFlight, FliesOverAWallAndLands) {
   const AerialRequest req = acrossRoom();
   const AerialResult res = planFlight(w, req, kRobot, AerialSettings(), Termination());
   ASSERT_TRUE(res.ok()) << res.reason;
-  EXPECT_TRUE(res.used_esdf);
+  EXPECT_TRUE(res.used_lazy_field);
   expectValidFlight(w, req, res, "wall");
   EXPECT_GT(res.climb_m, 5.0 + 0.64 - kRestHeight);  // over the wall with clearance
   EXPECT_GT(res.length_m, 14.0);
@@ -298,7 +298,7 @@ Termination expiresAfterPolls(int polls) {
 TEST(PlanFlight, ADeadlineStopsTheLegWithTimeLimit) {
   const world::World w(room({box(10, 5, 1, 10, 5, 0)}));
   const AerialRequest req = acrossRoom();
-  for (int polls : {1, 3, 20, 60}) {  // within the ESDF build
+  for (int polls : {1, 3, 10, 20}) {  // within the A* and the optimizer
     const AerialResult res = planFlight(w, req, kRobot, AerialSettings(), expiresAfterPolls(polls));
     EXPECT_FALSE(res.ok()) << polls;
     EXPECT_EQ(res.reason, "time limit") << polls;
@@ -309,8 +309,9 @@ TEST(PlanFlight, ADeadlineStopsTheLegWithTimeLimit) {
 }
 
 //  Top view: a 200 x 200 m field, a 6 m wall across the diagonal; the leg's box would hold
-//  ~4e7 voxels at 0.2 m, so it flies on the lazy exact field instead of an ESDF.
-TEST(PlanFlight, ALegTooLargeForAnEsdfUsesTheLazyField) {
+//  ~4e7 voxels at 0.2 m (an ESDF over it would not fit in memory); the lazy exact field computes
+//  only the voxels asked about.
+TEST(PlanFlight, ALegWithABoxOfMillionsOfVoxelsFliesOnTheLazyField) {
   WorldSpec spec;
   spec.bounds = Aabb{Vec3(0, 0, 0), Vec3(200, 200, 8)};
   spec.obstacles.push_back(box(100, 100, 2, 60, 6, 45));
@@ -322,7 +323,6 @@ TEST(PlanFlight, ALegTooLargeForAnEsdfUsesTheLazyField) {
   robot.limits.max_flight_s = 600.0;
   const AerialResult res = planFlight(w, req, robot, AerialSettings(), Termination());
   ASSERT_TRUE(res.ok()) << res.reason;
-  EXPECT_FALSE(res.used_esdf);
   EXPECT_TRUE(res.used_lazy_field);
   expectValidFlight(w, req, res, "field");
   EXPECT_GT(res.climb_m, 6.0 + 0.64 - kRestHeight);  // over the wall with clearance

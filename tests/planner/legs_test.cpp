@@ -70,5 +70,35 @@ TEST(LegRegion, FollowsTheRoadmapsCorridorUnlessAMarginIsGiven) {
   EXPECT_EQ(legRegionMargin(sc, r), 0.0);
 }
 
+double planarLength(const std::vector<Vec3>& poly) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < poly.size(); ++i) l += (poly[i] - poly[i - 1]).head<2>().norm();
+  return l;
+}
+
+TEST(RollPieces, EqualStretchesOfTheGuideEachStartingWhereTheLastEnded) {
+  // An L of 60 m east then 40 m north (100 m): 40 m pieces make three of 100 / 3 m.
+  const std::vector<Vec3> guide{{0, 0, 0.3}, {60, 0, 0.3}, {60, 40, 0.3}};
+  const auto pieces = rollPieces(guide, 40.0);
+  ASSERT_EQ(pieces.size(), 3u);
+  for (const auto& p : pieces) EXPECT_NEAR(planarLength(p), 100.0 / 3.0, 1e-9);
+  EXPECT_EQ(pieces.front().front(), guide.front());
+  EXPECT_EQ(pieces.back().back(), guide.back());
+  EXPECT_NEAR((pieces[0].back() - Vec3(100.0 / 3.0, 0, 0.3)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(pieces[1].back().x(), 60.0, 1e-9);
+  EXPECT_NEAR(pieces[1].back().y(), 200.0 / 3.0 - 60.0, 1e-9);
+  ASSERT_EQ(pieces[1].size(), 3u);  // the corner stays a point of the piece that turns it
+  EXPECT_EQ(pieces[1][1], guide[1]);
+  for (std::size_t k = 1; k < pieces.size(); ++k)
+    EXPECT_EQ(pieces[k].front(), pieces[k - 1].back());
+}
+
+TEST(RollPieces, ShortGuidesStayWhole) {
+  const std::vector<Vec3> guide{{0, 0, 0}, {30, 0, 0}, {30, 30, 0}};  // 60 m: 1.5 pieces of 40
+  EXPECT_EQ(rollPieces(guide, 40.0), std::vector<std::vector<Vec3>>{guide});
+  EXPECT_EQ(rollPieces(guide, 0.0), std::vector<std::vector<Vec3>>{guide});
+  EXPECT_EQ(rollPieces(guide, 39.0).size(), 2u);  // 60 > 1.5 x 39: two pieces of 30 m
+}
+
 }  // namespace
 }  // namespace tensegrone::planner

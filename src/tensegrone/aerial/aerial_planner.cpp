@@ -44,12 +44,11 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
 
   // Front end: the leg's field, guided A* (Sec. 4.1.1) and pruning (Sec. 4.1.2).
   const Stopwatch esdf_timer;
-  const LegField field = makeField(world, box, frame, settings, stop);
-  out.used_esdf = field.esdf != nullptr;
+  const LegField field = makeField(world, box, frame, settings);
   out.used_lazy_field = field.lazy != nullptr;
   out.esdf_ms = esdf_timer.ms();
   out.esdf_cpu_ms = esdf_timer.cpuMs();
-  if (!field.complete() || stop.expired()) {
+  if (stop.expired()) {
     out.status = PlannerStatus::kTimeout;
     out.reason = "time limit";
     return out;

@@ -48,10 +48,8 @@ struct AerialResult {
   /// The same stages in this thread's CPU time (what a loaded machine's wall clock hides).
   double esdf_cpu_ms = 0.0, astar_cpu_ms = 0.0, prune_cpu_ms = 0.0, optimize_cpu_ms = 0.0;
   int astar_expansions = 0;
-  /// Whether the leg's collision term used an ESDF over its box (collision "esdf", box up to 2^20
-  /// voxels), or else the lazy exact field (collision "esdf", a larger box; voxels computed when
-  /// asked about); neither for collision "guided".
-  bool used_esdf = false;
+  /// Whether the leg's collision term used the lazy exact field (collision "esdf": voxels computed
+  /// when asked about); false for collision "guided".
   bool used_lazy_field = false;
   std::vector<Vec3> astar_path;  ///< voxel centres of the A* path
   std::vector<Vec3> key_points;  ///< the reduced path (Sec. 4.1.2), climb and descent included
@@ -60,11 +58,11 @@ struct AerialResult {
 
 /// Plans one flight leg. The curve starts at rest at `start`, climbs vertically (within 0.01 m of
 /// the resting centre) until the centre is bounding_radius + clearance above the support, flies,
-/// and descends vertically onto `end` (or stops at rest at a hover goal). Builds its own ESDF over
-/// the leg's box plus settings.esdf_margin (collision "esdf", up to 2^20 voxels; a larger box
-/// gets a lazy exact field over the same voxels), or none (collision "guided"). The ESDF build, A*
-/// and the optimizer poll `stop`; when it fires the status is kTimeout and the reason "time
-/// limit". Every returned trajectory has been checked against the exact shapes.
+/// and descends vertically onto `end` (or stops at rest at a hover goal). Its distance field is a
+/// lazy exact field over the voxels of the leg's box plus settings.esdf_margin (collision "esdf"),
+/// or none (collision "guided"). A* and the optimizer poll `stop`; when it fires the status is
+/// kTimeout and the reason "time limit". Every returned trajectory has been checked against the
+/// exact shapes.
 AerialResult planFlight(const world::World& world, const AerialRequest& request,
                         const AerialRobot& robot, const AerialSettings& settings,
                         const Termination& stop);

@@ -34,46 +34,37 @@ Aabb legBox(const world::World& world, const LegFrame& f, const std::vector<Vec3
 }
 
 LegField makeField(const world::World& world, const Aabb& box, const LegFrame& f,
-                   const AerialSettings& settings, const Termination& stop) {
+                   const AerialSettings& settings) {
   LegField out;
   out.grid = gridOver(box, settings.resolution);
   if (settings.collision != CollisionMethod::kEsdf) return out;
-  if (out.grid.size() <= kMaxEsdfVoxels) {
-    out.esdf = std::make_unique<world::Esdf>(world, box, settings.resolution, stop);
-    out.grid = out.esdf->grid();
-  } else {
-    // Exact up to every margin the back end asks for (d_min grows by 2 resolutions in retries).
-    const double cap = f.R + settings.d_min + 4.0 * settings.resolution;
-    out.lazy = std::make_unique<world::LazyDistanceField>(world, out.grid.origin,
-                                                          out.grid.resolution, out.grid.dims, cap);
-  }
+  // Exact up to every margin the back end asks for (d_min grows by 2 resolutions in retries).
+  const double cap = f.R + settings.d_min + 4.0 * settings.resolution;
+  out.lazy = std::make_unique<world::LazyDistanceField>(world, out.grid.origin, out.grid.resolution,
+                                                        out.grid.dims, cap);
   return out;
 }
 
 DistanceField LegField::distance() const {
-  if (esdf) return [e = esdf.get()](const Vec3& p, Vec3* g) { return e->distance(p, g); };
   if (lazy) return [l = lazy.get()](const Vec3& p, Vec3* g) { return l->distance(p, g); };
   return {};
 }
 
 FreeSpace::FreeSpace(const world::World& world, const LegField& field, const LegFrame& f)
-    : world_(world), field_(field), f_(f), band_(std::sqrt(3.0) * field.grid.resolution) {}
+    : world_(world), field_(field), f_(f) {}
 
 bool FreeSpace::operator()(const Voxel& v) const {
-  const auto [it, inserted] = cache_.try_emplace(field_.grid.index(v), false);
-  if (inserted) it->second = decide(v);
-  return it->second;
+  const std::size_t i = field_.grid.index(v);
+  if (const std::uint8_t* known = cache_.find(i)) return *known != 0;
+  const bool free = decide(v);
+  cache_.tryEmplace(i, free ? 1 : 0);
+  return free;
 }
 
 bool FreeSpace::decide(const Voxel& v) const {
   const Vec3 c = field_.grid.centerOf(v);
   if (boundaryDistance(f_, c, nullptr) <= 0.0) return false;
   if (field_.lazy) return field_.lazy->voxelDistance(v) > f_.R;  // exact at the centre (cap > R)
-  if (field_.esdf) {
-    const double d = field_.esdf->voxelDistance(v);
-    if (d > f_.R + band_) return true;
-    if (d < f_.R - band_) return false;
-  }
   return world_.signedDistanceUpTo(c, f_.R + 1e-3) > f_.R;
 }
 

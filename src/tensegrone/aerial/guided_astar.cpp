@@ -5,9 +5,8 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
-#include <unordered_map>
-
 #include "tensegrone/aerial/bresenham.hpp"
+#include "tensegrone/aerial/detail/flat_map.hpp"
 
 namespace tensegrone::aerial {
 namespace {
@@ -45,18 +44,18 @@ Voxel voxelAt(const VoxelGrid& grid, std::size_t index) {
 }
 
 /// The search's per-voxel state, only for the voxels it touched (a few thousand of a grid's ~10^6):
-/// looked up, never iterated, so the order of the hash map decides nothing.
+/// looked up, never iterated, so the order of the map decides nothing.
 struct NodeState {
   float g = std::numeric_limits<float>::infinity();
   std::int64_t parent = -1;
   bool closed = false;
 };
-using SearchState = std::unordered_map<std::size_t, NodeState>;
+using SearchState = FlatIndexMap<NodeState>;
 
 std::vector<Voxel> tracePath(const VoxelGrid& grid, const SearchState& s, std::size_t goal) {
   std::vector<Voxel> path;
   for (std::int64_t i = static_cast<std::int64_t>(goal); i >= 0;
-       i = s.at(static_cast<std::size_t>(i)).parent)
+       i = s.find(static_cast<std::size_t>(i))->parent)
     path.push_back(voxelAt(grid, static_cast<std::size_t>(i)));
   std::reverse(path.begin(), path.end());
   return path;
@@ -113,7 +112,6 @@ AstarResult guidedAstar(const VoxelGrid& grid, const FreeVoxel& free, const Voxe
 
   static const std::vector<Neighbour> kNeighbours = neighbours26();
   SearchState s;
-  s.reserve(1 << 14);
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
   std::uint64_t order = 0;
   const std::size_t start_i = grid.index(start);
@@ -147,10 +145,10 @@ AstarResult guidedAstar(const VoxelGrid& grid, const FreeVoxel& free, const Voxe
       if (!grid.inside(w)) continue;
       const std::size_t wi = grid.index(w);
       const float g = g_here + static_cast<float>(n.length * grid.resolution);
-      const auto found = s.find(wi);
-      if (found != s.end() && (found->second.closed || g >= found->second.g)) continue;
+      const NodeState* found = s.find(wi);
+      if (found != nullptr && (found->closed || g >= found->g)) continue;
       if (!free(w)) continue;
-      NodeState& next = found != s.end() ? found->second : s[wi];
+      NodeState& next = s[wi];
       next.g = g;
       next.parent = static_cast<std::int64_t>(top.index);
       open.push({g + heuristic(w), order++, wi});

@@ -69,6 +69,15 @@ class LegRunner {
  private:
   static constexpr double kSwitchTolerance =
       0.6;  ///< a take-off may start this far from the switch point
+  /// A long roll leg's pieces: at most this long (m), each ending within kPieceTolerance of its
+  /// cut point on any face (about two rolls' travel, so that a cut costs little), their regions
+  /// at most kPieceMarginM beyond their stretch of the guide (the guide is a roll path already:
+  /// the region leaves room round it, not for another route). Measured on scale-1000
+  /// (docs/benchmarks.md, Roadmap query region): shorter pieces pay each request's own
+  /// post-pass more often, longer ones larger fields.
+  static constexpr double kPieceM = 60.0;
+  static constexpr double kPieceTolerance = 0.5;
+  static constexpr double kPieceMarginM = 10.0;
 
   std::vector<FaceNodes> goalFaces() const {
     const auto& g = ctx_.scenario.goal;
@@ -85,6 +94,11 @@ class LegRunner {
     if (a_.reason.empty()) a_.reason = why;
   }
 
+  /// A roll leg; with the region on, a long one is rolled piece by piece (rollPieces), each
+  /// piece's fields and sampling in the box of its own stretch of the guide: the leg's cost then
+  /// grows with its length, where one box round a long diagonal leg is as large as the world.
+  /// A piece without a plan (not a timeout) hands the rest of the leg to one request in the
+  /// rest's box, as without pieces.
   void roll(SurfaceId surface, const Vec2& target, double tolerance,
             const std::vector<FaceNodes>& faces, const std::vector<Vec3>& guide,
             const std::string& what) {
@@ -92,6 +106,42 @@ class LegRunner {
       fail(what + ": this robot cannot roll");
       return;
     }
+    const std::vector<std::vector<Vec3>> pieces =
+        ctx_.leg_margin > 0.0 ? rollPieces(guide, kPieceM) : std::vector<std::vector<Vec3>>{guide};
+    const double piece_margin = pieces.size() > 1 ? std::min(ctx_.leg_margin, kPieceMarginM) : 0.0;
+    std::size_t k = 0;
+    for (; k + 1 < pieces.size(); ++k) {
+      const Vec2 cut = pieces[k].back().head<2>();
+      const PlannerStatus status =
+          request(surface, cut, kPieceTolerance, {}, pieces[k], what, piece_margin);
+      if (status == PlannerStatus::kExactSolution) {
+        if (!a_.reason.empty()) return;  // over max_roll_s
+        continue;
+      }
+      if (status == PlannerStatus::kTimeout) {
+        fail(what + " on " + surfaceName(surface) + ": time limit");
+        return;
+      }
+      break;
+    }
+    std::vector<Vec3> rest = pieces[k];
+    for (std::size_t j = k + 1; j < pieces.size(); ++j)
+      rest.insert(rest.end(), pieces[j].begin() + 1, pieces[j].end());
+    const bool last_piece = pieces.size() > 1 && k + 1 == pieces.size();
+    const PlannerStatus status =
+        request(surface, target, tolerance, faces, rest, what, last_piece ? piece_margin : 0.0);
+    if (status != PlannerStatus::kExactSolution && a_.reason.empty()) {
+      const std::string why = status == PlannerStatus::kTimeout ? "time limit" : last_reason_;
+      fail(what + " on " + surfaceName(surface) + ": " + why);
+    }
+  }
+
+  /// One rolling request from the current pose, its region `margin` (> 0; else the leg's)
+  /// beyond its start, target and guide; on success its steps are appended (and max_roll_s
+  /// checked), else last_reason_ says why.
+  PlannerStatus request(SurfaceId surface, const Vec2& target, double tolerance,
+                        const std::vector<FaceNodes>& faces, const std::vector<Vec3>& guide,
+                        const std::string& what, double margin) {
     const Stopwatch watch;
     rolling::RollRequest req;
     req.surface = surface;
@@ -100,13 +150,13 @@ class LegRunner {
     req.tolerance = tolerance;
     req.final_faces = faces;
     req.guide = guide;
-    req.region = legRegion(target, guide);
+    req.region = legRegion(target, guide, margin > 0.0 ? margin : ctx_.leg_margin);
     const rolling::RollResult res = ctx_.rolling.plan(req, rng_, ctx_.termination);
     a_.rolling_ms += watch.ms();
     if (!res.ok()) {
-      const std::string why = res.status == PlannerStatus::kTimeout ? "time limit" : res.reason;
-      fail(what + " on " + surfaceName(surface) + ": " + why);
-      return;
+      last_reason_ = res.reason;
+      return res.status == PlannerStatus::kTimeout ? PlannerStatus::kTimeout
+                                                   : PlannerStatus::kNoSolution;
     }
     appendRollSteps(surface, res.steps);
     const double max_roll = ctx_.scenario.robot.energy.max_roll_s;
@@ -115,13 +165,14 @@ class LegRunner {
       fail(what + " on " + surfaceName(surface) + ": rolls last " + seconds(a_.roll_s) +
            " s in all, more than max_roll_s (" + seconds(max_roll) + " s)");
     }
+    return PlannerStatus::kExactSolution;
   }
 
   /// With the roadmap's query region on (legRegionMargin > 0), a roll leg's fields and sampling
   /// stay in the box of its start, target and guide grown by that margin: its cost follows the
   /// leg, not the world (docs/roadmap.md, Query region). Off: the whole surface.
-  std::optional<Aabb> legRegion(const Vec2& target, const std::vector<Vec3>& guide) const {
-    const double margin = ctx_.leg_margin;
+  std::optional<Aabb> legRegion(const Vec2& target, const std::vector<Vec3>& guide,
+                                double margin) const {
     if (!(margin > 0.0)) return std::nullopt;
     Aabb box{pose_.center, pose_.center};
     const auto grow = [&box](const Vec3& p) {
@@ -331,6 +382,7 @@ class LegRunner {
   double t_ = 0.0;
   double flight_s_ = 0.0;
   bool hovering_ = false;
+  std::string last_reason_;
 };
 
 }  // namespace
@@ -367,6 +419,32 @@ double estimatedRollingTime(const PrimitiveLibrary& library, const Scenario& sce
       metres += (leg.polyline[i] - leg.polyline[i - 1]).head<2>().norm();
   }
   return metres / library.maxRollTravel() * scenario.robot.tensegrity.roll_s;
+}
+
+std::vector<std::vector<Vec3>> rollPieces(const std::vector<Vec3>& guide, double piece_m) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < guide.size(); ++i)
+    length += (guide[i] - guide[i - 1]).head<2>().norm();
+  if (!(piece_m > 0.0) || length <= 1.5 * piece_m) return {guide};
+  const int n = static_cast<int>(std::ceil(length / piece_m));
+  const double each = length / n;
+  std::vector<std::vector<Vec3>> pieces(1, {guide.front()});
+  double along = 0.0;  // arc length at guide[i - 1]
+  for (std::size_t i = 1; i < guide.size(); ++i) {
+    const Vec3& a = guide[i - 1];
+    const Vec3& b = guide[i];
+    const double d = (b - a).head<2>().norm();
+    // Cuts inside this segment, the last piece's end excepted.
+    while (static_cast<int>(pieces.size()) < n && along + d >= each * pieces.size()) {
+      const double t = d > 0.0 ? (each * pieces.size() - along) / d : 1.0;
+      const Vec3 cut = a + std::clamp(t, 0.0, 1.0) * (b - a);
+      pieces.back().push_back(cut);
+      pieces.push_back({cut});
+    }
+    if (pieces.back().back() != b) pieces.back().push_back(b);
+    along += d;
+  }
+  return pieces;
 }
 
 double legRegionMargin(const Scenario& scenario, const Roadmap& roadmap) {

@@ -70,6 +70,12 @@ roadmap::BodyFigures bodyFigures(const Tensegrity& geometry, const Scenario& sce
 /// roadmap's region on, a leg's cost follows the leg, not the world.
 double legRegionMargin(const Scenario& scenario, const Roadmap& roadmap);
 
+/// A long roll leg cut into pieces (with the region on): the guide polyline split at equal arc
+/// lengths (in the plane) into the fewest pieces of at most `piece_m` each; every piece starts
+/// where the last one ended (the first at the guide's start). A guide of at most 1.5 piece_m, or
+/// piece_m <= 0, stays one piece.
+std::vector<std::vector<Vec3>> rollPieces(const std::vector<Vec3>& guide, double piece_m);
+
 Pose startPose(const LegContext& ctx);
 Attempt followGuidePath(const LegContext& ctx, const GuidePath& guide, const Pose& start, Rng& rng);
 Plan assemblePlan(const LegContext& ctx, Attempt attempt, const GuidePath& guide);
