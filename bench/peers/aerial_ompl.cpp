@@ -110,8 +110,9 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(1);
   std::printf(
-      "OMPL peers, budget %.3f s; ratio = peer path length after the budget / ours (ESDF + A* + "
-      "pruning); times: thread CPU ms\n",
+      "OMPL peers, budget %.3f s; ratio = peer path length after the budget / ours (distance field "
+      "+ A* + pruning: our polyline); 'ours, flight' adds the optimization (the whole B-spline "
+      "flight); times: thread CPU ms\n",
       budget_s);
   std::printf(
       "| leg | planner | legs | solved %% | first solution ms (median) | length ratio (median) "
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|\n");
   for (double length : {10.0, 20.0, 40.0}) {
     std::vector<PeerRun> rrt_first, rrt_budget, bit_first, bit_budget;
-    std::vector<double> ours_len, ours_ms;
+    std::vector<double> ours_len, ours_ms, flight_ms;
     int attempted = 0;
     for (int seed = 1; seed <= 21; ++seed) {
       tensegrone::Rng rng(static_cast<std::uint64_t>(seed), 5);
@@ -136,6 +137,7 @@ int main(int argc, char** argv) {
       const Vec3 a = keys.front(), b = keys.back();
       ours_len.push_back(tensegrone::aerial::polylineLength(keys));
       ours_ms.push_back(ours.esdf_cpu_ms + ours.astar_cpu_ms + ours.prune_cpu_ms);
+      flight_ms.push_back(ours_ms.back() + ours.optimize_cpu_ms);
       rrt_first.push_back(runPeer<og::RRTstar>(w, a, b, budget_s, true));
       rrt_budget.push_back(runPeer<og::RRTstar>(w, a, b, budget_s, false));
       bit_first.push_back(runPeer<og::BITstar>(w, a, b, budget_s, true));
@@ -143,6 +145,8 @@ int main(int argc, char** argv) {
     }
     std::printf("| %2.0f m | ours    | %d | %5.1f | %7.2f | 1.000 |\n", length, attempted,
                 attempted ? 100.0 * ours_len.size() / attempted : 0.0, median(ours_ms));
+    std::printf("| %2.0f m | ours, flight | %d | %5.1f | %7.2f | |\n", length, attempted,
+                attempted ? 100.0 * ours_len.size() / attempted : 0.0, median(flight_ms));
     report("RRT*", length, rrt_first, rrt_budget, ours_len);
     report("BIT*", length, bit_first, bit_budget, ours_len);
   }
