@@ -2,9 +2,12 @@
 // whose occupied cells are exactly three grid-aligned boxes, against the World of those boxes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "tensegrone/core/random.hpp"
 #include "tensegrone/world/map_surfaces.hpp"
@@ -191,6 +194,57 @@ TEST(MapWorldGround, HolesUpToFourColumnsAreClosedWiderOnesAreNot) {
   EXPECT_FALSE(w.onSurface(kGround, {6.06 + 2 * kRes, 6.06}));  // nor is its rim: no shrinking
   EXPECT_TRUE(w.diskOnSurface(kGround, {2.06, 2.06}, 0.4));
   EXPECT_FALSE(w.diskOnSurface(kGround, {6.06, 6.06}, 0.4));
+}
+
+// A cloud of a box whose top (0.55 m) lies inside a cell (0.5-0.6 m): the World's queries end the
+// top's cells at the height of its points, as the analytic box ends, not at the cell's upper face.
+TEST(MapWorldTops, ATopsCellsEndAtTheHeightOfItsPoints) {
+  auto data = std::make_shared<MapData>();
+  data->format = MapFormat::kXyz;
+  data->file = "box.xyz";
+  const double top = 0.55;
+  for (double x = 0.01; x < 4.0; x += 0.05)
+    for (double y = 0.01; y < 4.0; y += 0.05) data->points.push_back(Vec3(x, y, 0.0));
+  for (double x = 1.51; x < 2.5; x += 0.02)  // the top, inside cells 1.5-2.5 in x and y
+    for (double y = 1.51; y < 2.5; y += 0.02) data->points.push_back(Vec3(x, y, top));
+  WorldSpec spec;
+  spec.bounds = Aabb{Vec3(0, 0, 0), Vec3(4, 4, 2)};
+  MapSpec m;
+  m.file = "box.xyz";
+  m.resolution_m = 0.1;
+  m.unknown_free = true;
+  m.data = data;
+  spec.map = m;
+  const World w(spec);
+  ASSERT_EQ(w.mapSurfaces().size(), 2u);
+  const SurfaceId id = kMapSurfaceBase + 0;
+  ASSERT_NEAR(w.surfaceHeight(id), top, 1e-9);
+  // The analytic slab of the top: its upper face at `top` over [1.5, 2.5]^2.
+  const Vec3 c(2.0, 2.0, 0.0);
+  for (double d : {0.0, 0.01, 0.049, 0.05, 0.2, 0.4}) {
+    const Vec3 p = c + Vec3(0.1, -0.2, top + d);
+    EXPECT_NEAR(w.signedDistance(p), d, 1e-6) << d;
+    EXPECT_NEAR(w.signedDistanceUpTo(p, 1.0), d, 1e-6) << d;
+  }
+  EXPECT_LT(w.signedDistance(c + Vec3(0, 0, top - 0.01)), 0.0);  // under the height: inside
+  // Across the top 0.2 m above it: clear by 0.19, not by 0.21 (by 0.15 before the cap).
+  const Vec3 a(1.0, 2.0, top + 0.2), b(3.0, 2.0, top + 0.2);
+  EXPECT_TRUE(w.segmentClear(a, b, 0.19));
+  EXPECT_FALSE(w.segmentClear(a, b, 0.21));
+  EXPECT_NEAR(w.topIn(Aabb{Vec3(1.8, 1.8, 0), Vec3(2.2, 2.2, 2)}), top, 1e-6);
+  Nearby near;
+  w.nearby(Aabb{Vec3(1.8, 1.8, 0.3), Vec3(2.2, 2.2, 1)}, kAir, &near);
+  ASSERT_FALSE(near.shapes().empty());
+  double highest = 0.0;
+  for (const PreparedObstacle* o : near.shapes())
+    highest = std::max(highest, o->obstacle().center.z() + 0.5 * o->obstacle().size.z());
+  EXPECT_NEAR(highest, top, 1e-6);
+  // Occupied voxels: centres under the height only.
+  VoxelGrid grid{Vec3(1.9, 1.9, 0.5), 0.025, Eigen::Vector3i(2, 2, 4)};
+  std::vector<std::uint8_t> occ(grid.size(), 0);
+  ASSERT_TRUE(w.markOccupied(grid, occ, Termination()));
+  for (int k = 0; k < 4; ++k)
+    EXPECT_EQ(occ[grid.index({0, 0, k})] != 0, grid.centerOf({0, 0, k}).z() < top) << k;
 }
 
 }  // namespace

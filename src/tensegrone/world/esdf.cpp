@@ -207,8 +207,10 @@ bool World::markOccupied(const VoxelGrid& grid, std::vector<std::uint8_t>& occ,
       if (stop.expired()) return false;
       for (int j = 0; j < grid.dims.y(); ++j)
         for (int i = 0; i < grid.dims.x(); ++i) {
-          const Eigen::Vector3i c = m->cellOf(grid.centerOf({i, j, k}));
-          if (m->blocked(c.x(), c.y(), c.z())) occ[grid.index({i, j, k})] = 1;
+          const Vec3 p = grid.centerOf({i, j, k});
+          const Eigen::Vector3i c = m->cellOf(p);
+          if (m->blocked(c.x(), c.y(), c.z()) && p.z() < m->blockedBox(c.x(), c.y(), c.z()).max.z())
+            occ[grid.index({i, j, k})] = 1;
         }
     }
   }

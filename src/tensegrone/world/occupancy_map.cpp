@@ -126,9 +126,11 @@ std::vector<int> pointOrigins(const std::vector<Vec3>& pts, const std::vector<in
 
 // A cloud's known cells at the resolution, through OctoMap's ray casting when origins are known
 // (point i from origin `origin_of[i]`).
-std::vector<MapCell> cloudCells(const std::vector<Vec3>& pts, const std::vector<int>& origin_of,
-                                const MapSettings& s, const std::string& file) {
-  std::vector<MapCell> cells;
+// Each cell goes to `out` as the tree yields it: a list of them all (millions of leaves at 0.1 m)
+// would be the largest thing the map ever holds.
+template <class Out>
+void cloudCells(const std::vector<Vec3>& pts, const std::vector<int>& origin_of,
+                const MapSettings& s, const std::string& file, Out&& out) {
 #ifdef TENSEGRONE_HAVE_OCTOMAP
   octomap::OcTree tree(s.resolution_m);
   auto p3 = [](const Vec3& v) {
@@ -146,7 +148,7 @@ std::vector<MapCell> cloudCells(const std::vector<Vec3>& pts, const std::vector<
       tree.insertPointCloud(clouds[o], p3(s.sensor_origins[o]), s.max_range_m, false, true);
   }
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
-    cells.push_back({Vec3(it.getX(), it.getY(), it.getZ()), it.getSize(), it->getOccupancy()});
+    out(MapCell{Vec3(it.getX(), it.getY(), it.getZ()), it.getSize(), it->getOccupancy()});
 #else
   (void)origin_of;
   if (!s.sensor_origins.empty())
@@ -161,11 +163,10 @@ std::vector<MapCell> cloudCells(const std::vector<Vec3>& pts, const std::vector<
   for (const auto& [k, unused] : seen) {
     (void)unused;
     Vec3 c = (Vec3(k[0], k[1], k[2]) + Vec3::Constant(0.5)) * s.resolution_m;
-    cells.push_back({c, s.resolution_m, 0.97});
+    out(MapCell{c, s.resolution_m, 0.97});
   }
 #endif
   (void)file;
-  return cells;
 }
 
 }  // namespace
@@ -218,9 +219,7 @@ OccupancyMap OccupancyMap::fromData(const MapData& data, const Aabb& bounds, con
     fail(data.file, "no point of the cloud lies inside the world's bounds");
   const std::vector<int> seen_by =
       pointOrigins(inside, origins, s.sensor_origins, s.sensor_step_deg * DepthImage::kPi / 180.0);
-  std::vector<MapCell> cells =
-      data.isCloud() ? cloudCells(inside, seen_by, s, data.file) : data.cells;
-  for (const MapCell& c : cells) {
+  const auto apply = [&m, &s](const MapCell& c) {
     CellState st = c.occupancy > s.occupied_threshold ? CellState::kOccupied
                    : c.occupancy <= s.free_threshold  ? CellState::kFree
                                                       : CellState::kUnknown;
@@ -233,7 +232,11 @@ OccupancyMap OccupancyMap::fromData(const MapData& data, const Aabb& bounds, con
     for (int k = from.z(); k < to.z(); ++k)
       for (int j = from.y(); j < to.y(); ++j)
         for (int i = from.x(); i < to.x(); ++i) m.state_[m.index(i, j, k)] = st;
-  }
+  };
+  if (data.isCloud())
+    cloudCells(inside, seen_by, s, data.file, apply);
+  else
+    for (const MapCell& c : data.cells) apply(c);
   // A static world: a cell holding a return is occupied, whatever rays from other viewpoints passed
   // through it (they graze a top's cell layer on their way to the top's far side).
   // The ground's returns just below the grid count in its lowest layer (else the columns whose
@@ -373,6 +376,30 @@ Aabb OccupancyMap::cellBox(int i, int j, int k) const {
   return Aabb{lo, lo + Vec3::Constant(res_)};
 }
 
+Aabb OccupancyMap::blockedBox(int i, int j, int k) const {
+  Aabb box = cellBox(i, j, k);
+  if (cap_layer_.empty() || i < 0 || j < 0 || i >= dims_.x() || j >= dims_.y()) return box;
+  const std::size_t c = static_cast<std::size_t>(i) + static_cast<std::size_t>(dims_.x()) * j;
+  if (k <= cap_layer_[c])
+    box.max.z() = std::min(box.max.z(), std::max(box.min.z(), static_cast<double>(cap_[c])));
+  return box;
+}
+
+void OccupancyMap::capColumn(int i, int j, int layer, double h) {
+  if (i < 0 || j < 0 || i >= dims_.x() || j >= dims_.y()) return;
+  const std::size_t n = static_cast<std::size_t>(dims_.x()) * dims_.y();
+  if (cap_layer_.empty()) {
+    cap_.assign(n, std::numeric_limits<float>::infinity());
+    cap_layer_.assign(n, -1);
+  }
+  const std::size_t c = static_cast<std::size_t>(i) + static_cast<std::size_t>(dims_.x()) * j;
+  // Rounded up to a float: the cap never lies below the height asked for.
+  float f = static_cast<float>(h);
+  if (static_cast<double>(f) < h) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  cap_[c] = f;
+  cap_layer_[c] = static_cast<std::int16_t>(std::clamp(layer, -1, 32767));
+}
+
 // The least distance from p to a cell whose blocked flag is `target`, or `best` when none is
 // nearer: blocks in growing Chebyshev shells around p's block; a shell k lies at least (k - 1)
 // blocks away.
@@ -395,13 +422,26 @@ double OccupancyMap::nearest(const Vec3& p, bool target, double best, int floor)
     if (count[b] == 0 || (bz + 1) * kBlock <= floor) return;
     Vec3 lo = origin_ + block_m * Vec3(bx, by, bz);
     if (boxDistance(p, lo, lo + Vec3::Constant(block_m)) >= best) return;
-    for (int k = std::max(bz * kBlock, floor); k < std::min(dims_.z(), (bz + 1) * kBlock); ++k)
-      for (int j = by * kBlock; j < std::min(dims_.y(), (by + 1) * kBlock); ++j)
-        for (int i = bx * kBlock; i < std::min(dims_.x(), (bx + 1) * kBlock); ++i) {
-          if ((blocked_[index(i, j, k)] != 0) != target) continue;
-          Aabb box = cellBox(i, j, k);
+    // Only the block's cells within `best` of p along every axis can be nearer.
+    Eigen::Vector3i c0(bx * kBlock, by * kBlock, std::max(bz * kBlock, floor));
+    Eigen::Vector3i c1 = ((Eigen::Vector3i(bx, by, bz).array() + 1) * kBlock).min(dims_.array());
+    const auto cell = [&](double x, int a) {
+      return static_cast<int>(std::clamp(std::floor((x - origin_[a]) / res_), -1.0, 1e9));
+    };
+    if (std::isfinite(best))
+      for (int a = 0; a < 3; ++a) {
+        c0[a] = std::max(c0[a], cell(p[a] - best, a));
+        c1[a] = std::min(c1[a], cell(p[a] + best, a) + 1);
+      }
+    for (int k = c0.z(); k < c1.z(); ++k)
+      for (int j = c0.y(); j < c1.y(); ++j) {
+        const std::uint8_t* row = blocked_.data() + index(0, j, k);
+        for (int i = c0.x(); i < c1.x(); ++i) {
+          if ((row[i] != 0) != target) continue;
+          Aabb box = target ? blockedBox(i, j, k) : cellBox(i, j, k);
           best = std::min(best, boxDistance(p, box.min, box.max));
         }
+      }
   };
   for (int k = 0; k <= kmax; ++k) {
     if ((k - 1) * block_m >= best) break;
@@ -417,10 +457,15 @@ double OccupancyMap::nearest(const Vec3& p, bool target, double best, int floor)
 
 double OccupancyMap::signedDistance(const Vec3& p, double max_dist, int floor) const {
   Eigen::Vector3i c = cellOf(p);
-  if (c.z() < floor || !blocked(c.x(), c.y(), c.z())) return nearest(p, true, max_dist, floor);
-  // Inside: the distance to the nearest cell that is not blocked, the grid's outside included.
+  if (c.z() < floor || !blocked(c.x(), c.y(), c.z()) ||
+      p.z() >= blockedBox(c.x(), c.y(), c.z()).max.z())
+    return nearest(p, true, max_dist, floor);
+  // Inside: the distance to the nearest cell that is not blocked, the grid's outside included,
+  // and to the cap of p's own cell.
   Vec3 lo = origin_, hi = origin_ + res_ * dims_.cast<double>();
   double out = std::min((p - lo).minCoeff(), (hi - p).minCoeff());
+  const double cap = blockedBox(c.x(), c.y(), c.z()).max.z();
+  if (cap < cellBox(c.x(), c.y(), c.z()).max.z()) out = std::min(out, cap - p.z());
   // Blocked cells below the floor still count as blocked here: the depth may come out larger,
   // never the sign. Not capped by max_dist: a negative result is below it and must be exact (solid
   // blocks are skipped by their counts, so a deep point stays cheap).
@@ -439,6 +484,9 @@ bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance, 
         std::min(blocks_[ax] - 1, static_cast<int>(std::floor((hi[ax] - origin_[ax]) / block_m)));
   }
   const double c2 = clearance * clearance;
+  // A cell whose face lies on the box's still touches it (clearance 0: not clear).
+  const Eigen::Vector3i lo_cell = cellOf(lo) - Eigen::Vector3i::Ones(),
+                        hi_cell = cellOf(hi) + Eigen::Vector3i::Ones();
   for (int bz = b0.z(); bz <= b1.z(); ++bz)
     for (int by = b0.y(); by <= b1.y(); ++by)
       for (int bx = b0.x(); bx <= b1.x(); ++bx) {
@@ -449,14 +497,24 @@ bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance, 
         if (block_blocked_[blk] == 0 || (bz + 1) * kBlock <= floor) continue;
         Vec3 blo = origin_ + block_m * Vec3(bx, by, bz);
         if (detail::segmentMissesBox(a, b, blo, blo + Vec3::Constant(block_m), clearance)) continue;
-        for (int k = std::max(bz * kBlock, floor); k < std::min(dims_.z(), (bz + 1) * kBlock); ++k)
-          for (int j = by * kBlock; j < std::min(dims_.y(), (by + 1) * kBlock); ++j)
-            for (int i = bx * kBlock; i < std::min(dims_.x(), (bx + 1) * kBlock); ++i) {
-              if (blocked_[index(i, j, k)] == 0) continue;
-              Aabb box = cellBox(i, j, k);
+        // Only the block's cells that meet the segment's box grown by the clearance.
+        const Eigen::Vector3i c0 =
+            Eigen::Vector3i(bx * kBlock, by * kBlock, std::max(bz * kBlock, floor))
+                .cwiseMax(lo_cell);
+        const Eigen::Vector3i c1 = ((Eigen::Vector3i(bx, by, bz).array() + 1) * kBlock)
+                                       .min(dims_.array())
+                                       .matrix()
+                                       .cwiseMin(hi_cell);
+        for (int k = c0.z(); k < c1.z(); ++k)
+          for (int j = c0.y(); j < c1.y(); ++j) {
+            const std::uint8_t* row = blocked_.data() + index(0, j, k);
+            for (int i = c0.x(); i < c1.x(); ++i) {
+              if (row[i] == 0) continue;
+              Aabb box = blockedBox(i, j, k);
               double d2 = detail::segmentBoxDistanceSquared(a, b, box.min, box.max);
               if (d2 == 0.0 || d2 < c2) return false;
             }
+          }
       }
   return true;
 }

@@ -63,6 +63,12 @@ class OccupancyMap {
   /// The cell holding p (floor of its grid coordinates; may lie outside the grid).
   Eigen::Vector3i cellOf(const Vec3& p) const;
   Aabb cellBox(int i, int j, int k) const;
+  /// A blocked cell's box as an obstacle: its cell, capped at its column's top height (capColumn).
+  Aabb blockedBox(int i, int j, int k) const;
+  /// Caps the cells of column (i, j) from `layer` down at height h: a rollable top found in the
+  /// map ends at the height its points give, not at its cells' upper faces (docs/maps.md, The world
+  /// from a map). Cells above `layer` keep their boxes.
+  void capColumn(int i, int j, int layer, double h);
 
   /// Exact signed distance from p to the union of the blocked cells' boxes (negative inside; ground
   /// and bounds not included), +inf when nothing is blocked. Exact when below max_dist, else
@@ -101,6 +107,8 @@ class OccupancyMap {
   std::vector<std::uint32_t> block_open_;     ///< cells of the grid per block that are not blocked
   std::size_t blocked_count_ = 0;
   std::vector<Vec3> points_;
+  std::vector<float> cap_;               ///< per column: a top's height (capColumn), or +inf
+  std::vector<std::int16_t> cap_layer_;  ///< per column: the highest capped layer, or -1
 };
 
 }  // namespace tensegrone::world

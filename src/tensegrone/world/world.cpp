@@ -132,11 +132,34 @@ void closeGroundHoles(detail::WorldState& w) {
         w.map_ground_column[at(i, j)] = 1;
 }
 
+/// Caps every top's columns at the height its points give (docs/maps.md, The world from a map):
+/// its cells' upper faces lie up to a cell above it, so a body resting at that height, or a
+/// flight's descent onto it, would otherwise meet the top's own cells. The capped cell is the top's
+/// cell (blocked, under a cell that is not), in the layer holding the height or the one above (a
+/// top near a cell boundary spreads its points over both). Tops without points (octrees: heights
+/// at the cells' centres) keep their cells whole.
+void capTops(const detail::WorldState& w, OccupancyMap& m) {
+  const int nx = m.dims().x();
+  for (const MapSurface& s : w.map_surfaces) {
+    if (s.id == kGround || s.points == 0) continue;
+    const int kz = m.cellOf(Vec3(m.origin().x(), m.origin().y(), s.height)).z();
+    for (int c : s.cells) {
+      const int i = c % nx, j = c / nx;
+      for (int kt : {kz + 1, kz})
+        if (m.blocked(i, j, kt) && !m.blocked(i, j, kt + 1)) {
+          m.capColumn(i, j, kt, s.height);
+          break;
+        }
+    }
+  }
+}
+
 /// The occupancy of world.map and the surfaces found in it, labeled (docs/maps.md).
 void addMap(detail::WorldState& w) {
   const MapSpec& spec = *w.spec.map;
-  w.map = std::make_shared<const OccupancyMap>(
+  const auto map = std::make_shared<OccupancyMap>(
       OccupancyMap::fromData(*spec.data, w.spec.bounds, mapSettingsOf(spec)));
+  w.map = map;
   w.map_surfaces =
       findSurfaces(*w.map, MapSurfaceSettings{spec.step_m, spec.max_slope_deg, spec.min_radius_m});
   const Eigen::Vector3i dims = w.map->dims();
@@ -164,6 +187,7 @@ void addMap(detail::WorldState& w) {
     w.surfaces.push_back(top);
   }
   closeGroundHoles(w);
+  capTops(w, *map);
 }
 
 }  // namespace
@@ -366,9 +390,12 @@ void World::nearby(const Aabb& box, SurfaceId ignore, Nearby* out) const {
     for (int j = lo.y(); j <= hi.y(); ++j)
       for (int i = lo.x(); i <= hi.x(); ++i) {
         if (!m.blocked(i, j, k)) continue;
+        const Aabb a = m.blockedBox(i, j, k);
         int end = i;
-        while (end + 1 <= hi.x() && m.blocked(end + 1, j, k)) ++end;
-        const Aabb a = m.cellBox(i, j, k), b = m.cellBox(end, j, k);
+        while (end + 1 <= hi.x() && m.blocked(end + 1, j, k) &&
+               m.blockedBox(end + 1, j, k).max.z() == a.max.z())
+          ++end;
+        const Aabb b = m.blockedBox(end, j, k);
         Obstacle run;
         run.type = ShapeType::kBox;
         run.center = 0.5 * (a.min + b.max);
@@ -393,7 +420,7 @@ double World::topIn(const Aabb& box) const {
     for (int i = lo.x(); i <= hi.x(); ++i)
       for (int k = hi.z(); k >= lo.z(); --k)
         if (m.blocked(i, j, k)) {
-          top = std::max(top, m.cellBox(i, j, k).max.z());
+          top = std::max(top, m.blockedBox(i, j, k).max.z());
           break;
         }
   return top;
@@ -415,7 +442,7 @@ std::vector<Footprint> World::standingFootprints(double min_top) const {
   auto top = [&](int i, int j) {
     int k = 1;
     while (k < d.z() && m.blocked(i, j, k)) ++k;
-    return k == 1 ? -kInf : m.cellBox(i, j, k - 1).max.z();
+    return k == 1 ? -kInf : m.blockedBox(i, j, k - 1).max.z();
   };
   for (int j = 0; j < d.y(); ++j)
     for (int i = 0; i < d.x(); ++i) {
