@@ -2,6 +2,8 @@
 // red for air, blue for the ground and green for an obstacle's top; further tops take a palette.
 const TOPS = ['#2ca02c', '#9467bd', '#ff9f1c', '#17becf', '#bcbd22', '#8c564b', '#e377c2', '#7f7f7f'];
 
+const MAP_SURFACE_BASE = 1 << 20;
+
 export function labelId(label) {
   if (label === 'air' || label === -2) return -2;
   if (label === 'ground' || label === -1 || label === undefined || label === null) return -1;
@@ -17,7 +19,8 @@ export function labelColour(label) {
 
 export function labelName(label) {
   const id = labelId(label);
-  return id === -2 ? 'air' : id === -1 ? 'ground' : `top ${id}`;
+  // A map's top K is surface 2^20 + K (docs/plan.md): named as `tensegrone info` lists it.
+  return id === -2 ? 'air' : id === -1 ? 'ground' : id >= MAP_SURFACE_BASE ? `map ${id - MAP_SURFACE_BASE}` : `top ${id}`;
 }
 
 export const COLOURS = {
@@ -31,6 +34,7 @@ export const COLOURS = {
   rod: '#5a3b1c',
   cable: '#f0a030',
   obstacle: '#9aa0a6',
+  mapCell: '#8d8f94',
   bounds: '#888888',
   measured: '#c2185b',
   planned: '#1b5e20',

@@ -4,6 +4,8 @@
 import * as THREE from 'three';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import { COLOURS, labelColour } from './colours.js';
+import { instanced } from './instancing.js';
+import { buildMap } from './map_layer.js';
 
 /// Outlines cost 24 vertices per box: drawn up to this many obstacles.
 const MAX_OUTLINED = 5000;
@@ -61,19 +63,6 @@ function prismShape(polygon) {
   polygon.forEach((p, i) => (i ? shape.lineTo(p[0], p[1]) : shape.moveTo(p[0], p[1])));
   shape.closePath();
   return shape;
-}
-
-/// Instanced mesh of `n` copies of `geometry`, `place(i, matrix)` setting each one's transform.
-function instanced(geometry, mat, n, place) {
-  const mesh = new THREE.InstancedMesh(geometry, mat, Math.max(n, 1));
-  const m = new THREE.Matrix4();
-  for (let i = 0; i < n; ++i) {
-    place(i, m);
-    mesh.setMatrixAt(i, m);
-  }
-  mesh.count = n;
-  mesh.computeBoundingSphere();
-  return mesh;
 }
 
 const Z = new THREE.Vector3(0, 0, 1);
@@ -197,6 +186,13 @@ export function buildWorld(scene) {
   tops += prismTops.n;
   const topCentres = new Map();
   centres.forEach((list, id) => topCentres.set(id, list.reduce((a, q) => a.add(q), new THREE.Vector3()).divideScalar(list.length)));
+  let mapCounts = {};
+  if (scene.map) {
+    const m = buildMap(scene.map, obstacles, surfaces);
+    m.tops.forEach((c, id) => topCentres.set(id, c));
+    tops += m.tops.size;
+    mapCounts = m.counts;
+  }
   return { obstacles, surfaces, tops: topCentres,
-    counts: { obstacles: o.count, tops, draw_calls: obstacles.children.length + surfaces.children.length } };
+    counts: { obstacles: o.count, tops, ...mapCounts, draw_calls: obstacles.children.length + surfaces.children.length } };
 }

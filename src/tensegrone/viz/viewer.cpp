@@ -1,5 +1,6 @@
 #include "tensegrone/viz/viewer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -8,6 +9,8 @@
 #include "tensegrone/tensegrity/geometry.hpp"
 #include "tensegrone/viz/bundle.hpp"
 #include "tensegrone/viz/trace_view.hpp"
+#include "tensegrone/world/map_surfaces.hpp"
+#include "tensegrone/world/occupancy_map.hpp"
 #include "tensegrone/world/world.hpp"
 
 namespace tensegrone::viz {
@@ -132,6 +135,58 @@ Json endsJson(const Scenario& sc, const world::World& world) {
   return {{"start", start}, {"goal", goal}};
 }
 
+/// A map world's cells (docs/viewer.md, Maps): the occupied cells above the ground's layer as runs
+/// along x (`runs`: i, j, k, length; `top`: each run's upper face, a top's cells capped at its
+/// height), and the surfaces found as runs of columns (`columns`: i, j, length) per surface.
+/// Unknown space is not drawn (under `unknown: occupied` it would hide the scene: the sky above a
+/// scan).
+Json mapJson(const world::World& world) {
+  const world::OccupancyMap& m = *world.map();
+  const Eigen::Vector3i d = m.dims();
+  Json runs = Json::array(), top = Json::array();
+  std::size_t cells = 0;
+  for (int k = 1; k < d.z(); ++k)
+    for (int j = 0; j < d.y(); ++j)
+      for (int i = 0; i < d.x(); ++i) {
+        if (m.state(i, j, k) != world::CellState::kOccupied) continue;
+        const double z1 = m.blockedBox(i, j, k).max.z();
+        int end = i;
+        while (end + 1 < d.x() && m.state(end + 1, j, k) == world::CellState::kOccupied &&
+               m.blockedBox(end + 1, j, k).max.z() == z1)
+          ++end;
+        runs.insert(runs.end(), {i, j, k, end - i + 1});
+        top.push_back(mm(z1));
+        cells += static_cast<std::size_t>(end - i + 1);
+        i = end;
+      }
+  Json surfaces = {{"id", Json::array()},
+                   {"height", Json::array()},
+                   {"start", Json::array()},
+                   {"columns", Json::array()}};
+  for (const world::MapSurface& s : world.mapSurfaces()) {
+    surfaces["id"].push_back(surfaceId(s.id == kGround ? kGround : kMapSurfaceBase + s.id));
+    surfaces["height"].push_back(mm(s.height));
+    surfaces["start"].push_back(surfaces["columns"].size() / 3);
+    std::vector<int> cols = s.cells;
+    std::sort(cols.begin(), cols.end());
+    for (std::size_t a = 0; a < cols.size();) {
+      std::size_t b = a;
+      while (b + 1 < cols.size() && cols[b + 1] == cols[b] + 1 && cols[b + 1] % d.x() != 0) ++b;
+      surfaces["columns"].insert(surfaces["columns"].end(),
+                                 {cols[a] % d.x(), cols[a] / d.x(), static_cast<int>(b - a + 1)});
+      a = b + 1;
+    }
+  }
+  surfaces["start"].push_back(surfaces["columns"].size() / 3);
+  return {{"resolution", m.resolution()},
+          {"origin", vec(m.origin())},
+          {"dims", {d.x(), d.y(), d.z()}},
+          {"cells", cells},
+          {"runs", runs},
+          {"top", top},
+          {"surfaces", surfaces}};
+}
+
 const char* const kPageHead = R"(<!doctype html>
 <html lang="en"><head><meta charset="utf-8">
 <meta http-equiv="Content-Security-Policy" content="default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data: blob:">
@@ -200,6 +255,7 @@ std::string sceneJson(const Scenario& scenario, const world::World& world,
                 {"surfaces", surfaces},
                 {"robot", robotJson(robot)},
                 {"esdf", esdfJson(esdfSlice(world, esdf_z, esdf_cells))}};
+  if (world.map() != nullptr) scene["map"] = mapJson(world);
   scene.update(endsJson(scenario, world));
   return scene.dump();
 }
