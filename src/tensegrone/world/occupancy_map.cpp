@@ -347,6 +347,8 @@ void OccupancyMap::finish(bool unknown_is_free) {
   std::size_t nb = static_cast<std::size_t>(blocks_.prod());
   block_blocked_.assign(nb, 0);
   block_open_.assign(nb, 0);
+  block_lo_.assign(nb, Eigen::Vector3i::Constant(std::numeric_limits<int>::max()));
+  block_hi_.assign(nb, Eigen::Vector3i::Constant(std::numeric_limits<int>::min()));
   blocked_count_ = 0;
   for (int k = 0; k < dims_.z(); ++k)
     for (int j = 0; j < dims_.y(); ++j)
@@ -359,6 +361,11 @@ void OccupancyMap::finish(bool unknown_is_free) {
         bool blk = blocked_[index(i, j, k)] != 0;
         (blk ? block_blocked_ : block_open_)[b] += 1;
         blocked_count_ += blk ? 1 : 0;
+        if (blk) {
+          const Eigen::Vector3i c(i, j, k);
+          block_lo_[b] = block_lo_[b].cwiseMin(c);
+          block_hi_[b] = block_hi_[b].cwiseMax(c + Eigen::Vector3i::Ones());
+        }
       }
 }
 
@@ -420,11 +427,16 @@ double OccupancyMap::nearest(const Vec3& p, bool target, double best, int floor)
                         static_cast<std::size_t>(blocks_.x()) +
                     static_cast<std::size_t>(bx);
     if (count[b] == 0 || (bz + 1) * kBlock <= floor) return;
-    Vec3 lo = origin_ + block_m * Vec3(bx, by, bz);
-    if (boxDistance(p, lo, lo + Vec3::Constant(block_m)) >= best) return;
-    // Only the block's cells within `best` of p along every axis can be nearer.
-    Eigen::Vector3i c0(bx * kBlock, by * kBlock, std::max(bz * kBlock, floor));
+    // Blocked targets: only the box of the block's blocked cells; open ones: the whole block.
+    Eigen::Vector3i c0(bx * kBlock, by * kBlock, bz * kBlock);
     Eigen::Vector3i c1 = ((Eigen::Vector3i(bx, by, bz).array() + 1) * kBlock).min(dims_.array());
+    if (target) c0 = block_lo_[b], c1 = block_hi_[b];
+    c0.z() = std::max(c0.z(), floor);
+    if (c0.z() >= c1.z()) return;
+    if (boxDistance(p, origin_ + res_ * c0.cast<double>(), origin_ + res_ * c1.cast<double>()) >=
+        best)
+      return;
+    // Only the cells within `best` of p along every axis can be nearer.
     const auto cell = [&](double x, int a) {
       return static_cast<int>(std::clamp(std::floor((x - origin_[a]) / res_), -1.0, 1e9));
     };
@@ -495,16 +507,16 @@ bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance, 
                               static_cast<std::size_t>(blocks_.x()) +
                           static_cast<std::size_t>(bx);
         if (block_blocked_[blk] == 0 || (bz + 1) * kBlock <= floor) continue;
-        Vec3 blo = origin_ + block_m * Vec3(bx, by, bz);
-        if (detail::segmentMissesBox(a, b, blo, blo + Vec3::Constant(block_m), clearance)) continue;
-        // Only the block's cells that meet the segment's box grown by the clearance.
-        const Eigen::Vector3i c0 =
-            Eigen::Vector3i(bx * kBlock, by * kBlock, std::max(bz * kBlock, floor))
-                .cwiseMax(lo_cell);
-        const Eigen::Vector3i c1 = ((Eigen::Vector3i(bx, by, bz).array() + 1) * kBlock)
-                                       .min(dims_.array())
-                                       .matrix()
-                                       .cwiseMin(hi_cell);
+        // The box of the block's blocked cells, then only its cells that meet the segment's box
+        // grown by the clearance.
+        Eigen::Vector3i t0 = block_lo_[blk];
+        t0.z() = std::max(t0.z(), floor);
+        const Eigen::Vector3i t1 = block_hi_[blk];
+        if (t0.z() >= t1.z()) continue;
+        if (detail::segmentMissesBox(a, b, origin_ + res_ * t0.cast<double>(),
+                                     origin_ + res_ * t1.cast<double>(), clearance))
+          continue;
+        const Eigen::Vector3i c0 = t0.cwiseMax(lo_cell), c1 = t1.cwiseMin(hi_cell);
         for (int k = c0.z(); k < c1.z(); ++k)
           for (int j = c0.y(); j < c1.y(); ++j) {
             const std::uint8_t* row = blocked_.data() + index(0, j, k);

@@ -105,6 +105,7 @@ class OccupancyMap {
   std::vector<std::uint8_t> blocked_;
   std::vector<std::uint32_t> block_blocked_;  ///< blocked cells per block
   std::vector<std::uint32_t> block_open_;     ///< cells of the grid per block that are not blocked
+  std::vector<Eigen::Vector3i> block_lo_, block_hi_;  ///< per block: its blocked cells' index box
   std::size_t blocked_count_ = 0;
   std::vector<Vec3> points_;
   std::vector<float> cap_;               ///< per column: a top's height (capColumn), or +inf

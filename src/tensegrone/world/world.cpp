@@ -382,12 +382,33 @@ void World::nearby(const Aabb& box, SurfaceId ignore, Nearby* out) const {
   }
   out->owned_.clear();
   if (!w.map) return;
-  // The map's blocked cells in the box, merged into runs along x (the same union, fewer boxes).
+  // The map's blocked cells in the box merged into boxes (the same union, fewer boxes): runs along
+  // x, runs of equal runs along y, then of equal rectangles along z (docs/maps.md, Queries).
   const OccupancyMap& m = *w.map;
   const Eigen::Vector3i lo = m.cellOf(box.min).cwiseMax(Eigen::Vector3i(0, 0, w.mapFloor(ignore)));
   const Eigen::Vector3i hi = m.cellOf(box.max).cwiseMin(m.dims() - Eigen::Vector3i::Ones());
-  for (int k = lo.z(); k <= hi.z(); ++k)
-    for (int j = lo.y(); j <= hi.y(); ++j)
+  struct Rect {
+    int i0, i1, j0, j1;  // cells [i0, i1] x [j0, j1]
+    double z0, z1;       // its z extent (a top's cell capped)
+    bool operator==(const Rect& o) const {
+      return i0 == o.i0 && i1 == o.i1 && j0 == o.j0 && j1 == o.j1;
+    }
+  };
+  std::vector<Rect> below, open, layer, rows;  // boxes growing along z; this layer's rectangles
+  const auto emit = [&](const Rect& r) {
+    const Aabb a = m.cellBox(r.i0, r.j0, 0), b = m.cellBox(r.i1, r.j1, 0);
+    Obstacle o;
+    o.type = ShapeType::kBox;
+    o.center =
+        Vec3(0.5 * (a.min.x() + b.max.x()), 0.5 * (a.min.y() + b.max.y()), 0.5 * (r.z0 + r.z1));
+    o.size = Vec3(b.max.x() - a.min.x(), b.max.y() - a.min.y(), r.z1 - r.z0);
+    out->owned_.emplace_back(o);
+  };
+  for (int k = lo.z(); k <= hi.z(); ++k) {
+    layer.clear();
+    rows.clear();  // rectangles still growing along y: those that ended at row j - 1
+    for (int j = lo.y(); j <= hi.y(); ++j) {
+      std::vector<Rect> next;
       for (int i = lo.x(); i <= hi.x(); ++i) {
         if (!m.blocked(i, j, k)) continue;
         const Aabb a = m.blockedBox(i, j, k);
@@ -395,14 +416,37 @@ void World::nearby(const Aabb& box, SurfaceId ignore, Nearby* out) const {
         while (end + 1 <= hi.x() && m.blocked(end + 1, j, k) &&
                m.blockedBox(end + 1, j, k).max.z() == a.max.z())
           ++end;
-        const Aabb b = m.blockedBox(end, j, k);
-        Obstacle run;
-        run.type = ShapeType::kBox;
-        run.center = 0.5 * (a.min + b.max);
-        run.size = b.max - a.min;
-        out->owned_.emplace_back(run);
+        Rect r{i, end, j, j, a.min.z(), a.max.z()};
+        for (Rect& g : rows)
+          if (g.i0 == r.i0 && g.i1 == r.i1 && g.z1 == r.z1 && g.j1 == j - 1) {
+            r.j0 = g.j0;
+            g.j1 = -2;  // taken
+            break;
+          }
+        next.push_back(r);
         i = end;
       }
+      for (const Rect& g : rows)
+        if (g.j1 != -2) layer.push_back(g);
+      rows.swap(next);
+    }
+    layer.insert(layer.end(), rows.begin(), rows.end());
+    // Along z: a rectangle equal to one of the layer below whose box ends where this layer begins.
+    open.clear();
+    for (Rect r : layer) {
+      for (Rect& g : below)
+        if (g == r && g.z1 == r.z0) {
+          r.z0 = g.z0;
+          g.j1 = -2;
+          break;
+        }
+      open.push_back(r);
+    }
+    for (const Rect& g : below)
+      if (g.j1 != -2) emit(g);
+    below.swap(open);
+  }
+  for (const Rect& g : below) emit(g);
   for (const PreparedObstacle& o : out->owned_) {
     out->shapes_.push_back(&o);
     out->index_.push_back(-1);
