@@ -344,6 +344,18 @@ void OccupancyMap::finish(bool unknown_is_free) {
   for (int j = 0; j < dims_.y(); ++j)
     for (int i = 0; i < dims_.x(); ++i)
       blocked_[index(i, j, 0)] = dims_.z() > 1 ? blocked_[index(i, j, 1)] : 0;
+  // Interior cells (all six neighbours blocked, inside the grid) marked 2: from outside the
+  // blocked union its nearest point, and where a segment from outside first meets it, lie on a
+  // face of a cell that is not interior, so distance and segment queries skip them.
+  for (int k = 1; k + 1 < dims_.z(); ++k)
+    for (int j = 1; j + 1 < dims_.y(); ++j)
+      for (int i = 1; i + 1 < dims_.x(); ++i) {
+        const std::size_t c = index(i, j, k);
+        if (blocked_[c] && blocked_[c - 1] && blocked_[c + 1] && blocked_[index(i, j - 1, k)] &&
+            blocked_[index(i, j + 1, k)] && blocked_[index(i, j, k - 1)] &&
+            blocked_[index(i, j, k + 1)])
+          blocked_[c] = 2;
+      }
   std::size_t nb = static_cast<std::size_t>(blocks_.prod());
   block_blocked_.assign(nb, 0);
   block_open_.assign(nb, 0);
@@ -448,8 +460,10 @@ double OccupancyMap::nearest(const Vec3& p, bool target, double best, int floor)
     for (int k = c0.z(); k < c1.z(); ++k)
       for (int j = c0.y(); j < c1.y(); ++j) {
         const std::uint8_t* row = blocked_.data() + index(0, j, k);
+        // Interior cells only when their layer is the floor (the cells below are left out).
+        const std::uint8_t skip = target && k > floor ? 2 : 255;
         for (int i = c0.x(); i < c1.x(); ++i) {
-          if ((row[i] != 0) != target) continue;
+          if ((row[i] != 0) != target || row[i] == skip) continue;
           Aabb box = target ? blockedBox(i, j, k) : cellBox(i, j, k);
           best = std::min(best, boxDistance(p, box.min, box.max));
         }
@@ -496,6 +510,14 @@ bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance, 
         std::min(blocks_[ax] - 1, static_cast<int>(std::floor((hi[ax] - origin_[ax]) / block_m)));
   }
   const double c2 = clearance * clearance;
+  // An end inside a blocked cell is not clear (the interior cells skipped below are met only from
+  // inside).
+  for (const Vec3* e : {&a, &b}) {
+    const Eigen::Vector3i c = cellOf(*e);
+    if (c.z() >= floor && blocked(c.x(), c.y(), c.z()) &&
+        e->z() <= blockedBox(c.x(), c.y(), c.z()).max.z())
+      return false;
+  }
   // A cell whose face lies on the box's still touches it (clearance 0: not clear).
   const Eigen::Vector3i lo_cell = cellOf(lo) - Eigen::Vector3i::Ones(),
                         hi_cell = cellOf(hi) + Eigen::Vector3i::Ones();
@@ -520,8 +542,9 @@ bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance, 
         for (int k = c0.z(); k < c1.z(); ++k)
           for (int j = c0.y(); j < c1.y(); ++j) {
             const std::uint8_t* row = blocked_.data() + index(0, j, k);
+            const std::uint8_t skip = k > floor ? 2 : 255;
             for (int i = c0.x(); i < c1.x(); ++i) {
-              if (row[i] == 0) continue;
+              if (row[i] == 0 || row[i] == skip) continue;
               Aabb box = blockedBox(i, j, k);
               double d2 = detail::segmentBoxDistanceSquared(a, b, box.min, box.max);
               if (d2 == 0.0 || d2 < c2) return false;
