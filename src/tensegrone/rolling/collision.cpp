@@ -52,23 +52,32 @@ bool RollingCollision::supported(const Pose& pose) const {
 // clearance is a body point in violation.
 // Midpoint subdivision makes four copies of the triangle at half the scale, so a child's radius
 // (largest centroid-vertex distance) is half its parent's.
-RollingCollision::Verdict RollingCollision::triangle(const Vec3& a, const Vec3& b, const Vec3& c,
-                                                     double need, double r, int depth) const {
+// Once *unknown is set the check can no longer end clear, so only a violation still matters: a
+// triangle whose centroid keeps clearance + its radius holds none, and is not subdivided. Every
+// centroid closer than the clearance that the plain subdivision would reach lies in triangles
+// this one subdivides too (their centroids are within their radius of it), so the verdicts are
+// the same, with far fewer distance queries on rolls that graze an obstacle.
+bool RollingCollision::triangleBlocked(const Vec3& a, const Vec3& b, const Vec3& c, double need,
+                                       double r, int depth, bool* unknown) const {
   const Vec3 g = (a + b + c) / 3.0;
   const double d = near_.distance(g);
-  if (d >= need + r) return Verdict::kClear;
-  if (d < clearance_) return Verdict::kBlocked;
-  if (depth >= kMaxTriangleDepth) return Verdict::kUnknown;
-  const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
-  Verdict out = Verdict::kClear;
-  const double half = 0.5 * r;
-  for (const Verdict v :
-       {triangle(a, ab, ca, need, half, depth + 1), triangle(ab, b, bc, need, half, depth + 1),
-        triangle(ca, bc, c, need, half, depth + 1), triangle(ab, bc, ca, need, half, depth + 1)}) {
-    if (v == Verdict::kBlocked) return v;
-    if (v == Verdict::kUnknown) out = v;
+  if (d < clearance_) return true;
+  if (*unknown) {
+    if (d >= clearance_ + r) return false;
+  } else {
+    if (d >= need + r) return false;
+    if (d < need) *unknown = true;  // g itself is too close for a clear verdict
   }
-  return out;
+  if (depth >= kMaxTriangleDepth) {
+    *unknown = true;
+    return false;
+  }
+  const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+  const double half = 0.5 * r;
+  return triangleBlocked(a, ab, ca, need, half, depth + 1, unknown) ||
+         triangleBlocked(ab, b, bc, need, half, depth + 1, unknown) ||
+         triangleBlocked(ca, bc, c, need, half, depth + 1, unknown) ||
+         triangleBlocked(ab, bc, ca, need, half, depth + 1, unknown);
 }
 
 RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w, const Vec3& centre,
@@ -97,17 +106,19 @@ RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w,
   }
   const Aabb grown{box.min - Vec3::Constant(need), box.max + Vec3::Constant(need)};
   world_.nearby(grown, surface_, &near_);
-  // A node closer than the clearance is a violation: found before any face is subdivided.
+  // A node closer than the clearance is a violation: found before any face is subdivided. A node
+  // closer than `need` rules out a clear verdict.
   for (const Vec3& p : w)
-    for (const world::PreparedObstacle* o : near_.shapes())
-      if (o->distance(p) < clearance_) return Verdict::kBlocked;
+    for (const world::PreparedObstacle* o : near_.shapes()) {
+      const double d = o->distance(p);
+      if (d < clearance_) return Verdict::kBlocked;
+      unknown = unknown || d < need;
+    }
   // Faces cover the edges (sphere tracing along an edge beside an obstacle would crawl).
   for (const FaceNodes& f : t_.faces()) {
     const Vec3 g = (w[f[0]] + w[f[1]] + w[f[2]]) / 3.0;
     const double r = std::max({(w[f[0]] - g).norm(), (w[f[1]] - g).norm(), (w[f[2]] - g).norm()});
-    const Verdict v = triangle(w[f[0]], w[f[1]], w[f[2]], need, r, 0);
-    if (v == Verdict::kBlocked) return v;
-    unknown = unknown || v == Verdict::kUnknown;
+    if (triangleBlocked(w[f[0]], w[f[1]], w[f[2]], need, r, 0, &unknown)) return Verdict::kBlocked;
   }
   // An obstacle wholly inside the hull touches no face: its point nearest the centre is inside.
   for (const world::PreparedObstacle* o : near_.shapes()) {

@@ -41,8 +41,10 @@ class RollingCollision {
   /// Clear when every body point keeps clearance + extra; blocked when some body point (of this
   /// exact pose) is closer than the clearance; unknown in between.
   Verdict check(const std::array<Vec3, 12>& w, const Vec3& centre, double extra) const;
-  Verdict triangle(const Vec3& a, const Vec3& b, const Vec3& c, double need, double r,
-                   int depth) const;
+  /// Whether the triangle holds a point closer than the clearance (found by subdivision); sets
+  /// *unknown when it cannot be proven to keep `need`.
+  bool triangleBlocked(const Vec3& a, const Vec3& b, const Vec3& c, double need, double r,
+                       int depth, bool* unknown) const;
   bool sweepClear(const Pose& pose, int to_face, double f0, double f1, double reach,
                   double angle) const;
 
