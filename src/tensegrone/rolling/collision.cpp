@@ -145,9 +145,9 @@ bool RollingCollision::poseValid(const Pose& pose) const {
 // 2 of the interval's mid pose: checking the mid pose with that much extra clearance covers the
 // whole interval. Unknown intervals are halved until that bound falls below kSweepResolution.
 bool RollingCollision::sweepClear(const Pose& pose, int to_face, double f0, double f1, double reach,
-                                  double angle) const {
+                                  double angle, const Pose* mid_pose) const {
   const double fm = 0.5 * (f0 + f1);
-  const Pose mid = t_.partialRoll(pose, to_face, fm);
+  const Pose mid = mid_pose != nullptr ? *mid_pose : t_.partialRoll(pose, to_face, fm);
   const double extra = reach * angle * (f1 - f0) / 2.0;
   const Verdict v = check(t_.worldNodes(mid), mid.center, extra);
   if (v != Verdict::kUnknown) return v == Verdict::kClear;
@@ -156,21 +156,31 @@ bool RollingCollision::sweepClear(const Pose& pose, int to_face, double f0, doub
          sweepClear(pose, to_face, fm, f1, reach, angle);
 }
 
+const RollingCollision::RollFigures& RollingCollision::figures(const Roll& r) const {
+  const std::size_t i = static_cast<std::size_t>(&r - t_.rolls().data());
+  if (figures_.empty()) figures_.resize(t_.rolls().size());
+  RollFigures& f = figures_[i];
+  if (!f.known) {
+    const Vec3& a = t_.nodesBody()[r.edge[0]];
+    const Vec3& b = t_.nodesBody()[r.edge[1]];
+    for (const Vec3& p : t_.nodesBody()) f.reach = std::max(f.reach, distanceToLine(p, a, b));
+    f.centre_move = distanceToLine(Vec3::Zero(), a, b) * r.tip_angle / 2.0;
+    f.known = true;
+  }
+  return f;
+}
+
 bool RollingCollision::rollValid(const Pose& pose, int to_face) const {
   const int from = t_.faceIndex(pose.face);
   const Roll* r = t_.findRoll(from, to_face);
   if (r == nullptr) return false;
   const Pose end = t_.roll(pose, to_face);
   if (!supported(end)) return false;
-  const Vec3& a = t_.nodesBody()[r->edge[0]];
-  const Vec3& b = t_.nodesBody()[r->edge[1]];
-  double reach = 0.0;
-  for (const Vec3& p : t_.nodesBody()) reach = std::max(reach, distanceToLine(p, a, b));
+  const RollFigures& fig = figures(*r);
   // Fast path: the centre moves on an arc of radius rho_c; every body point stays within the node
   // sphere of the current centre, so one distance query clears the whole roll when far from all.
   const Pose mid = t_.partialRoll(pose, to_face, 0.5);
-  const double centre_move = distanceToLine(Vec3::Zero(), a, b) * r->tip_angle / 2.0;
-  const double need = t_.boundingRadius() + clearance_ + centre_move;
+  const double need = t_.boundingRadius() + clearance_ + fig.centre_move;
   const Aabb& bounds = world_.bounds();
   const bool in_bounds =
       (mid.center.head<2>().array() - need >= bounds.min.head<2>().array()).all() &&
@@ -181,7 +191,7 @@ bool RollingCollision::rollValid(const Pose& pose, int to_face) const {
   }
   // A blocked end pose rejects the roll before the sweep is subdivided toward it.
   if (check(t_.worldNodes(end), end.center, 0.0) == Verdict::kBlocked) return false;
-  return sweepClear(pose, to_face, 0.0, 1.0, reach, r->tip_angle);
+  return sweepClear(pose, to_face, 0.0, 1.0, fig.reach, r->tip_angle, &mid);
 }
 
 }  // namespace tensegrone::rolling

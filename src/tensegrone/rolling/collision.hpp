@@ -45,8 +45,16 @@ class RollingCollision {
   /// *unknown when it cannot be proven to keep `need`.
   bool triangleBlocked(const Vec3& a, const Vec3& b, const Vec3& c, double need, double r,
                        int depth, bool* unknown) const;
-  bool sweepClear(const Pose& pose, int to_face, double f0, double f1, double reach,
-                  double angle) const;
+  /// `mid_pose`: the pose at (f0 + f1) / 2 when the caller has it.
+  bool sweepClear(const Pose& pose, int to_face, double f0, double f1, double reach, double angle,
+                  const Pose* mid_pose = nullptr) const;
+  /// Per roll of the body: the largest node distance from its edge, and how far the centre moves
+  /// from the mid pose's (computed on first use).
+  struct RollFigures {
+    bool known = false;
+    double reach = 0.0, centre_move = 0.0;
+  };
+  const RollFigures& figures(const Roll& r) const;
 
   const world::World& world_;
   const Tensegrity& t_;
@@ -55,6 +63,7 @@ class RollingCollision {
   double clearance_ = 0.05;
   mutable long checks_ = 0;
   mutable world::Nearby near_;  ///< the obstacles near the body in this check
+  mutable std::vector<RollFigures> figures_;
 };
 
 }  // namespace tensegrone::rolling

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <limits>
 
@@ -21,19 +22,43 @@ Pose RollSpace::pose(const PlanarState& s) const {
   return poseOf(t_, s, collision_.surface(), collision_.height());
 }
 
+namespace {
+
+std::uint64_t bitsOf(double v) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+}  // namespace
+
+std::size_t RollSpace::RollKeyHash::operator()(const RollKey& k) const {
+  std::uint64_t h = k.x * 0x9E3779B97F4A7C15ULL;
+  h = (h ^ (h >> 29) ^ k.y) * 0xBF58476D1CE4E5B9ULL;
+  h = (h ^ (h >> 31) ^ k.yaw) * 0x94D049BB133111EBULL;
+  h ^= static_cast<std::uint64_t>(k.face * 32 + k.to);
+  return static_cast<std::size_t>(h ^ (h >> 32));
+}
+
 bool RollSpace::step(const PlanarState& s, int to_face, PlanarState* out) const {
   const PlanarState next = lib_.apply(s, to_face);  // `out` may alias `s`
   if (!lib_.hasRoll(s.face, to_face)) {             // lost on a damaged body: no search may use it
     *out = next;
     return false;
   }
-  const auto key = std::make_tuple(s.xy.x(), s.xy.y(), s.yaw, s.face, to_face);
+  const RollKey key{bitsOf(s.xy.x()), bitsOf(s.xy.y()), bitsOf(s.yaw), s.face, to_face};
   const auto it = memo_.find(key);
   bool ok = false;
   if (it != memo_.end()) {
     ok = it->second;
   } else {
-    ok = collision_.rollValid(pose(s), to_face);
+    const bool same =
+        s.face == last_state_.face && s.xy == last_state_.xy && s.yaw == last_state_.yaw;
+    if (!same) {
+      last_state_ = s;
+      last_pose_ = pose(s);
+    }
+    ok = collision_.rollValid(last_pose_, to_face);
     if (ok && lib_.calibrated()) ok = collision_.poseValid(pose(next));
     memo_.emplace(key, ok);
   }

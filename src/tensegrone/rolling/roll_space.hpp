@@ -1,9 +1,9 @@
 #pragma once
 // What every rolling search steps through: planar states on one surface, moved by the primitive
 // library's outcomes and checked by the collision and support model.
+#include <cstdint>
 #include <functional>
-#include <map>
-#include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "tensegrone/rolling/collision.hpp"
@@ -43,9 +43,23 @@ class RollSpace {
   const Tensegrity& t_;
   const PrimitiveLibrary& lib_;
   const RollingCollision& collision_;
+  /// The exact state and target face of a roll (its doubles' bits).
+  struct RollKey {
+    std::uint64_t x, y, yaw;
+    int face, to;
+    bool operator==(const RollKey& o) const {
+      return x == o.x && y == o.y && yaw == o.yaw && face == o.face && to == o.to;
+    }
+  };
+  struct RollKeyHash {
+    std::size_t operator()(const RollKey& k) const;
+  };
   /// Verdicts of rolls already checked, by the exact state and target face: SST and stage 2 expand
   /// the same nodes again and again (lookup only, so no iteration order decides anything).
-  mutable std::map<std::tuple<double, double, double, int, int>, bool> memo_;
+  mutable std::unordered_map<RollKey, bool, RollKeyHash> memo_;
+  /// The pose of the state checked last: a search checks the rolls from one state in a row.
+  mutable PlanarState last_state_{Vec2(std::nan(""), 0.0), 0.0, -1};
+  mutable Pose last_pose_;
 };
 
 /// Lower bound on the rolls needed to cover a ground distance (docs/tensegrity.md "How fast rolling
