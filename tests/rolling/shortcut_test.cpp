@@ -142,6 +142,61 @@ TEST(Shortcut, ImprovementPassReplansTheWorstStretchNeverBelowTheOptimum) {
       improveWorstStretch(space, bound, input, goal, o, ShortcutOptions(), Termination()).improved);
 }
 
+// Keeping whichever is better: under every budget of the stretch's search and of the windows
+// after it (from one expansion, where both fail, to the defaults), the kept path never has more
+// rolls than the input, is the input itself when nothing better was found, and is otherwise valid
+// and never below the exact optimum.
+TEST(Shortcut, ImprovementPassKeepsTheBetterPathUnderEveryBudget) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(0, 0, 0), Vec3(14, 8, 4)};
+  spec.obstacles = {cylinder(5, 4.3, 0.6), cylinder(8, 3.2, 0.5)};
+  const world::World w(spec);
+  const Tensegrity t(0.8, 45.0);
+  const TensegritySpec ts;
+  const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, ts);
+  const RollingCollision collision(w, t, kGround, ts.clearance);
+  const RollSpace space(t, lib, collision);
+  const RollBound bound(t, lib);
+  RollGoal goal;
+  goal.xy = Vec2(11, 4);
+  goal.tolerance = 0.5;
+  const PlanarState start =
+      planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
+  const SearchResult optimum = referenceSearch(space, bound, start, goal, {}, Termination());
+  ASSERT_TRUE(optimum.ok);
+  const int best = static_cast<int>(optimum.states.size()) - 1;
+  const RolledPath input = wastefulPath(space, optimum);
+  ASSERT_TRUE(goal.reached(input.states.back()));
+  int kept = 0, improved = 0;
+  for (const int stretch_budget : {1, 10, 100, 10000}) {
+    for (const int window_budget : {1, 20, 6000}) {
+      ImproveOptions o;
+      o.min_excess = 1;
+      o.search.max_expansions = stretch_budget;
+      ShortcutOptions windows;
+      windows.search.max_expansions = window_budget;
+      const ShortcutResult r =
+          improveWorstStretch(space, bound, input, goal, o, windows, Termination());
+      EXPECT_LE(r.path.rolls(), input.rolls()) << stretch_budget << " / " << window_budget;
+      if (!r.improved) {
+        ++kept;
+        EXPECT_EQ(r.path.primitives, input.primitives);
+        ASSERT_EQ(r.path.states.size(), input.states.size());
+        for (std::size_t i = 0; i < input.states.size(); ++i)
+          EXPECT_EQ(r.path.states[i].xy, input.states[i].xy);
+        continue;
+      }
+      ++improved;
+      EXPECT_LT(r.path.rolls(), input.rolls());
+      EXPECT_GE(r.path.rolls(), best);
+      expectValidPath(space, r.path, goal);
+    }
+  }
+  // Both outcomes occur, so both branches were checked.
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(improved, 0);
+}
+
 TEST(Lookahead, ClosedFormMatchesTrigonometricBruteForce) {
   const Tensegrity t(0.8, 45.0);
   const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, TensegritySpec());

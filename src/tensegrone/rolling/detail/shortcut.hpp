@@ -55,7 +55,7 @@ ShortcutResult shortcut(const RollSpace& space, const RollBound& bound, const Ro
 /// Budgets are expansions, so the result does not depend on the clock.
 struct ImproveOptions {
   int stretch = 28;    ///< rolls (0 = off)
-  int min_excess = 5;  ///< rolls (3 cost city and forest a quarter of their CPU time for nothing)
+  int min_excess = 7;  ///< rolls (at 5 it cost forest 14 % of its CPU time for 0.3 % of its rolls)
   int attempts = 1;
   SearchOptions search{0.05, 5.0, 10000};
 };
