@@ -1,5 +1,7 @@
 #include "tensegrone/rolling/detail/sst.hpp"
 
+#include "tensegrone/rolling/detail/lookahead.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -203,7 +205,7 @@ class SstTree {
       return rolls == 0 ? 0.0 : (d - d0) / rolls;
     };
     const std::vector<double> scores =
-        lookaheadScores(space_.library(), s, prev_face, kHorizon, score);
+        detail::lookaheadScores(space_.library(), s, prev_face, kHorizon, score);
     for (;;) {
       const int i = bestControl(scores, excluded);
       if (i < 0) return nullptr;
