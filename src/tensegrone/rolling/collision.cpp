@@ -52,23 +52,32 @@ bool RollingCollision::supported(const Pose& pose) const {
 // clearance is a body point in violation.
 // Midpoint subdivision makes four copies of the triangle at half the scale, so a child's radius
 // (largest centroid-vertex distance) is half its parent's.
-RollingCollision::Verdict RollingCollision::triangle(const Vec3& a, const Vec3& b, const Vec3& c,
-                                                     double need, double r, int depth) const {
+// Once *unknown is set the check can no longer end clear, so only a violation still matters: a
+// triangle whose centroid keeps clearance + its radius holds none, and is not subdivided. Every
+// centroid closer than the clearance that the plain subdivision would reach lies in triangles
+// this one subdivides too (their centroids are within their radius of it), so the verdicts are
+// the same, with far fewer distance queries on rolls that graze an obstacle.
+bool RollingCollision::triangleBlocked(const Vec3& a, const Vec3& b, const Vec3& c, double need,
+                                       double r, int depth, bool* unknown) const {
   const Vec3 g = (a + b + c) / 3.0;
   const double d = near_.distance(g);
-  if (d >= need + r) return Verdict::kClear;
-  if (d < clearance_) return Verdict::kBlocked;
-  if (depth >= kMaxTriangleDepth) return Verdict::kUnknown;
-  const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
-  Verdict out = Verdict::kClear;
-  const double half = 0.5 * r;
-  for (const Verdict v :
-       {triangle(a, ab, ca, need, half, depth + 1), triangle(ab, b, bc, need, half, depth + 1),
-        triangle(ca, bc, c, need, half, depth + 1), triangle(ab, bc, ca, need, half, depth + 1)}) {
-    if (v == Verdict::kBlocked) return v;
-    if (v == Verdict::kUnknown) out = v;
+  if (d < clearance_) return true;
+  if (*unknown) {
+    if (d >= clearance_ + r) return false;
+  } else {
+    if (d >= need + r) return false;
+    if (d < need) *unknown = true;  // g itself is too close for a clear verdict
   }
-  return out;
+  if (depth >= kMaxTriangleDepth) {
+    *unknown = true;
+    return false;
+  }
+  const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+  const double half = 0.5 * r;
+  return triangleBlocked(a, ab, ca, need, half, depth + 1, unknown) ||
+         triangleBlocked(ab, b, bc, need, half, depth + 1, unknown) ||
+         triangleBlocked(ca, bc, c, need, half, depth + 1, unknown) ||
+         triangleBlocked(ab, bc, ca, need, half, depth + 1, unknown);
 }
 
 RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w, const Vec3& centre,
@@ -97,17 +106,19 @@ RollingCollision::Verdict RollingCollision::check(const std::array<Vec3, 12>& w,
   }
   const Aabb grown{box.min - Vec3::Constant(need), box.max + Vec3::Constant(need)};
   world_.nearby(grown, surface_, &near_);
-  // A node closer than the clearance is a violation: found before any face is subdivided.
+  // A node closer than the clearance is a violation: found before any face is subdivided. A node
+  // closer than `need` rules out a clear verdict.
   for (const Vec3& p : w)
-    for (const world::PreparedObstacle* o : near_.shapes())
-      if (o->distance(p) < clearance_) return Verdict::kBlocked;
+    for (const world::PreparedObstacle* o : near_.shapes()) {
+      const double d = o->distance(p);
+      if (d < clearance_) return Verdict::kBlocked;
+      unknown = unknown || d < need;
+    }
   // Faces cover the edges (sphere tracing along an edge beside an obstacle would crawl).
   for (const FaceNodes& f : t_.faces()) {
     const Vec3 g = (w[f[0]] + w[f[1]] + w[f[2]]) / 3.0;
     const double r = std::max({(w[f[0]] - g).norm(), (w[f[1]] - g).norm(), (w[f[2]] - g).norm()});
-    const Verdict v = triangle(w[f[0]], w[f[1]], w[f[2]], need, r, 0);
-    if (v == Verdict::kBlocked) return v;
-    unknown = unknown || v == Verdict::kUnknown;
+    if (triangleBlocked(w[f[0]], w[f[1]], w[f[2]], need, r, 0, &unknown)) return Verdict::kBlocked;
   }
   // An obstacle wholly inside the hull touches no face: its point nearest the centre is inside.
   for (const world::PreparedObstacle* o : near_.shapes()) {
@@ -134,9 +145,9 @@ bool RollingCollision::poseValid(const Pose& pose) const {
 // 2 of the interval's mid pose: checking the mid pose with that much extra clearance covers the
 // whole interval. Unknown intervals are halved until that bound falls below kSweepResolution.
 bool RollingCollision::sweepClear(const Pose& pose, int to_face, double f0, double f1, double reach,
-                                  double angle) const {
+                                  double angle, const Pose* mid_pose) const {
   const double fm = 0.5 * (f0 + f1);
-  const Pose mid = t_.partialRoll(pose, to_face, fm);
+  const Pose mid = mid_pose != nullptr ? *mid_pose : t_.partialRoll(pose, to_face, fm);
   const double extra = reach * angle * (f1 - f0) / 2.0;
   const Verdict v = check(t_.worldNodes(mid), mid.center, extra);
   if (v != Verdict::kUnknown) return v == Verdict::kClear;
@@ -145,21 +156,31 @@ bool RollingCollision::sweepClear(const Pose& pose, int to_face, double f0, doub
          sweepClear(pose, to_face, fm, f1, reach, angle);
 }
 
+const RollingCollision::RollFigures& RollingCollision::figures(const Roll& r) const {
+  const std::size_t i = static_cast<std::size_t>(&r - t_.rolls().data());
+  if (figures_.empty()) figures_.resize(t_.rolls().size());
+  RollFigures& f = figures_[i];
+  if (!f.known) {
+    const Vec3& a = t_.nodesBody()[r.edge[0]];
+    const Vec3& b = t_.nodesBody()[r.edge[1]];
+    for (const Vec3& p : t_.nodesBody()) f.reach = std::max(f.reach, distanceToLine(p, a, b));
+    f.centre_move = distanceToLine(Vec3::Zero(), a, b) * r.tip_angle / 2.0;
+    f.known = true;
+  }
+  return f;
+}
+
 bool RollingCollision::rollValid(const Pose& pose, int to_face) const {
   const int from = t_.faceIndex(pose.face);
   const Roll* r = t_.findRoll(from, to_face);
   if (r == nullptr) return false;
   const Pose end = t_.roll(pose, to_face);
   if (!supported(end)) return false;
-  const Vec3& a = t_.nodesBody()[r->edge[0]];
-  const Vec3& b = t_.nodesBody()[r->edge[1]];
-  double reach = 0.0;
-  for (const Vec3& p : t_.nodesBody()) reach = std::max(reach, distanceToLine(p, a, b));
+  const RollFigures& fig = figures(*r);
   // Fast path: the centre moves on an arc of radius rho_c; every body point stays within the node
   // sphere of the current centre, so one distance query clears the whole roll when far from all.
   const Pose mid = t_.partialRoll(pose, to_face, 0.5);
-  const double centre_move = distanceToLine(Vec3::Zero(), a, b) * r->tip_angle / 2.0;
-  const double need = t_.boundingRadius() + clearance_ + centre_move;
+  const double need = t_.boundingRadius() + clearance_ + fig.centre_move;
   const Aabb& bounds = world_.bounds();
   const bool in_bounds =
       (mid.center.head<2>().array() - need >= bounds.min.head<2>().array()).all() &&
@@ -170,7 +191,7 @@ bool RollingCollision::rollValid(const Pose& pose, int to_face) const {
   }
   // A blocked end pose rejects the roll before the sweep is subdivided toward it.
   if (check(t_.worldNodes(end), end.center, 0.0) == Verdict::kBlocked) return false;
-  return sweepClear(pose, to_face, 0.0, 1.0, reach, r->tip_angle);
+  return sweepClear(pose, to_face, 0.0, 1.0, fig.reach, r->tip_angle, &mid);
 }
 
 }  // namespace tensegrone::rolling

@@ -1,7 +1,10 @@
 #include "tensegrone/rolling/roll_space.hpp"
 
+#include "tensegrone/rolling/detail/lookahead.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <limits>
 
@@ -21,19 +24,43 @@ Pose RollSpace::pose(const PlanarState& s) const {
   return poseOf(t_, s, collision_.surface(), collision_.height());
 }
 
+namespace {
+
+std::uint64_t bitsOf(double v) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+}  // namespace
+
+std::size_t RollSpace::RollKeyHash::operator()(const RollKey& k) const {
+  std::uint64_t h = k.x * 0x9E3779B97F4A7C15ULL;
+  h = (h ^ (h >> 29) ^ k.y) * 0xBF58476D1CE4E5B9ULL;
+  h = (h ^ (h >> 31) ^ k.yaw) * 0x94D049BB133111EBULL;
+  h ^= static_cast<std::uint64_t>(k.face * 32 + k.to);
+  return static_cast<std::size_t>(h ^ (h >> 32));
+}
+
 bool RollSpace::step(const PlanarState& s, int to_face, PlanarState* out) const {
   const PlanarState next = lib_.apply(s, to_face);  // `out` may alias `s`
   if (!lib_.hasRoll(s.face, to_face)) {             // lost on a damaged body: no search may use it
     *out = next;
     return false;
   }
-  const auto key = std::make_tuple(s.xy.x(), s.xy.y(), s.yaw, s.face, to_face);
+  const RollKey key{bitsOf(s.xy.x()), bitsOf(s.xy.y()), bitsOf(s.yaw), s.face, to_face};
   const auto it = memo_.find(key);
   bool ok = false;
   if (it != memo_.end()) {
     ok = it->second;
   } else {
-    ok = collision_.rollValid(pose(s), to_face);
+    const bool same =
+        s.face == last_state_.face && s.xy == last_state_.xy && s.yaw == last_state_.yaw;
+    if (!same) {
+      last_state_ = s;
+      last_pose_ = pose(s);
+    }
+    ok = collision_.rollValid(last_pose_, to_face);
     if (ok && lib_.calibrated()) ok = collision_.poseValid(pose(next));
     memo_.emplace(key, ok);
   }
@@ -92,57 +119,10 @@ int RollBound::rolls(double distance) const {
   }
 }
 
-namespace {
-
-/// A planar state with the cos and sin of its yaw, advanced by whole controls in closed form.
-struct Frame {
-  PlanarState state;
-  double c = 1.0, s = 0.0;
-};
-
-Frame advance(const Frame& f, const Control& u) {
-  const Vec2& d = u.displacement;
-  Frame out;
-  out.state.xy = f.state.xy + Vec2(f.c * d.x() - f.s * d.y(), f.s * d.x() + f.c * d.y());
-  out.state.yaw = wrapAngle(f.state.yaw + u.heading_change);
-  out.state.face = u.faces.back();
-  out.c = f.c * u.cos_heading - f.s * u.sin_heading;
-  out.s = f.s * u.cos_heading + f.c * u.sin_heading;
-  return out;
-}
-
-int faceBefore(const Control& u, int from) {
-  return u.faces.size() > 1 ? u.faces[u.faces.size() - 2] : from;
-}
-
-double bestContinuation(const PrimitiveLibrary& lib, const Frame& f, int prev_face, int rolls,
-                        int horizon, const std::function<double(const PlanarState&, int)>& score) {
-  double best = score(f.state, rolls);
-  for (const Control& u : lib.controls(f.state.face)) {
-    const int n = rolls + static_cast<int>(u.faces.size());
-    if (n > horizon || u.faces[0] == prev_face) continue;
-    best = std::min(
-        best, bestContinuation(lib, advance(f, u), faceBefore(u, f.state.face), n, horizon, score));
-  }
-  return best;
-}
-
-}  // namespace
-
 std::vector<double> lookaheadScores(const PrimitiveLibrary& lib, const PlanarState& s,
                                     int prev_face, int horizon,
                                     const std::function<double(const PlanarState&, int)>& score) {
-  const auto& controls = lib.controls(s.face);
-  std::vector<double> out(controls.size(), std::numeric_limits<double>::infinity());
-  const Frame f{s, std::cos(s.yaw), std::sin(s.yaw)};
-  for (std::size_t i = 0; i < controls.size(); ++i) {
-    const Control& u = controls[i];
-    if (u.faces[0] == prev_face) continue;
-    const int n = static_cast<int>(u.faces.size());
-    out[i] =
-        bestContinuation(lib, advance(f, u), faceBefore(u, s.face), n, std::max(horizon, n), score);
-  }
-  return out;
+  return detail::lookaheadScores(lib, s, prev_face, horizon, score);
 }
 
 int bestControl(const std::vector<double>& scores, const std::vector<bool>& excluded) {
