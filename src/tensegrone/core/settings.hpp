@@ -69,7 +69,7 @@ struct RollingSettings {
   double reference_resolution_m = 0.01;
   double reference_resolution_deg = 1.0;
   int reference_max_expansions = 400000;
-  int sst_refine_iterations = 300;  ///< Alg. 9 is anytime: iterations kept after the first solution
+  int sst_refine_iterations = 100;  ///< Alg. 9 is anytime: iterations kept after the first solution
   double goal_bias = 0.1;           ///< Alg. 7 addition: share of samples drawn at the goal
   double stage2_random = 0.2;       ///< Alg. 10: share of random (not greedy) control choices
   double stage2_ellipse_slack = 1.0;    ///< Alg. 10: information ellipse, |F1F2| + 2 (tol + slack)
