@@ -2,6 +2,8 @@
 # Plans in scanned maps against the analytic worlds they were scanned from (docs/benchmarks.md, Maps).
 # Usage: scripts/bench-maps.sh BUILD_DIR OUT_DIR [FAMILIES] [SEEDS] [RESOLUTIONS]
 #   defaults: "city forest wall plateau", "1 2 3", "0.1 0.2"
+#   BENCH_MAPS_LARGE=1 adds the large map (optional, not run by CI): scale-1000 seed 1 raised to 20 m
+#   (231 x 231 x 20 m), written as a .bt at 0.2 m by `scan --rasterize`, planned in the map alone.
 # Per seed: generate the scenario, scan it (five views 1.5 m above the ground at the corners and the
 # middle, and five a drone would take at three quarters of the bounds' height; 0.5 deg, 2 cm noise),
 # then per resolution plan in the cloud alone (no obstacles listed; start and goal tops named
@@ -12,7 +14,7 @@
 set -euo pipefail
 build=${1:?usage: bench-maps.sh BUILD_DIR OUT_DIR [FAMILIES] [SEEDS] [RESOLUTIONS]}
 out=${2:?usage: bench-maps.sh BUILD_DIR OUT_DIR [FAMILIES] [SEEDS] [RESOLUTIONS]}
-families=${3:-city forest wall plateau}
+families=${3-city forest wall plateau}  # "" for none (the large map alone)
 seeds=${4:-1 2 3}
 resolutions=${5:-0.1 0.2}
 bin=$build/bin/tensegrone
@@ -99,3 +101,34 @@ EOF
     done
   done
 done
+
+if [ "${BENCH_MAPS_LARGE:-0}" = 1 ]; then
+  d=$out/large
+  mkdir -p "$d"
+  "$bin" generate scale-1000 --seed 1 -o "$d/truth.yaml" >/dev/null
+  sed -i -E 's/(bounds: \{min: \[[^]]*\], max: \[[^,]*, [^,]*, )[0-9.]+\]/\120]/' "$d/truth.yaml"
+  /usr/bin/time -f '%e %U %S %M' -o "$d/bt.time" \
+    "$bin" scan "$d/truth.yaml" --rasterize --resolution 0.2 --octomap "$d/city.bt" >/dev/null
+  python3 - "$d/truth.yaml" "$d/map.yaml" <<'EOF'
+import sys
+out, skip = [], False
+for ln in open(sys.argv[1]).read().split('\n'):
+    if skip and ln.startswith('    - '):
+        continue
+    skip = False
+    if ln.startswith('  obstacles:'):
+        out += ['  map:', '    file: city.bt']
+        skip = True
+        continue
+    out.append(ln)
+open(sys.argv[2], 'w').write('\n'.join(out))
+EOF
+  /usr/bin/time -f '%e %U %S %M' -o "$d/plan.time" \
+    "$bin" plan "$d/map.yaml" -o "$d/plan.json" --time-limit 60 >"$d/plan.log" 2>&1 || true
+  read -r bw bu bs bm <"$d/bt.time"
+  read -r pw pu ps pm < <(tail -n 1 "$d/plan.time")
+  echo
+  echo "| large map | .bt bytes | write wall / CPU s / MiB | plan | world ms (wall) | plan wall / CPU s | peak MiB |"
+  echo "|---|---|---|---|---|---|---|"
+  echo "| scale-1000 1 at 20 m, 0.2 m | $(stat -c %s "$d/city.bt") | $bw / $(echo "$bu + $bs" | bc) / $((bm / 1024)) | $([ -s "$d/plan.json" ] && echo solved || echo none) | $(field "$d/plan.json" "'%.0f' % p['timing_ms']['world']") | $pw / $(echo "$pu + $ps" | bc) | $((pm / 1024)) |"
+fi

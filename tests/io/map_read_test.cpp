@@ -152,5 +152,44 @@ TEST(MapRead, WrittenOctomapReadsBackCellForCell) {
   }
 }
 
+// The top-down writer against a cell-by-cell oracle: a ball of occupied cells in a free box, read
+// back leaf by leaf. Cubes wholly inside or outside the ball come out as single leaves larger than
+// a cell, and every cell of the box is known exactly once.
+TEST(MapRead, TopDownOctomapMatchesItsCellsAndIsPruned) {
+  if (!haveOctomap()) GTEST_SKIP() << "built without OctoMap";
+  const double res = 0.25;
+  const Aabb region{Vec3(-2.0, -1.0, 0.0), Vec3(6.0, 5.0, 4.0)};
+  const Vec3 ball(2.0, 2.0, 2.0);
+  const double radius = 1.6;
+  auto inside = [&](const Vec3& p) { return (p - ball).norm() < radius; };
+  auto classify = [&](const Vec3& lo, const Vec3& hi) {
+    const Vec3 c = 0.5 * (lo + hi);
+    if (hi.x() - lo.x() < 1.5 * res) return inside(c) ? OctantState::kOccupied : OctantState::kFree;
+    const double r = 0.5 * (hi - lo).norm(), d = (c - ball).norm() - radius;
+    return d > r ? OctantState::kFree : d < -r ? OctantState::kOccupied : OctantState::kMixed;
+  };
+  for (const char* name : {"td.bt", "td.ot"}) {
+    const std::string path = testing::TempDir() + name;
+    writeOctomap(path, res, region, classify);
+    const MapData m = readMapFile(path);
+    std::size_t cells = 0, large = 0;
+    for (const MapCell& c : m.cells) {
+      const int n = static_cast<int>(std::lround(c.size / res));
+      large += n > 1 ? 1 : 0;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          for (int k = 0; k < n; ++k) {
+            const Vec3 p = c.center + res * (Vec3(i, j, k) - Vec3::Constant((n - 1) / 2.0));
+            if (!region.contains(p)) continue;
+            ++cells;
+            EXPECT_EQ(c.occupancy > 0.5, inside(p)) << name << " at " << p.transpose();
+          }
+    }
+    EXPECT_EQ(cells, 32u * 24u * 16u) << name;  // the region's cells, each once
+    EXPECT_GT(large, 0u) << name;               // pruned: not one leaf per cell
+    EXPECT_LT(m.cells.size(), cells / 2) << name;
+  }
+}
+
 }  // namespace
 }  // namespace tensegrone::io

@@ -122,6 +122,7 @@ void parseOctomap(const std::string& bytes, bool binary, const std::string& name
     }
   }
   out.resolution = tree->getResolution();
+  out.cells.reserve(tree->getNumLeafNodes());  // millions of leaves for a city block at 0.2 m
   for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
     out.cells.push_back({Vec3(it.getX(), it.getY(), it.getZ()), it.getSize(), it->getOccupancy()});
 #else

@@ -17,6 +17,61 @@
 namespace tensegrone::io {
 namespace {
 
+#ifdef TENSEGRONE_HAVE_OCTOMAP
+// An OcTree built from the root down: OctoMap's own setters reach only the deepest level.
+class TopDownTree : public octomap::OcTree {
+ public:
+  using octomap::OcTree::OcTree;
+  octomap::OcTreeNode* makeRoot() {
+    if (root == nullptr) {
+      root = new octomap::OcTreeNode();
+      ++tree_size;
+    }
+    return root;
+  }
+};
+
+constexpr int kOctreeDepth = 16;  // OctoMap's: cells of the resolution at depth 16
+
+// A node of the tree being built, created only when something known goes under it (an inner node
+// left without children would be written as a leaf).
+struct PendingNode {
+  PendingNode* up;
+  octomap::OcTreeNode* node;
+  unsigned int index;  // in up's children
+};
+
+octomap::OcTreeNode* ensureNode(TopDownTree& tree, PendingNode& p) {
+  if (p.node == nullptr) p.node = tree.createNodeChild(ensureNode(tree, *p.up), p.index);
+  return p.node;
+}
+
+// Fills self (the cube of side `side` at `lo`) with its children.
+void buildOctant(TopDownTree& tree, PendingNode& self, const Vec3& lo, double side, int depth,
+                 const Aabb& region,
+                 const std::function<OctantState(const Vec3&, const Vec3&)>& classify) {
+  static const float kFree = octomap::logodds(0.12), kOccupied = octomap::logodds(0.97);
+  const double half = 0.5 * side;
+  for (unsigned int c = 0; c < 8; ++c) {
+    const Vec3 clo = lo + half * Vec3(c & 1 ? 1 : 0, c & 2 ? 1 : 0, c & 4 ? 1 : 0);
+    const Vec3 chi = clo + Vec3::Constant(half);
+    if ((chi.array() <= region.min.array()).any() || (clo.array() >= region.max.array()).any())
+      continue;
+    OctantState st = classify(clo, chi);
+    if (st == OctantState::kUnknown) continue;
+    if (st == OctantState::kMixed && depth + 1 == kOctreeDepth) st = OctantState::kOccupied;
+    if (st != OctantState::kMixed) {
+      tree.createNodeChild(ensureNode(tree, self), c)
+          ->setLogOdds(st == OctantState::kOccupied ? kOccupied : kFree);
+      continue;
+    }
+    PendingNode child{&self, nullptr, c};
+    buildOctant(tree, child, clo, half, depth + 1, region, classify);
+    if (child.node != nullptr && !tree.pruneNode(child.node)) child.node->updateOccupancyChildren();
+  }
+}
+#endif
+
 std::string lowerExtension(const std::string& path) {
   std::size_t slash = path.find_last_of('/');
   std::size_t dot = path.find_last_of('.');
@@ -159,6 +214,33 @@ void writeOctomap(const std::string& path, const std::vector<MapCell>& cells, do
 #else
   (void)cells;
   (void)resolution;
+  detail::LineCursor::failAt(path, 0, "this tensegrone was built without OctoMap (liboctomap-dev)");
+#endif
+}
+
+void writeOctomap(const std::string& path, double resolution, const Aabb& region,
+                  const std::function<OctantState(const Vec3& lo, const Vec3& hi)>& classify) {
+  MapFormat format = mapFormatOf(path);
+  if (format != MapFormat::kOctomapBinary && format != MapFormat::kOctomapFull)
+    detail::LineCursor::failAt(path, 0, "an OctoMap is written as .bt or .ot");
+#ifdef TENSEGRONE_HAVE_OCTOMAP
+  TopDownTree tree(resolution);
+  // The root's cube: OctoMap's keys put the origin at the middle of its 2^16 cells per axis.
+  const double side = resolution * static_cast<double>(1 << kOctreeDepth);
+  octomap::OcTreeNode* root = tree.makeRoot();
+  PendingNode top{nullptr, root, 0};
+  buildOctant(tree, top, Vec3::Constant(-0.5 * side), side, 0, region, classify);
+  if (!tree.nodeHasChildren(root))
+    detail::LineCursor::failAt(path, 0, "the map holds no known cell");
+  root->updateOccupancyChildren();
+  std::ostringstream out;
+  bool ok = format == MapFormat::kOctomapBinary ? tree.writeBinary(out) : tree.write(out);
+  if (!ok) detail::LineCursor::failAt(path, 0, "OctoMap could not write the tree");
+  writeFileAtomically(path, out.str());
+#else
+  (void)resolution;
+  (void)region;
+  (void)classify;
   detail::LineCursor::failAt(path, 0, "this tensegrone was built without OctoMap (liboctomap-dev)");
 #endif
 }

@@ -2,6 +2,7 @@
 // Map files (docs/maps.md): OctoMap .bt and .ot, point clouds as PCD (ASCII and binary, as PCL
 // writes them), PLY (ASCII and binary little-endian) and XYZ text; and their writers.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,17 @@ void writePointCloud(const std::string& path, const std::vector<Vec3>& points,
 /// side `resolution` or a power of two times it. @throws InputError (also when built without
 /// OctoMap).
 void writeOctomap(const std::string& path, const std::vector<MapCell>& cells, double resolution);
+
+/// What a cube of an octree holds: nothing known, all free, all occupied, or a mix (look closer).
+enum class OctantState { kUnknown, kFree, kOccupied, kMixed };
+
+/// Writes an OctoMap .bt or .ot file top down, without a list of its cells: `classify(lo, hi)` is
+/// asked about OctoMap's own cubes that meet `region`, from the largest down to cells of
+/// `resolution` (where kMixed counts as occupied); a uniform cube is one leaf, and a cube whose
+/// eight children come out alike is pruned as soon as they are written. Memory and time follow the
+/// pruned tree (for a 200 x 200 x 20 m city at 0.2 m, millions of leaves, not 10^8 cells).
+/// @throws InputError (also when built without OctoMap).
+void writeOctomap(const std::string& path, double resolution, const Aabb& region,
+                  const std::function<OctantState(const Vec3& lo, const Vec3& hi)>& classify);
 
 }  // namespace tensegrone::io

@@ -229,9 +229,12 @@ OccupancyMap OccupancyMap::fromData(const MapData& data, const Aabb& bounds, con
       lo[a] = static_cast<int>(std::lround((c.center[a] - 0.5 * c.size - m.origin_[a]) / m.res_));
     Eigen::Vector3i from = lo.cwiseMax(0),
                     to = (lo + Eigen::Vector3i::Constant(side)).cwiseMin(m.dims_);
+    if ((from.array() >= to.array()).any()) return;
     for (int k = from.z(); k < to.z(); ++k)
-      for (int j = from.y(); j < to.y(); ++j)
-        for (int i = from.x(); i < to.x(); ++i) m.state_[m.index(i, j, k)] = st;
+      for (int j = from.y(); j < to.y(); ++j) {
+        CellState* row = m.state_.data() + m.index(from.x(), j, k);
+        std::fill(row, row + (to.x() - from.x()), st);
+      }
   };
   if (data.isCloud())
     cloudCells(inside, seen_by, s, data.file, apply);
@@ -312,50 +315,35 @@ void OccupancyMap::carveSeenVolume(const std::vector<Vec3>& pts, const std::vect
   }
 }
 
-std::size_t OccupancyMap::index(int i, int j, int k) const {
-  return (static_cast<std::size_t>(k) * static_cast<std::size_t>(dims_.y()) +
-          static_cast<std::size_t>(j)) *
-             static_cast<std::size_t>(dims_.x()) +
-         static_cast<std::size_t>(i);
-}
-
-CellState OccupancyMap::state(int i, int j, int k) const {
-  if (i < 0 || j < 0 || k < 0 || i >= dims_.x() || j >= dims_.y() || k >= dims_.z())
-    return CellState::kFree;
-  return state_[index(i, j, k)];
-}
-
-bool OccupancyMap::blocked(int i, int j, int k) const {
-  if (i < 0 || j < 0 || k < 0 || i >= dims_.x() || j >= dims_.y() || k >= dims_.z()) return false;
-  return blocked_[index(i, j, k)] != 0;
-}
-
 void OccupancyMap::finish(bool unknown_is_free) {
-  blocked_.assign(state_.size(), 0);
-  auto obstacle = [&](std::size_t c) {
-    return state_[c] == CellState::kOccupied ||
-           (state_[c] == CellState::kUnknown && !unknown_is_free);
-  };
-  for (int k = 1; k < dims_.z(); ++k)
-    for (int j = 0; j < dims_.y(); ++j)
-      for (int i = 0; i < dims_.x(); ++i)
-        blocked_[index(i, j, k)] = obstacle(index(i, j, k)) ? 1 : 0;
+  // Row by row with strides: this runs over every cell of the grid (10^8 for 200 x 200 x 20 m at
+  // 0.2 m), so no per-cell index arithmetic.
+  const std::size_t nx = static_cast<std::size_t>(dims_.x()), sy = nx,
+                    sz = nx * static_cast<std::size_t>(dims_.y());
+  blocked_.resize(state_.size());
+  for (std::size_t c = 0; c < state_.size(); ++c)
+    blocked_[c] =
+        state_[c] == CellState::kOccupied || (state_[c] == CellState::kUnknown && !unknown_is_free)
+            ? 1
+            : 0;
   // The lowest layer holds the ground's returns: a cell there is an obstacle only under one.
-  for (int j = 0; j < dims_.y(); ++j)
-    for (int i = 0; i < dims_.x(); ++i)
-      blocked_[index(i, j, 0)] = dims_.z() > 1 ? blocked_[index(i, j, 1)] : 0;
+  if (dims_.z() > 1)
+    std::copy(blocked_.begin() + static_cast<std::ptrdiff_t>(sz),
+              blocked_.begin() + static_cast<std::ptrdiff_t>(2 * sz), blocked_.begin());
+  else
+    std::fill(blocked_.begin(), blocked_.end(), std::uint8_t{0});
   // Interior cells (all six neighbours blocked, inside the grid) marked 2: from outside the
   // blocked union its nearest point, and where a segment from outside first meets it, lie on a
-  // face of a cell that is not interior, so distance and segment queries skip them.
+  // face of a cell that is not interior, so distance and segment queries skip them. Neighbours
+  // are tested for != 0: a row's cells marked 2 before it are still blocked.
   for (int k = 1; k + 1 < dims_.z(); ++k)
-    for (int j = 1; j + 1 < dims_.y(); ++j)
-      for (int i = 1; i + 1 < dims_.x(); ++i) {
-        const std::size_t c = index(i, j, k);
-        if (blocked_[c] && blocked_[c - 1] && blocked_[c + 1] && blocked_[index(i, j - 1, k)] &&
-            blocked_[index(i, j + 1, k)] && blocked_[index(i, j, k - 1)] &&
-            blocked_[index(i, j, k + 1)])
-          blocked_[c] = 2;
-      }
+    for (int j = 1; j + 1 < dims_.y(); ++j) {
+      std::uint8_t* row = blocked_.data() + index(0, j, k);
+      for (std::size_t i = 1; i + 1 < nx; ++i)
+        if (row[i] && row[i - 1] && row[i + 1] && row[i - sy] && row[i + sy] && row[i - sz] &&
+            row[i + sz])
+          row[i] = 2;
+    }
   std::size_t nb = static_cast<std::size_t>(blocks_.prod());
   block_blocked_.assign(nb, 0);
   block_open_.assign(nb, 0);
@@ -363,22 +351,31 @@ void OccupancyMap::finish(bool unknown_is_free) {
   block_hi_.assign(nb, Eigen::Vector3i::Constant(std::numeric_limits<int>::min()));
   blocked_count_ = 0;
   for (int k = 0; k < dims_.z(); ++k)
-    for (int j = 0; j < dims_.y(); ++j)
-      for (int i = 0; i < dims_.x(); ++i) {
-        std::size_t b =
-            (static_cast<std::size_t>(k / kBlock) * static_cast<std::size_t>(blocks_.y()) +
-             static_cast<std::size_t>(j / kBlock)) *
-                static_cast<std::size_t>(blocks_.x()) +
-            static_cast<std::size_t>(i / kBlock);
-        bool blk = blocked_[index(i, j, k)] != 0;
-        (blk ? block_blocked_ : block_open_)[b] += 1;
-        blocked_count_ += blk ? 1 : 0;
-        if (blk) {
-          const Eigen::Vector3i c(i, j, k);
-          block_lo_[b] = block_lo_[b].cwiseMin(c);
-          block_hi_[b] = block_hi_[b].cwiseMax(c + Eigen::Vector3i::Ones());
+    for (int j = 0; j < dims_.y(); ++j) {
+      const std::uint8_t* row = blocked_.data() + index(0, j, k);
+      const std::size_t brow =
+          (static_cast<std::size_t>(k / kBlock) * static_cast<std::size_t>(blocks_.y()) +
+           static_cast<std::size_t>(j / kBlock)) *
+          static_cast<std::size_t>(blocks_.x());
+      for (int i0 = 0; i0 < dims_.x(); i0 += kBlock) {
+        const int i1 = std::min(i0 + kBlock, dims_.x());
+        int count = 0, lo = i1, hi = i0;
+        for (int i = i0; i < i1; ++i)
+          if (row[i] != 0) {
+            ++count;
+            lo = std::min(lo, i);
+            hi = i + 1;
+          }
+        const std::size_t b = brow + static_cast<std::size_t>(i0 / kBlock);
+        block_blocked_[b] += static_cast<std::uint32_t>(count);
+        block_open_[b] += static_cast<std::uint32_t>(i1 - i0 - count);
+        blocked_count_ += static_cast<std::size_t>(count);
+        if (count > 0) {
+          block_lo_[b] = block_lo_[b].cwiseMin(Eigen::Vector3i(lo, j, k));
+          block_hi_[b] = block_hi_[b].cwiseMax(Eigen::Vector3i(hi, j + 1, k + 1));
         }
       }
+    }
 }
 
 Eigen::Vector3i OccupancyMap::cellOf(const Vec3& p) const {
@@ -552,19 +549,6 @@ bool OccupancyMap::segmentClear(const Vec3& a, const Vec3& b, double clearance, 
           }
       }
   return true;
-}
-
-std::vector<MapCell> OccupancyMap::knownCells() const {
-  std::vector<MapCell> out;
-  for (int k = 0; k < dims_.z(); ++k)
-    for (int j = 0; j < dims_.y(); ++j)
-      for (int i = 0; i < dims_.x(); ++i) {
-        CellState s = state_[index(i, j, k)];
-        if (s == CellState::kUnknown) continue;
-        Aabb box = cellBox(i, j, k);
-        out.push_back({0.5 * (box.min + box.max), res_, s == CellState::kOccupied ? 0.97 : 0.12});
-      }
-  return out;
 }
 
 }  // namespace tensegrone::world

@@ -81,9 +81,6 @@ class OccupancyMap {
   /// Exact up to rounding.
   bool segmentClear(const Vec3& a, const Vec3& b, double clearance, int floor = 0) const;
 
-  /// Every known cell (free and occupied) of the grid, one per cell, in grid order: what a .bt of
-  /// this map holds.
-  std::vector<MapCell> knownCells() const;
   /// The map's points inside the grid (clouds only), for surface heights.
   const std::vector<Vec3>& points() const { return points_; }
 
@@ -111,5 +108,24 @@ class OccupancyMap {
   std::vector<float> cap_;               ///< per column: a top's height (capColumn), or +inf
   std::vector<std::int16_t> cap_layer_;  ///< per column: the highest capped layer, or -1
 };
+
+// Inline: map-wide passes (surfaces, the seen volume) ask them for every cell of the grid.
+inline std::size_t OccupancyMap::index(int i, int j, int k) const {
+  return (static_cast<std::size_t>(k) * static_cast<std::size_t>(dims_.y()) +
+          static_cast<std::size_t>(j)) *
+             static_cast<std::size_t>(dims_.x()) +
+         static_cast<std::size_t>(i);
+}
+
+inline CellState OccupancyMap::state(int i, int j, int k) const {
+  if (i < 0 || j < 0 || k < 0 || i >= dims_.x() || j >= dims_.y() || k >= dims_.z())
+    return CellState::kFree;
+  return state_[index(i, j, k)];
+}
+
+inline bool OccupancyMap::blocked(int i, int j, int k) const {
+  if (i < 0 || j < 0 || k < 0 || i >= dims_.x() || j >= dims_.y() || k >= dims_.z()) return false;
+  return blocked_[index(i, j, k)] != 0;
+}
 
 }  // namespace tensegrone::world
