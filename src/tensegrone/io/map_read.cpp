@@ -17,7 +17,21 @@
 namespace tensegrone::io {
 namespace {
 
+MapFormat octomapFormatOf(const std::string& path) {
+  const MapFormat format = mapFormatOf(path);
+  if (format != MapFormat::kOctomapBinary && format != MapFormat::kOctomapFull)
+    detail::LineCursor::failAt(path, 0, "an OctoMap is written as .bt or .ot");
+  return format;
+}
+
 #ifdef TENSEGRONE_HAVE_OCTOMAP
+void saveOctree(const std::string& path, MapFormat format, octomap::OcTree& tree) {
+  std::ostringstream out;
+  bool ok = format == MapFormat::kOctomapBinary ? tree.writeBinary(out) : tree.write(out);
+  if (!ok) detail::LineCursor::failAt(path, 0, "OctoMap could not write the tree");
+  writeFileAtomically(path, out.str());
+}
+
 // An OcTree built from the root down: OctoMap's own setters reach only the deepest level.
 class TopDownTree : public octomap::OcTree {
  public:
@@ -188,9 +202,7 @@ void writePointCloud(const std::string& path, const std::vector<Vec3>& points,
 }
 
 void writeOctomap(const std::string& path, const std::vector<MapCell>& cells, double resolution) {
-  MapFormat format = mapFormatOf(path);
-  if (format != MapFormat::kOctomapBinary && format != MapFormat::kOctomapFull)
-    detail::LineCursor::failAt(path, 0, "an OctoMap is written as .bt or .ot");
+  const MapFormat format = octomapFormatOf(path);
 #ifdef TENSEGRONE_HAVE_OCTOMAP
   octomap::OcTree tree(resolution);
   for (const MapCell& c : cells) {
@@ -207,11 +219,9 @@ void writeOctomap(const std::string& path, const std::vector<MapCell>& cells, do
         }
   }
   tree.updateInnerOccupancy();
-  std::ostringstream out;
-  bool ok = format == MapFormat::kOctomapBinary ? tree.writeBinary(out) : tree.write(out);
-  if (!ok) detail::LineCursor::failAt(path, 0, "OctoMap could not write the tree");
-  writeFileAtomically(path, out.str());
+  saveOctree(path, format, tree);
 #else
+  (void)format;
   (void)cells;
   (void)resolution;
   detail::LineCursor::failAt(path, 0, "this tensegrone was built without OctoMap (liboctomap-dev)");
@@ -220,9 +230,7 @@ void writeOctomap(const std::string& path, const std::vector<MapCell>& cells, do
 
 void writeOctomap(const std::string& path, double resolution, const Aabb& region,
                   const std::function<OctantState(const Vec3& lo, const Vec3& hi)>& classify) {
-  MapFormat format = mapFormatOf(path);
-  if (format != MapFormat::kOctomapBinary && format != MapFormat::kOctomapFull)
-    detail::LineCursor::failAt(path, 0, "an OctoMap is written as .bt or .ot");
+  const MapFormat format = octomapFormatOf(path);
 #ifdef TENSEGRONE_HAVE_OCTOMAP
   TopDownTree tree(resolution);
   // The root's cube: OctoMap's keys put the origin at the middle of its 2^16 cells per axis.
@@ -233,11 +241,9 @@ void writeOctomap(const std::string& path, double resolution, const Aabb& region
   if (!tree.nodeHasChildren(root))
     detail::LineCursor::failAt(path, 0, "the map holds no known cell");
   root->updateOccupancyChildren();
-  std::ostringstream out;
-  bool ok = format == MapFormat::kOctomapBinary ? tree.writeBinary(out) : tree.write(out);
-  if (!ok) detail::LineCursor::failAt(path, 0, "OctoMap could not write the tree");
-  writeFileAtomically(path, out.str());
+  saveOctree(path, format, tree);
 #else
+  (void)format;
   (void)resolution;
   (void)region;
   (void)classify;
