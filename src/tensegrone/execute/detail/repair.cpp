@@ -1,6 +1,7 @@
 #include "tensegrone/execute/detail/repair.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <sstream>
 
 #include "tensegrone/core/termination.hpp"
@@ -50,6 +51,42 @@ void moveFlightStart(FlySegment& f, const Vec3& offset) {
   }
 }
 
+std::vector<std::size_t> suspectFaults(const std::vector<std::set<RollKey>>& lost,
+                                       const std::vector<std::pair<RollKey, bool>>& outcomes,
+                                       int min_evidence) {
+  std::vector<int> best(lost.size(), INT_MIN);
+  int top = INT_MIN;
+  for (std::size_t i = 0; i < lost.size(); ++i) {
+    int sum = 0;
+    std::set<RollKey> missed_once;  // in the suffix: a roll's misses count once
+    for (std::size_t j = outcomes.size(); j-- > 0;) {
+      const RollKey& key = outcomes[j].first;
+      const bool listed = lost[i].count(key) > 0;
+      const bool missed = outcomes[j].second;
+      if (!missed)
+        sum -= listed ? 1 : 0;
+      else if (missed_once.insert(key).second)
+        sum += listed ? 1 : -1;
+      if (missed) best[i] = std::max(best[i], sum);
+    }
+    top = std::max(top, best[i]);
+  }
+  std::vector<std::size_t> out;
+  if (top < min_evidence) return out;
+  // Ties: the fewest landings, over the whole run, of rolls the library lists as lost (the rolls
+  // made between the fault and the first miss are the damaged body's too).
+  std::vector<int> landed(lost.size(), 0);
+  int fewest = INT_MAX;
+  for (std::size_t i = 0; i < best.size(); ++i) {
+    if (best[i] != top) continue;
+    for (const auto& [key, missed] : outcomes) landed[i] += !missed && lost[i].count(key) ? 1 : 0;
+    fewest = std::min(fewest, landed[i]);
+  }
+  for (std::size_t i = 0; i < best.size(); ++i)
+    if (best[i] == top && landed[i] == fewest) out.push_back(i);
+  return out;
+}
+
 double missionDeadline(const Scenario& sc) { return std::max(1.0, sc.planner.time_limit_s); }
 
 Repairer::Repairer(const Scenario& sc, const GaitTable& gait, std::uint64_t seed,
@@ -84,6 +121,26 @@ void Repairer::rebuild() {
   rolling_ = std::make_unique<rolling::RollingPlanner>(
       *known_, body_, sc_.robot.tensegrity, sc_.planner.rolling, library_.withoutRolls(lost));
   stale_ = false;
+}
+
+void Repairer::useLibrary(const PrimitiveData& data, const std::set<RollKey>& lost) {
+  if (!damaged_) intact_lost_ = lost_;
+  TensegritySpec ts = sc_.robot.tensegrity;
+  ts.primitives = data.file;
+  ts.primitives_data = data;
+  library_ = PrimitiveLibrary::fromSpec(body_, ts);
+  damaged_ = data;
+  lost_.insert(lost.begin(), lost.end());
+  stale_ = true;
+}
+
+void Repairer::revertLibrary() {
+  if (!damaged_) return;
+  library_ = PrimitiveLibrary::fromSpec(body_, sc_.robot.tensegrity);
+  damaged_.reset();
+  lost_ = intact_lost_;
+  lost_.insert(failed_.begin(), failed_.end());
+  stale_ = true;
 }
 
 void Repairer::addObstacle(const Obstacle& o) {
@@ -224,6 +281,10 @@ Repair Repairer::leg(const LegRequest& q, double t) {
   req.goal = q.goal;
   req.tolerance = q.tolerance;
   req.post_pass = false;
+  // The rest of the old leg guides stage 1 (it kept the clearance from the planned poses): without
+  // it stage 1 can spend its budget where the execution margin narrows a gap the plan passed, and
+  // the last resort then takes a fifth of a second (docs/benchmarks.md, Closed loop).
+  for (const RollStep& s : q.ahead) req.guide.push_back(s.center);
   if (q.takeoff)
     req.final_faces = takeoff_;
   else
@@ -234,13 +295,20 @@ Repair Repairer::leg(const LegRequest& q, double t) {
   for (int attempt = 0; attempt < 4 && !r.ok; ++attempt) {
     req.extra_clearance = attempt < 3 ? q.margin : 0.0;
     const rolling::RollResult res = rolling_->plan(req, rng_, Termination());
+    ++r.attempts;
+    r.stages = "stage 1 " + std::to_string(res.stage1_iterations) + " iterations, stage 2 " +
+               std::to_string(res.stage2_iterations) + ", reference expansions " +
+               std::to_string(res.reference_expansions) +
+               (res.fallback_used ? ", last resort ran" : "");
     if (!res.ok()) {
       r.change = "rolling planner: " + res.reason;
+      r.failed.push_back(r.change);
       continue;
     }
     std::vector<RollStep> steps = stepsOf(res, t);
     if (usesLostRoll(steps)) {
       r.change = "every repair found uses a lost roll";
+      r.failed.push_back(r.change);
       continue;
     }
     r.ok = true;
@@ -263,14 +331,22 @@ Repair Repairer::mission(const Pose& start, double flight_s_left) {
   if (flight_s_left <= 0.0) s.robot.can_fly = false;
   // Plan around the lost rolls (docs/execute.md, Faults): the joint planner's library is the
   // scenario's with them listed as lost, as a damaged body's calibrated library lists its own.
+  // After a switch, the damaged body's library is the scenario's (its rolls' outcomes too).
   auto& ts = s.robot.tensegrity;
+  if (damaged_) {
+    ts.primitives = damaged_->file;
+    ts.primitives_data = *damaged_;
+  }
   if (!lost_.empty()) {
     PrimitiveData d = ts.primitives_data ? *ts.primitives_data : PrimitiveData{};
     if (!ts.primitives_data) {
       d.file = "the executive's lost rolls";
       ts.primitives = d.file;
     }
+    std::set<RollKey> listed;
+    for (const PrimitiveLostRoll& l : d.lost) listed.insert({sortedFace(l.from), sortedFace(l.to)});
     for (const RollKey& k : lost_) {
+      if (listed.count(k)) continue;
       PrimitiveLostRoll l;
       l.from = k.first;
       l.to = k.second;

@@ -4,6 +4,7 @@
 // the measured pose, both avoiding the lost rolls.
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -39,6 +40,18 @@ void moveFlightStart(FlySegment& f, const Vec3& offset);
 /// The joint planner's deadline for a mission repair, s (also the robot's wait for it).
 double missionDeadline(const Scenario& scenario);
 
+/// The suspect faults (docs/execute.md, Faults): over the rolls commanded since some miss (the
+/// best such start: a fault that comes late is not outweighed by the rolls made before it), each
+/// fault library (its lost rolls, `lost[i]`) scores +1 for a roll it lists as lost that missed,
+/// -1 for a roll it keeps that missed (a roll's misses count once: an intact body that cannot make
+/// one roll at one place misses it again), and -1 for every landing of a roll it lists as lost.
+/// The suspects are the libraries with the best score when it reaches `min_evidence`, else none;
+/// of those, the ones with the fewest landings over the whole run of rolls they list as lost.
+/// `outcomes`: every roll commanded, in order, and whether it missed its face.
+std::vector<std::size_t> suspectFaults(const std::vector<std::set<RollKey>>& lost,
+                                       const std::vector<std::pair<RollKey, bool>>& outcomes,
+                                       int min_evidence);
+
 struct LegRequest {
   SurfaceId on = kGround;
   Pose start;
@@ -56,10 +69,13 @@ struct LegRequest {
 
 struct Repair {
   bool ok = false;
-  std::string change;             ///< what changed, or why there is no repair
-  std::vector<RollStep> steps;    ///< a leg repair: the new steps, step 0 = start
-  std::vector<Segment> segments;  ///< a mission repair: the new rest of the mission
-  bool with_margin = true;        ///< a leg repair planned with the execution margin
+  std::string change;               ///< what changed, or why there is no repair
+  std::vector<RollStep> steps;      ///< a leg repair: the new steps, step 0 = start
+  std::vector<Segment> segments;    ///< a mission repair: the new rest of the mission
+  bool with_margin = true;          ///< a leg repair planned with the execution margin
+  int attempts = 0;                 ///< a whole-leg repair: the rolling planner's runs
+  std::vector<std::string> failed;  ///< why each run before the last gave nothing usable
+  std::string stages;               ///< the last run's stage counters (bench_execute prints them)
 };
 
 class Repairer {
@@ -77,6 +93,12 @@ class Repairer {
     failed_.insert(k);
     stale_ = lost_.insert(k).second || stale_;  // the next repair plans without it
   }
+  /// From now on plans with a damaged body's library (docs/execute.md, A damaged body's library):
+  /// its rolls' outcomes, with `lost` (its lost rolls, sorted faces) lost to every repair too.
+  void useLibrary(const PrimitiveData& data, const std::set<RollKey>& lost);
+  /// Back to the scenario's library (the rolls that failed meanwhile stay lost).
+  void revertLibrary();
+  bool damaged() const { return damaged_.has_value(); }
   /// The rolls lost because their commands kept missing (not the unverified ones).
   const std::set<RollKey>& failed() const { return failed_; }
   /// A roll it has no command for, or one it lost.
@@ -103,6 +125,8 @@ class Repairer {
   const rolling::RollingCollision& collision(SurfaceId on, double margin);
   std::map<std::pair<SurfaceId, double>, std::unique_ptr<rolling::RollingCollision>> collision_;
   std::set<RollKey> commands_, lost_, failed_;
+  std::optional<PrimitiveData> damaged_;  ///< the library useLibrary switched to
+  std::set<RollKey> intact_lost_;         ///< lost_ before it
   std::vector<FaceNodes> takeoff_;
   Rng rng_;
 };
