@@ -6,7 +6,7 @@
 #include <limits>
 #include <queue>
 #include "tensegrone/aerial/bresenham.hpp"
-#include "tensegrone/aerial/detail/flat_map.hpp"
+#include "tensegrone/core/flat_index_map.hpp"
 
 namespace tensegrone::aerial {
 namespace {

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "tensegrone/aerial/detail/flat_map.hpp"
 #include "tensegrone/aerial/detail/leg_frame.hpp"
 #include "tensegrone/aerial/guided_astar.hpp"
 #include "tensegrone/aerial/trajectory_optimizer.hpp"
 #include "tensegrone/aerial/voxel_grid.hpp"
+#include "tensegrone/core/flat_index_map.hpp"
 #include "tensegrone/world/esdf.hpp"
 
 namespace tensegrone::aerial {

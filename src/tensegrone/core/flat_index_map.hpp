@@ -1,16 +1,17 @@
 #pragma once
-// Internal: a map from voxel index to a value with open addressing (linear probing, a power-of-two
-// table at most half full). The A* state and the free-voxel cache hold only the few thousand
-// voxels a leg touches; std::unordered_map's node per entry made their lookups most of the A*'s
-// time. Looked up, never iterated: its order decides nothing.
+// A map from voxel index to a value with open addressing (linear probing, a power-of-two table at
+// most half full). The aerial A* state, its free-voxel cache and the lazy distance field hold only
+// the few thousand voxels a leg touches; std::unordered_map's node per entry made their lookups
+// most of those planners' time. Looked up, never iterated: its order decides nothing.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
 
-namespace tensegrone::aerial {
+namespace tensegrone {
 
+/// Keys are any std::size_t but SIZE_MAX (the empty slot's mark).
 template <class T>
 class FlatIndexMap {
  public:
@@ -73,4 +74,4 @@ class FlatIndexMap {
   int shift_ = 64;
 };
 
-}  // namespace tensegrone::aerial
+}  // namespace tensegrone
