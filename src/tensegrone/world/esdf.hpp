@@ -86,7 +86,9 @@ class LazyDistanceField {
   const World* world_;
   VoxelGrid grid_;
   double cap_;
-  mutable std::unordered_map<std::size_t, double> cache_;  // looked up, never iterated
+  // Looked up, never iterated. Not a flat table: one measured no faster, its growth onto fresh
+  // pages each leg costing page faults (docs/benchmarks.md, Aerial).
+  mutable std::unordered_map<std::size_t, double> cache_;
 };
 
 }  // namespace tensegrone::world
