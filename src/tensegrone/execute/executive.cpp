@@ -44,6 +44,12 @@ class Executive {
         out_(out),
         todo_(plan.segments) {
     for (const GaitRoll& g : gait.rolls) commands_[{g.from, g.to}] = &g;
+    for (const FaultLibrary& f : es.fault_libraries) {
+      std::set<RollKey> lost;
+      for (const PrimitiveLostRoll& l : f.data.lost)
+        lost.insert({sortedFace(l.from), sortedFace(l.to)});
+      library_lost_.push_back(std::move(lost));
+    }
     WorldSpec unknown = sc.world;
     unknown.obstacles = es.unknown_obstacles;
     unknown_world_ = std::make_unique<world::World>(unknown);
@@ -131,6 +137,64 @@ class Executive {
   bool relaxed_ = false;  // the last leg repair was planned without the execution margin
   std::set<std::size_t> touchdowns_;  // robot_.contacts() that were a landing on its top
   std::optional<Stop> stop_;
+  std::vector<std::set<RollKey>> library_lost_;     // each fault library's lost rolls
+  std::vector<std::pair<RollKey, bool>> outcomes_;  // every roll commanded: did it miss?
+  std::set<std::string> tried_;                     // suspects and faces a switch was tried on
+  std::string suspects_;                            // the last suspects named
+  bool seek_takeoff_ = false;  // leg repairs aim at a takeoff face (switchLibrary)
+  bool sought_ = false;        // the leg's last repair was so aimed
+
+  // After a roll: when the outcomes single out suspect faults not tried yet on this face, the
+  // mission is replanned from `start` with their library (the first suspect's outcomes, every
+  // suspect's lost rolls lost); without a plan the executive goes back to the intact body's
+  // library. True when todo_ was replaced from si_ on.
+  bool switchLibrary(const Pose& start) {
+    if (library_lost_.empty() || repair_.damaged()) return false;
+    const std::vector<std::size_t> s =
+        detail::suspectFaults(library_lost_, outcomes_, es_.min_fault_evidence);
+    if (s.empty()) return false;
+    std::string names;
+    std::set<RollKey> lost;
+    for (std::size_t i : s) {
+      names += (names.empty() ? "" : ", ") + es_.fault_libraries[i].fault;
+      lost.insert(library_lost_[i].begin(), library_lost_[i].end());
+    }
+    suspects_ = names;
+    // Once per suspects and face: from another face (a takeoff face the repairs came to) the
+    // same library may give a plan.
+    if (!tried_.insert(names + " on " + faceText(start.face)).second ||
+        static_cast<int>(out_.trace.replans.size()) >= es_.max_replans)
+      return false;
+    ReplanRecord& r = record("after roll " + std::to_string(out_.trace.rolls.size()) +
+                                 ": the rolls' outcomes single out " + names,
+                             "mission");
+    const Stopwatch clock;
+    repair_.useLibrary(es_.fault_libraries[s.front()].data, lost);
+    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
+    wait(r, clock, missionWaitSeconds(sc_));
+    r.ok = m.ok;
+    r.change = m.ok ? "the library of " + names + " (" + std::to_string(lost.size()) +
+                          " lost rolls): " + m.change
+                    : m.change + "; back to the intact body's library";
+    if (!m.ok) {
+      repair_.revertLibrary();
+      // Off a takeoff face, the next repairs seek one nearby, where the same suspects are tried
+      // again: with the rolls the damaged body lost, a flight is what reaches the goal.
+      seek_takeoff_ = sc_.robot.can_fly && flown_s_ < sc_.robot.aerial.max_flight_s &&
+                      !onTakeoffFace(start.face);
+      return false;
+    }
+    seek_takeoff_ = false;
+    todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
+    todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
+    return true;
+  }
+
+  bool onTakeoffFace(const FaceNodes& face) const {
+    for (const FaceNodes& f : body_.takeoffFaces(sc_.robot.tensegrity))
+      if (sortedFace(f) == sortedFace(face)) return true;
+    return false;
+  }
 
   // The faces the goal asks for (empty: any).
   std::vector<FaceNodes> goalFaces() const {
@@ -294,6 +358,14 @@ class Executive {
     q.margin = es_.execution_margin;
     if (es_.local_repair && next < planned.steps.size())
       q.ahead.assign(planned.steps.begin() + static_cast<long>(next), planned.steps.end());
+    if (seek_takeoff_ && onTakeoffFace(start.face)) seek_takeoff_ = false;  // found one
+    if (seek_takeoff_) {  // the suspects' library gave no plan from here (switchLibrary)
+      q.takeoff = true;
+      q.goal = start.center.head<2>();
+      q.tolerance = es_.seek_takeoff_m;
+      q.faces.clear();
+      q.ahead.clear();
+    }
     {
       ReplanRecord& r = record(why, "leg");
       const Stopwatch clock;
@@ -303,6 +375,8 @@ class Executive {
       r.change = leg.ok
                      ? std::to_string(planned.steps.size() - 1) + " planned rolls -> " + leg.change
                      : leg.change;
+      if (seek_takeoff_) r.change += " (to a takeoff face, for the suspects' library)";
+      sought_ = leg.ok && seek_takeoff_;
       if (leg.ok) {
         planned.steps = leg.steps;
         relaxed_ = !leg.with_margin;
@@ -321,13 +395,41 @@ class Executive {
       *mission = true;
       return false;
     }
+    stopNoPlan(why);
+    return false;
+  }
+
+  void stopNoPlan(const std::string& why) {
     record("no plan reaches the goal from here", "none");
     std::string lost;
     for (const RollKey& k : repair_.failed())
       lost += " " + faceText(k.first) + "->" + faceText(k.second);
     halt(Verdict::kWrongFace, "stopped at rest: no plan reaches the goal (" + why + ")" +
-                                  (lost.empty() ? "" : "; lost rolls:" + lost));
-    return false;
+                                  (lost.empty() ? "" : "; lost rolls:" + lost) +
+                                  (suspects_.empty() ? "" : "; suspects: " + suspects_));
+  }
+
+  // A leg re-aimed at a takeoff face near the body (switchLibrary) ended there, not at the leg's
+  // end (the next flight's start, or the goal): the rest of the mission is replanned from here.
+  // True when it was.
+  bool replanAfterSeek(const Pose& start) {
+    if (!sought_) return false;
+    sought_ = seek_takeoff_ = false;
+    const std::string why = "on a takeoff face away from the leg's end";
+    ReplanRecord& r = record(why, "mission");
+    const Stopwatch clock;
+    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
+    wait(r, clock, missionWaitSeconds(sc_));
+    r.ok = m.ok;
+    r.change = m.change;
+    if (!m.ok) {
+      stopNoPlan(why);
+      return true;
+    }
+    todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
+    todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
+    --si_;  // the loop's ++ brings it to the new plan's first segment
+    return true;
   }
 
   void appendExecuted(const RollSegment& done) {
@@ -348,6 +450,7 @@ class Executive {
             .z();
     RollSegment done;
     done.on = planned.on;
+    sought_ = false;
     robot_.expectSupport(planned.on);
     MeasuredPose m = measure();
     if (!m.face_known) {  // still moving (after a landing): give it time
@@ -407,9 +510,15 @@ class Executive {
           }
           // A command that keeps missing its face: a cable that no longer pulls or moves (a
           // fault), or a roll this body cannot make here.
-          if (sortedFace(m.face) != sortedFace(to) &&
-              ++failures_[{from, to}] >= es_.max_failures_per_roll)
+          const bool missed = sortedFace(m.face) != sortedFace(to);
+          if (missed && ++failures_[{from, to}] >= es_.max_failures_per_roll)
             repair_.loseRoll({from, to});
+          outcomes_.push_back({{sortedFace(from), sortedFace(to)}, missed});
+          if (switchLibrary(snapped(m, planned.on, surface_z))) {
+            appendExecuted(done);
+            --si_;  // the loop's ++ brings it to the new plan's first segment
+            return;
+          }
           const bool on_plan = onPlan(m, planned.steps[k], planned.on, &why);
           if (!surprised(&why) && on_plan) {
             ++k;
@@ -436,7 +545,7 @@ class Executive {
       // The final approach: the last roll's scatter after the last check can leave the body
       // outside the goal's disc or on another face; repair to the goal again, a bounded number of
       // times (docs/execute.md).
-      if (!last_leg || atGoal(m, &why) || approaches_ >= es_.max_final_approaches) break;
+      if (!last_leg || sought_ || atGoal(m, &why) || approaches_ >= es_.max_final_approaches) break;
       ++approaches_;
       if (!repair(planned, snapped(m, planned.on, surface_z), "final approach: " + why, &mission,
                   planned.steps.size())) {
@@ -447,6 +556,7 @@ class Executive {
       k = 1;
     }
     appendExecuted(done);
+    if (replanAfterSeek(snapped(m, planned.on, surface_z))) return;
     const double err = (m.center.head<2>() - planned.steps.back().center.head<2>()).norm();
     out_.trace.legs.push_back(
         {static_cast<int>(out_.executed.segments.size()) - 1,
