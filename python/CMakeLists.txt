@@ -45,7 +45,8 @@ if(TENSEGRONE_TESTS)
   add_test(NAME python.pytest
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.pytest PROPERTIES LABELS python
+  # COST: among the longest tests, so it starts first under ctest -j (tests/costs.cmake).
+  set_tests_properties(python.pytest PROPERTIES LABELS python COST 21
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TENSEGRONE_CLI=$<TARGET_FILE:tensegrone_cli>;MPLBACKEND=Agg")
   add_dependencies(tensegrone_python tensegrone_cli)  # the tests compare with the CLI
 endif()

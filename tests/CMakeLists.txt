@@ -27,3 +27,7 @@ foreach(dir ${module_dirs})
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${module})
 endforeach()
+# The longest tests start first under ctest -j (tests/costs.cmake), also on a clean tree.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/costs.cmake
+  "set(TENSEGRONE_COSTS_SANITIZED ${TENSEGRONE_SANITIZE})\ninclude(${CMAKE_CURRENT_SOURCE_DIR}/costs.cmake)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/costs.cmake)
