@@ -17,6 +17,11 @@ option(TENSEGRONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(TENSEGRONE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(TENSEGRONE_OCTOMAP "Read and write OctoMap maps and build occupancy from clouds (liboctomap-dev; docs/maps.md)" ON)
 option(TENSEGRONE_PYTHON "Build the Python package (pybind11; docs/python.md)" ON)
+# Precompiled headers (the standard library, Eigen, gtest, CLI11, pybind11 and the most included headers
+# of the project): most of a file's compile is parsing those (docs/benchmarks.md `## CI`). For builds
+# from scratch without ccache (CI: .ci/run); off by default, since ccache does not cache a compile that
+# uses a precompiled header unless told to (sloppiness pch_defines,time_macros).
+option(TENSEGRONE_PCH "Precompile the headers every file includes (builds from scratch, CI)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)  # Debian reports 1.4.2 for 1.4.3: ask for no version
@@ -89,6 +94,11 @@ set_target_properties(tensegrone_cli PROPERTIES OUTPUT_NAME tensegrone)
 target_compile_options(tensegrone_cli PRIVATE ${TENSEGRONE_WARNINGS})
 target_compile_definitions(tensegrone_cli PRIVATE TENSEGRONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tensegrone_cli PRIVATE tensegrone CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(TENSEGRONE_PCH)
+  target_precompile_headers(tensegrone_cli PRIVATE apps/tensegrone/command.hpp <nlohmann/json.hpp>
+    ${TENSEGRONE_PCH_HEADERS} <tensegrone/io/files.hpp> <tensegrone/io/scenario_yaml.hpp>
+    <tensegrone/world/world.hpp>)
+endif()
 
 # The viewer's JavaScript bundle (three.js from npm) is made at build time; viewer/viewer.cmake owns that.
 include(viewer/viewer.cmake OPTIONAL)

@@ -3,7 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh --viewer
-scripts/build.sh -DTENSEGRONE_PEERS=OFF  # OMPL peers are benchmarks, built with --peers
+# OMPL peers are benchmarks, built with --peers; TENSEGRONE_PCH=ON|OFF sets precompiled headers (CI: ON).
+scripts/build.sh -DTENSEGRONE_PEERS=OFF ${TENSEGRONE_PCH:+-DTENSEGRONE_PCH=$TENSEGRONE_PCH}
 ctest --test-dir "${BUILD_DIR:-build}" --output-on-failure -j2 --timeout 600
 # The Python package's pytest run is one of those tests (python/CMakeLists.txt): never silently absent.
 ctest --test-dir "${BUILD_DIR:-build}" -N -L python | grep -q "Total Tests: [1-9]" \

@@ -1,5 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+set(test_definitions TENSEGRONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TENSEGRONE_CLI="$<TARGET_FILE:tensegrone_cli>")
+# With TENSEGRONE_PCH, one precompiled header for every test program (they are compiled with the same flags):
+# gtest, gmock and the project's headers that the tests include most.
+if(TENSEGRONE_PCH)
+  add_library(tensegrone_tests_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/empty.cpp)
+  target_link_libraries(tensegrone_tests_pch PRIVATE tensegrone GTest::gtest GTest::gmock)
+  target_compile_options(tensegrone_tests_pch PRIVATE ${TENSEGRONE_WARNINGS})
+  target_compile_definitions(tensegrone_tests_pch PRIVATE ${test_definitions})
+  target_precompile_headers(tensegrone_tests_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> ${TENSEGRONE_PCH_HEADERS}
+    <chrono> <cstdio> <filesystem> <fstream> <functional> <regex> <nlohmann/json.hpp>
+    <tensegrone/core/random.hpp> <tensegrone/io/plan_json.hpp> <tensegrone/io/scenario_yaml.hpp>
+    <tensegrone/planner/joint_planner.hpp> <tensegrone/tensegrity/geometry.hpp>
+    <tensegrone/verify/plan_check.hpp> <tensegrone/world/shapes.hpp> <tensegrone/world/world.hpp>)
+endif()
 # One test program per module folder tests/<module>/, linked to that module only (and what it may use).
 file(GLOB module_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${module_dirs})
@@ -14,6 +28,9 @@ foreach(dir ${module_dirs})
   set(target test_${module})
   add_executable(${target} ${sources})
   target_compile_options(${target} PRIVATE ${TENSEGRONE_WARNINGS})
+  if(TENSEGRONE_PCH)
+    target_precompile_headers(${target} REUSE_FROM tensegrone_tests_pch)
+  endif()
   if(TARGET tensegrone_${module})
     # Tests may load scenario files, so io comes along with the module under test.
     target_link_libraries(${target} PRIVATE tensegrone_${module} tensegrone_io)
@@ -22,8 +39,7 @@ foreach(dir ${module_dirs})
   endif()
   target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock)
   add_dependencies(${target} tensegrone_cli)  # some tests run the CLI: never a stale one
-  target_compile_definitions(${target} PRIVATE
-    TENSEGRONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TENSEGRONE_CLI="$<TARGET_FILE:tensegrone_cli>")
+  target_compile_definitions(${target} PRIVATE ${test_definitions})
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${module})
 endforeach()
