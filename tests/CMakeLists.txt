@@ -1,9 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(test_definitions TENSEGRONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TENSEGRONE_CLI="$<TARGET_FILE:tensegrone_cli>")
-# With TENSEGRONE_PCH, one precompiled header for every test program (they are compiled with the same flags):
-# gtest, gmock and the project's headers that the tests include most.
-if(TENSEGRONE_PCH)
+# With TENSEGRONE_PCH and clang, one precompiled header for every test program (they are compiled with the
+# same flags): gtest, gmock and the project's headers that the tests include most. Not with gcc, whose
+# header (230 MB) costs a test file about as much CPU to load as it saves (docs/benchmarks.md `## CI`).
+set(tests_pch OFF)
+if(TENSEGRONE_PCH AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(tests_pch ON)
   add_library(tensegrone_tests_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/empty.cpp)
   target_link_libraries(tensegrone_tests_pch PRIVATE tensegrone GTest::gtest GTest::gmock)
   target_compile_options(tensegrone_tests_pch PRIVATE ${TENSEGRONE_WARNINGS})
@@ -28,7 +31,7 @@ foreach(dir ${module_dirs})
   set(target test_${module})
   add_executable(${target} ${sources})
   target_compile_options(${target} PRIVATE ${TENSEGRONE_WARNINGS})
-  if(TENSEGRONE_PCH)
+  if(tests_pch)
     target_precompile_headers(${target} REUSE_FROM tensegrone_tests_pch)
   endif()
   if(TARGET tensegrone_${module})
