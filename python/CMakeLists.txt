@@ -21,6 +21,9 @@ set_target_properties(tensegrone_python PROPERTIES OUTPUT_NAME _tensegrone
   LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_compile_options(tensegrone_python PRIVATE ${TENSEGRONE_WARNINGS})
 target_link_libraries(tensegrone_python PRIVATE tensegrone)
+if(TENSEGRONE_PCH)
+  target_precompile_headers(tensegrone_python PRIVATE src/common.hpp ${TENSEGRONE_PCH_HEADERS})
+endif()
 
 # The pure-Python modules are copied next to the extension on every build.
 file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tensegrone/*.py)
@@ -45,7 +48,8 @@ if(TENSEGRONE_TESTS)
   add_test(NAME python.pytest
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.pytest PROPERTIES LABELS python
+  # COST: among the longest tests, so it starts first under ctest -j (tests/costs.cmake).
+  set_tests_properties(python.pytest PROPERTIES LABELS python COST 21
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TENSEGRONE_CLI=$<TARGET_FILE:tensegrone_cli>;MPLBACKEND=Agg")
   add_dependencies(tensegrone_python tensegrone_cli)  # the tests compare with the CLI
 endif()
