@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <limits>
+#include <tuple>
 
 #include "rolled_paths.hpp"
 #include "rolling_test_worlds.hpp"
@@ -51,29 +52,52 @@ void expectValidPath(const RollSpace& space, const RolledPath& p, const RollGoal
   EXPECT_TRUE(goal.reached(p.states.back()));
 }
 
-TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
+WorldSpec twoPillars() {
   WorldSpec spec;
   spec.bounds = {Vec3(0, 0, 0), Vec3(14, 8, 4)};
   spec.obstacles = {cylinder(5, 4.3, 0.6), cylinder(8, 3.2, 0.5)};
-  const world::World w(spec);
-  const Tensegrity t(0.8, 45.0);
+  return spec;
+}
+
+/// The setting of the pass tests: two pillars across a 14 x 8 m yard, the exact optimum from
+/// (1.5, 4) into 0.5 m around (11, 4) (on a takeoff face, or any) and a wasteful path along it.
+struct WastefulYard {
+  const world::World w{twoPillars()};
+  const Tensegrity t{0.8, 45.0};
   const TensegritySpec ts;
   const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, ts);
-  const RollingCollision collision(w, t, kGround, ts.clearance);
-  const RollSpace space(t, lib, collision);
-  const RollBound bound(t, lib);
+  const RollingCollision collision{w, t, kGround, ts.clearance};
+  const RollSpace space{t, lib, collision};
+  const RollBound bound{t, lib};
   RollGoal goal;
-  goal.xy = Vec2(11, 4);
-  goal.tolerance = 0.5;
-  for (const FaceNodes& f : t.takeoffFaces(ts)) goal.faces.push_back(t.faceIndex(f));
-  std::sort(goal.faces.begin(), goal.faces.end());
-  const PlanarState start =
-      planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
-  const SearchResult optimum = referenceSearch(space, bound, start, goal, {}, Termination());
-  ASSERT_TRUE(optimum.ok);
-  const int best = static_cast<int>(optimum.states.size()) - 1;
-  const RolledPath input = wastefulPath(space, optimum);
-  ASSERT_TRUE(goal.reached(input.states.back()));
+  PlanarState start;
+  SearchResult optimum;
+  int best = 0;
+  RolledPath input;
+
+  explicit WastefulYard(bool takeoff_goal) {
+    goal.xy = Vec2(11, 4);
+    goal.tolerance = 0.5;
+    if (takeoff_goal)
+      for (const FaceNodes& f : t.takeoffFaces(ts)) goal.faces.push_back(t.faceIndex(f));
+    std::sort(goal.faces.begin(), goal.faces.end());
+    start = planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
+    optimum = referenceSearch(space, bound, start, goal, {}, Termination());
+    best = static_cast<int>(optimum.states.size()) - 1;
+    input = wastefulPath(space, optimum);
+  }
+  std::tuple<const RollSpace&, const RollBound&, const RollGoal&, const PlanarState&, int,
+             const RolledPath&>
+  view() const {
+    return {space, bound, goal, start, best, input};
+  }
+};
+
+TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
+  const WastefulYard y(true);
+  ASSERT_TRUE(y.optimum.ok);
+  ASSERT_TRUE(y.goal.reached(y.input.states.back()));
+  const auto& [space, bound, goal, start, best, input] = y.view();
   ASSERT_GT(input.rolls(), best + 5);  // there is something to gain
 
   ShortcutOptions s;
@@ -95,26 +119,10 @@ TEST(Shortcut, ShortensAWastefulPathNeverBelowTheOptimum) {
 // The improvement pass on the same wasteful path: the worst stretch re-planned by the exact search,
 // the rest by windows; fewer rolls, never below the optimum, valid, the same result twice.
 TEST(Shortcut, ImprovementPassReplansTheWorstStretchNeverBelowTheOptimum) {
-  WorldSpec spec;
-  spec.bounds = {Vec3(0, 0, 0), Vec3(14, 8, 4)};
-  spec.obstacles = {cylinder(5, 4.3, 0.6), cylinder(8, 3.2, 0.5)};
-  const world::World w(spec);
-  const Tensegrity t(0.8, 45.0);
-  const TensegritySpec ts;
-  const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, ts);
-  const RollingCollision collision(w, t, kGround, ts.clearance);
-  const RollSpace space(t, lib, collision);
-  const RollBound bound(t, lib);
-  RollGoal goal;
-  goal.xy = Vec2(11, 4);
-  goal.tolerance = 0.5;
-  const PlanarState start =
-      planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
-  const SearchResult optimum = referenceSearch(space, bound, start, goal, {}, Termination());
-  ASSERT_TRUE(optimum.ok);
-  const int best = static_cast<int>(optimum.states.size()) - 1;
-  const RolledPath input = wastefulPath(space, optimum);
-  ASSERT_TRUE(goal.reached(input.states.back()));
+  const WastefulYard y(false);
+  ASSERT_TRUE(y.optimum.ok);
+  ASSERT_TRUE(y.goal.reached(y.input.states.back()));
+  const auto& [space, bound, goal, start, best, input] = y.view();
 
   ImproveOptions o;
   const ShortcutResult r =
@@ -147,26 +155,10 @@ TEST(Shortcut, ImprovementPassReplansTheWorstStretchNeverBelowTheOptimum) {
 // rolls than the input, is the input itself when nothing better was found, and is otherwise valid
 // and never below the exact optimum.
 TEST(Shortcut, ImprovementPassKeepsTheBetterPathUnderEveryBudget) {
-  WorldSpec spec;
-  spec.bounds = {Vec3(0, 0, 0), Vec3(14, 8, 4)};
-  spec.obstacles = {cylinder(5, 4.3, 0.6), cylinder(8, 3.2, 0.5)};
-  const world::World w(spec);
-  const Tensegrity t(0.8, 45.0);
-  const TensegritySpec ts;
-  const PrimitiveLibrary lib = PrimitiveLibrary::fromSpec(t, ts);
-  const RollingCollision collision(w, t, kGround, ts.clearance);
-  const RollSpace space(t, lib, collision);
-  const RollBound bound(t, lib);
-  RollGoal goal;
-  goal.xy = Vec2(11, 4);
-  goal.tolerance = 0.5;
-  const PlanarState start =
-      planarState(t, t.restingPose(kGround, 0.0, {0, 9, 10}, Vec2(1.5, 4), 0.3));
-  const SearchResult optimum = referenceSearch(space, bound, start, goal, {}, Termination());
-  ASSERT_TRUE(optimum.ok);
-  const int best = static_cast<int>(optimum.states.size()) - 1;
-  const RolledPath input = wastefulPath(space, optimum);
-  ASSERT_TRUE(goal.reached(input.states.back()));
+  const WastefulYard y(false);
+  ASSERT_TRUE(y.optimum.ok);
+  ASSERT_TRUE(y.goal.reached(y.input.states.back()));
+  const auto& [space, bound, goal, start, best, input] = y.view();
   int kept = 0, improved = 0;
   for (const int stretch_budget : {1, 10, 100, 10000}) {
     for (const int window_budget : {1, 20, 6000}) {

@@ -168,11 +168,8 @@ class Executive {
     ReplanRecord& r = record("after roll " + std::to_string(out_.trace.rolls.size()) +
                                  ": the rolls' outcomes single out " + names,
                              "mission");
-    const Stopwatch clock;
     repair_.useLibrary(es_.fault_libraries[s.front()].data, lost);
-    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
-    wait(r, clock, missionWaitSeconds(sc_));
-    r.ok = m.ok;
+    const detail::Repair m = replanMission(r, start);
     r.change = m.ok ? "the library of " + names + " (" + std::to_string(lost.size()) +
                           " lost rolls): " + m.change
                     : m.change + "; back to the intact body's library";
@@ -185,9 +182,22 @@ class Executive {
       return false;
     }
     seek_takeoff_ = false;
-    todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
-    todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
     return true;
+  }
+
+  // The rest of the mission replanned from `start` with the flight time left, the robot waiting at
+  // rest meanwhile (recorded in r); with a plan, todo_ from si_ on is replaced by it.
+  detail::Repair replanMission(ReplanRecord& r, const Pose& start) {
+    const Stopwatch clock;
+    detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
+    wait(r, clock, missionWaitSeconds(sc_));
+    r.ok = m.ok;
+    r.change = m.change;
+    if (m.ok) {
+      todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
+      todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
+    }
+    return m;
   }
 
   bool onTakeoffFace(const FaceNodes& face) const {
@@ -383,15 +393,7 @@ class Executive {
         return true;
       }
     }
-    ReplanRecord& r = record(why, "mission");
-    const Stopwatch clock;
-    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
-    wait(r, clock, missionWaitSeconds(sc_));
-    r.ok = m.ok;
-    r.change = m.change;
-    if (m.ok) {
-      todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
-      todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
+    if (replanMission(record(why, "mission"), start).ok) {
       *mission = true;
       return false;
     }
@@ -416,18 +418,10 @@ class Executive {
     if (!sought_) return false;
     sought_ = seek_takeoff_ = false;
     const std::string why = "on a takeoff face away from the leg's end";
-    ReplanRecord& r = record(why, "mission");
-    const Stopwatch clock;
-    const detail::Repair m = repair_.mission(start, sc_.robot.aerial.max_flight_s - flown_s_);
-    wait(r, clock, missionWaitSeconds(sc_));
-    r.ok = m.ok;
-    r.change = m.change;
-    if (!m.ok) {
+    if (!replanMission(record(why, "mission"), start).ok) {
       stopNoPlan(why);
       return true;
     }
-    todo_.erase(todo_.begin() + static_cast<long>(si_), todo_.end());
-    todo_.insert(todo_.end(), m.segments.begin(), m.segments.end());
     --si_;  // the loop's ++ brings it to the new plan's first segment
     return true;
   }
