@@ -21,9 +21,8 @@ set_target_properties(tensegrone_python PROPERTIES OUTPUT_NAME _tensegrone
   LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_compile_options(tensegrone_python PRIVATE ${TENSEGRONE_WARNINGS})
 target_link_libraries(tensegrone_python PRIVATE tensegrone)
-if(TENSEGRONE_PCH)
-  target_precompile_headers(tensegrone_python PRIVATE src/common.hpp ${TENSEGRONE_PCH_HEADERS})
-endif()
+# No precompiled header here: gcc 12 then reports a maybe-uninitialized inside pybind11's Eigen caster
+# (a false positive the normal build keeps inside the system headers).
 
 # The pure-Python modules are copied next to the extension on every build.
 file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tensegrone/*.py)
