@@ -56,6 +56,13 @@ AerialResult planFlight(const world::World& world, const AerialRequest& request,
   const VoxelGrid& grid = field.grid;
   const FreeSpace space(world, field, frame);
   const FreeVoxel free = [&space](const Voxel& v) { return space(v); };
+  // No flight is shorter than the straight line at top speed: a leg that cannot fit its endurance
+  // fails before the A* (a free end point: an end in an obstacle truncates the flight).
+  if (free(grid.voxelOf(frame.descent_top)) &&
+      (frame.end - frame.start).norm() / robot.limits.max_vel > robot.limits.max_flight_s) {
+    out.reason = "flight exceeds max_flight_s";
+    return out;
+  }
 
   const Stopwatch astar_timer;
   const AstarSettings as{settings.epsilon1, settings.epsilon2, settings.astar_max_expansions};

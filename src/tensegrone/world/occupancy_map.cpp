@@ -339,9 +339,10 @@ void OccupancyMap::finish(bool unknown_is_free) {
   for (int k = 1; k + 1 < dims_.z(); ++k)
     for (int j = 1; j + 1 < dims_.y(); ++j) {
       std::uint8_t* row = blocked_.data() + index(0, j, k);
+      // The neighbouring rows as pointers of their own (row[i - sy] would wrap an unsigned index).
+      const std::uint8_t *south = row - sy, *north = row + sy, *below = row - sz, *above = row + sz;
       for (std::size_t i = 1; i + 1 < nx; ++i)
-        if (row[i] && row[i - 1] && row[i + 1] && row[i - sy] && row[i + sy] && row[i - sz] &&
-            row[i + sz])
+        if (row[i] && row[i - 1] && row[i + 1] && south[i] && north[i] && below[i] && above[i])
           row[i] = 2;
     }
   std::size_t nb = static_cast<std::size_t>(blocks_.prod());
