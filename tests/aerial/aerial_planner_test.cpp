@@ -280,6 +280,13 @@ TEST(PlanFlight, ReportsNoPathAndFlightTimeLimit) {
   const AerialResult late = planFlight(open, req, slow, AerialSettings(), Termination());
   EXPECT_FALSE(late.ok());
   EXPECT_EQ(late.reason, "flight exceeds max_flight_s");
+  EXPECT_EQ(late.astar_expansions, 0);  // the straight line at top speed already outlasts it
+  // The straight line fits, the climb, the descent and the curve's ramps do not: known after the
+  // A*.
+  slow.limits.max_flight_s = (req.end - req.start).norm() / slow.limits.max_vel + 0.5;
+  const AerialResult later = planFlight(open, req, slow, AerialSettings(), Termination());
+  EXPECT_EQ(later.reason, "flight exceeds max_flight_s");
+  EXPECT_GT(later.astar_expansions, 0);
   slow.limits.max_flight_s = 60.0;
   const AerialResult fine = planFlight(open, req, slow, AerialSettings(), Termination());
   ASSERT_TRUE(fine.ok()) << fine.reason;
